@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.18)
+project(tumbler VERSION 0.1.0 LANGUAGES C CXX)
+
+# tumbler: coupled CFD-DEM for granular mixtures in rotating drums, on PETSc.
+# Module dependency order (checked by tests/app/module_order.cmake):
+#   config <- analysis, io, dem, fluid ; dem + fluid <- coupling ; everything <- app
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+
+add_library(tumbler_deps INTERFACE)
+target_link_libraries(tumbler_deps INTERFACE PkgConfig::PETSC MPI::MPI_CXX Eigen3::Eigen PkgConfig::HDF5)
+target_include_directories(tumbler_deps INTERFACE ${CMAKE_SOURCE_DIR}/include)
+target_compile_options(tumbler_deps INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+# One object library per module so that each can be built and tested on its own;
+# libtumbler is their union.
+function(tumbler_module name)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(tumbler_${name} OBJECT ${srcs})
+  else()
+    add_library(tumbler_${name} INTERFACE)
+  endif()
+  cmake_parse_arguments(M "" "" "DEPENDS" ${ARGN})
+  if(srcs)
+    target_link_libraries(tumbler_${name} PUBLIC tumbler_deps)
+    foreach(d ${M_DEPENDS})
+      target_link_libraries(tumbler_${name} PUBLIC tumbler_${d})
+    endforeach()
+  else()
+    target_link_libraries(tumbler_${name} INTERFACE tumbler_deps)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY TUMBLER_MODULES tumbler_${name})
+endfunction()
+
+tumbler_module(config)
+tumbler_module(analysis DEPENDS config)
+tumbler_module(io DEPENDS config)
+tumbler_module(dem DEPENDS config)
+tumbler_module(fluid DEPENDS config)
+tumbler_module(coupling DEPENDS config dem fluid)
+tumbler_module(app DEPENDS config analysis io dem fluid coupling)
+
+add_library(tumbler SHARED)
+get_property(mods GLOBAL PROPERTY TUMBLER_MODULES)
+foreach(m ${mods})
+  get_target_property(t ${m} TYPE)
+  if(t STREQUAL "OBJECT_LIBRARY")
+    target_sources(tumbler PRIVATE $<TARGET_OBJECTS:${m}>)
+  endif()
+endforeach()
+target_link_libraries(tumbler PUBLIC tumbler_deps)
+
+file(GLOB app_mains CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/apps/*.cpp)
+foreach(main ${app_mains})
+  get_filename_component(exe ${main} NAME_WE)
+  string(REPLACE "_" "-" exe ${exe})
+  add_executable(${exe} ${main})
+  target_link_libraries(${exe} PRIVATE tumbler)
+endforeach()
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,52 @@
+# Test tiers (ctest labels): unit (kernels, no MPI), mpi (2 ranks), verification
+# (analytic answers, observed orders), regression (small scenes against stored figures).
+add_library(tumbler_test_main OBJECT support/test_main.cpp)
+target_link_libraries(tumbler_test_main PUBLIC tumbler_deps Catch2::Catch2)
+
+set(TUMBLER_MPIEXEC ${MPIEXEC_EXECUTABLE})
+# root on CI machines; oversubscribe lets 2-rank tests run on any core count
+set(TUMBLER_MPIEXEC_FLAGS --allow-run-as-root --oversubscribe --bind-to none)
+
+# tumbler_test(NAME <name> SOURCES <files> [RANKS n] [LABELS l...] [ARGS ...] [MODULES m...])
+# Builds one Catch2 executable from SOURCES linked to the listed module object libraries
+# (or to libtumbler when MODULES is empty) and registers it with ctest.
+function(tumbler_test)
+  cmake_parse_arguments(T "" "NAME;RANKS;TIMEOUT" "SOURCES;LABELS;ARGS;MODULES" ${ARGN})
+  if(NOT TARGET test_${T_NAME}_exe)
+    add_executable(test_${T_NAME}_exe ${T_SOURCES} $<TARGET_OBJECTS:tumbler_test_main>)
+    if(T_MODULES)
+      foreach(m ${T_MODULES})
+        target_sources(test_${T_NAME}_exe PRIVATE $<TARGET_OBJECTS:tumbler_${m}>)
+      endforeach()
+      target_link_libraries(test_${T_NAME}_exe PRIVATE tumbler_deps Catch2::Catch2)
+    else()
+      target_link_libraries(test_${T_NAME}_exe PRIVATE tumbler Catch2::Catch2)
+    endif()
+  endif()
+  if(NOT T_RANKS)
+    set(T_RANKS 1)
+  endif()
+  if(T_RANKS GREATER 1)
+    add_test(NAME ${T_NAME}_np${T_RANKS}
+             COMMAND ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS} -n ${T_RANKS}
+                     $<TARGET_FILE:test_${T_NAME}_exe> ${T_ARGS})
+    set(tname ${T_NAME}_np${T_RANKS})
+    list(APPEND T_LABELS mpi)
+  else()
+    add_test(NAME ${T_NAME} COMMAND test_${T_NAME}_exe ${T_ARGS})
+    set(tname ${T_NAME})
+  endif()
+  set_tests_properties(${tname} PROPERTIES LABELS "${T_LABELS}" PROCESSORS ${T_RANKS}
+                       ENVIRONMENT "TUMBLER_SOURCE_DIR=${CMAKE_SOURCE_DIR};TUMBLER_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  if(T_TIMEOUT)
+    set_tests_properties(${tname} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  else()
+    set_tests_properties(${tname} PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+
+foreach(d config analysis io dem fluid coupling app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+tumbler_test(NAME config_options SOURCES test_options.cpp LABELS unit MODULES config)
