@@ -3,7 +3,8 @@ project(tumbler VERSION 0.1.0 LANGUAGES C CXX)
 
 # tumbler: coupled CFD-DEM for granular mixtures in rotating drums, on PETSc.
 # Module dependency order (checked by tests/app/module_order.cmake):
-#   config <- analysis, io, dem, fluid ; dem + fluid <- coupling ; everything <- app
+#   config <- io <- analysis ; config <- dem ; config <- fluid ; dem + fluid <- coupling ;
+#   everything <- app
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -46,8 +47,8 @@ function(tumbler_module name)
 endfunction()
 
 tumbler_module(config)
-tumbler_module(analysis DEPENDS config)
 tumbler_module(io DEPENDS config)
+tumbler_module(analysis DEPENDS config io)
 tumbler_module(dem DEPENDS config)
 tumbler_module(fluid DEPENDS config)
 tumbler_module(coupling DEPENDS config dem fluid)
