@@ -1,0 +1,2 @@
+tumbler_test(NAME analysis_lacey SOURCES test_lacey.cpp LABELS unit MODULES config io analysis)
+tumbler_test(NAME analysis_contact_ratio SOURCES test_contact_ratio.cpp LABELS unit MODULES config io analysis)
