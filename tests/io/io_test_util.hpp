@@ -50,7 +50,8 @@ private:
 };
 
 /// While alive, PETSc errors return their code instead of aborting, and the message of the
-/// first error raised (not its traceback repeats) is kept in message().
+/// first error raised since construction or clear() (not the errors it causes up the
+/// stack) is kept in message().
 class ErrorCapture {
 public:
   ErrorCapture() { PetscPushErrorHandler(&ErrorCapture::handler, this); }
@@ -62,7 +63,7 @@ private:
   static PetscErrorCode handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
   {
     auto *self = static_cast<ErrorCapture *>(ctx);
-    if (p == PETSC_ERROR_INITIAL) self->message_ = mess ? mess : "";
+    if (p == PETSC_ERROR_INITIAL && self->message_.empty()) self->message_ = mess ? mess : "";
     return n;
   }
   std::string message_;
