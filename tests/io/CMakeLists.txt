@@ -3,3 +3,4 @@ tumbler_test(NAME io_csv SOURCES test_particle_csv.cpp LABELS unit MODULES confi
 tumbler_test(NAME io_csv SOURCES test_particle_csv.cpp RANKS 2 LABELS mpi MODULES config io)
 tumbler_test(NAME io_timeseries SOURCES test_timeseries_csv.cpp LABELS unit MODULES config io)
 tumbler_test(NAME io_timeseries SOURCES test_timeseries_csv.cpp RANKS 2 LABELS mpi MODULES config io)
+tumbler_test(NAME io_lammps_dump SOURCES test_lammps_dump.cpp LABELS unit MODULES config io)
