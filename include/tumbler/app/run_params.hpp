@@ -1,0 +1,39 @@
+/// @file
+/// @brief What a run does: scene, phases, outputs, monitors. Read in one options block.
+#pragma once
+#include "tumbler/config/drum.hpp"
+
+#include <petscsys.h>
+#include <string>
+
+namespace tumbler::app {
+
+struct RunParams {
+  DrumGeometry drum;
+  double       gravity[3]   = {0.0, -9.81, 0.0};
+  std::string  output_dir   = "tumbler-output";
+  double       t_end        = 2.0;  ///< simulated time after settling [s]
+  double       revolutions  = 0;    ///< if > 0, t_end = revolutions * 60 / rpm
+  double       settle_time  = 0.3;  ///< drum at rest before it turns [s]
+  double       spinup_time  = 0.0;  ///< linear ramp of the drum speed [s]
+  unsigned long long seed   = 1;
+  std::string  particles_init, particles_final_csv, restart;
+  std::string  particles = "dem"; ///< dem | none
+  std::string  fluid     = "none"; ///< none (dry) | ...
+  double       monitor_interval    = 0.05; ///< [s] simulated
+  double       snapshot_interval   = 0.5;  ///< [s] simulated, 0 = none
+  double       checkpoint_interval = 0.0;  ///< [s] simulated, 0 = none
+  double       progress_interval   = 10.0; ///< [s] wall clock
+  double       lacey_cell = 0, lacey_layer = 0; ///< [m]; 0 = 2 d and 1 d of the largest species
+  PetscInt     lacey_min_count  = 3;
+  double       contact_factor   = 1.05; ///< contact criterion l <= factor (r_i + r_j)
+  double       max_overlap      = 0.2;  ///< stop when an overlap exceeds this fraction of a diameter
+  bool         settle_set = false;
+};
+
+/// Reads -output_dir, -t_end/-revolutions, -settle_time, -drum_*, -gravity, -seed,
+/// -particles_init, -particles_final_csv, -checkpoint_interval, -restart, -monitor_*,
+/// -lacey_* and checks them (errors name option, value and range).
+PetscErrorCode run_params_from_options(RunParams *r);
+
+} // namespace tumbler::app

@@ -1,0 +1,52 @@
+/// @file
+/// @brief The time loop of a run: settle, spin, monitor, write.
+///
+/// Time advances in DEM steps; the fluid, when built, advances once per `n_sub` DEM steps
+/// (one CFD step = n_sub DEM sub-steps) before them, so that the particles see a fluid
+/// field frozen over the sub-steps. t = 0 is the end of settling (settling rows have t < 0).
+#pragma once
+#include "tumbler/app/monitor.hpp"
+#include "tumbler/app/run_params.hpp"
+#include "tumbler/dem/dem_solver.hpp"
+#include "tumbler/io/timeseries_csv.hpp"
+
+namespace tumbler::app {
+
+struct StageTimes {
+  double dem = 0, monitor = 0, output = 0, setup = 0, total = 0;
+};
+
+class Simulation {
+public:
+  PetscErrorCode setup(MPI_Comm comm, const RunParams &r, const dem::DemParams &p);
+  PetscErrorCode run();
+  PetscErrorCode destroy();
+  dem::DemSolver &dem() { return dem_; }
+  PetscInt64      step() const { return step_; }
+  /// simulated time of DEM step s (t = 0 at the end of settling) [s]
+  double time_of(PetscInt64 s) const { return (double)(s - n_settle_) * p_.dt; }
+
+private:
+  PetscErrorCode monitor_row();
+  PetscErrorCode write_summary();
+  PetscErrorCode write_checkpoint();
+  PetscErrorCode read_checkpoint(const std::string &path);
+  PetscErrorCode write_snapshot();
+  double         omega_at(double t) const;
+
+  MPI_Comm           comm_ = MPI_COMM_NULL;
+  int                rank_ = 0;
+  RunParams          r_;
+  dem::DemParams     p_;
+  dem::DemSolver     dem_;
+  Monitor            monitor_;
+  MonitorRow         last_{};
+  io::TimeSeriesCsv  series_;
+  PetscInt64         step_ = 0, n_settle_ = 0, n_total_ = 0, monitor_every_ = 1, snapshot_every_ = 0, checkpoint_every_ = 0;
+  PetscInt           snapshot_index_ = 0;
+  StageTimes         times_;
+  double             wall0_ = 0;
+  PetscInt64         steps_timed_ = 0;
+};
+
+} // namespace tumbler::app

@@ -1,0 +1,36 @@
+/// @file
+/// @brief Hertz normal contact with Tsuji-form viscous damping calibrated to return e exactly.
+///
+/// F_n = k delta^{3/2} - eta delta^{1/4} v_n, k = (4/3) E* sqrt(R*), eta = alpha(e) sqrt(m* k),
+/// clamped at F_n >= 0 (no attraction at the end of the impact). With this damping the
+/// dimensionless impact X'' = -X^{3/2} - alpha X^{1/4} X' (X' (0) = 1) has no velocity or
+/// mass scale left (Tsuji, Tanaka & Ishida 1992), so the restitution coefficient is a
+/// function of alpha alone. Unlike the closed forms used in many codes (which are exact
+/// only for a linear spring), alpha(e) is found here by integrating that ODE and solving
+/// e(alpha) = e, so a normal impact returns the requested e at any speed (tested).
+#pragma once
+#include <cmath>
+
+namespace tumbler::dem {
+
+struct HertzNormal {
+  /// Stiffness prefactor k = 4/3 E* sqrt(R*) [N m^-3/2].
+  static double stiffness(double e_star, double r_star) { return 4.0 / 3.0 * e_star * std::sqrt(r_star); }
+  /// Normal force magnitude (>= 0) for overlap delta > 0 and normal approach speed vn (< 0 approaching).
+  static double force(double delta, double vn, double k, double alpha_sqrt_mk)
+  {
+    const double s  = std::sqrt(delta);
+    const double q  = std::sqrt(s); // delta^{1/4}
+    const double fn = k * delta * s - alpha_sqrt_mk * q * vn;
+    return fn > 0.0 ? fn : 0.0;
+  }
+};
+
+/// Restitution coefficient returned by Hertz + Tsuji damping with damping ratio alpha
+/// (integrates the dimensionless impact; with the no-attraction clamp).
+double hertz_restitution_of_alpha(double alpha);
+
+/// Damping ratio alpha that makes Hertz + Tsuji damping return @p e (0 < e <= 1), to 1e-10.
+double hertz_alpha_of_restitution(double e);
+
+} // namespace tumbler::dem

@@ -1,0 +1,43 @@
+/// @file
+/// @brief Mindlin tangential spring with history, viscous damping and a Coulomb cap.
+///
+/// k_t = 8 G* sqrt(R* delta); the history xi is the tangential spring stretch, rotated
+/// into the current tangent plane each step (magnitude kept) and advanced by v_t dt;
+/// F_t = -k_t xi - eta_t v_t with eta_t = alpha(e) sqrt(m* k_t) (the normal damping ratio,
+/// so that e applies in both directions as in the paper); when |F_t| > mu_s F_n the force is
+/// capped at mu_s F_n and the spring is reset to the stretch that gives the capped force.
+#pragma once
+#include "tumbler/dem/vec3.hpp"
+#include <cmath>
+
+namespace tumbler::dem {
+
+struct MindlinTangential {
+  /// Returns the tangential force on grain i; updates the history xi (3 doubles, in/out).
+  static Vec3 force(double g_star, double r_star, double m_star, double alpha, double mu_s, double delta, double fn, Vec3 n, Vec3 vt, double dt,
+                    double *xi)
+  {
+    Vec3         s   = load3(xi);
+    const double s2  = dot(s, s);
+    if (s2 > 0.0) { // rotate the stored stretch into the current tangent plane
+      Vec3         sp  = s - dot(s, n) * n;
+      const double sp2 = dot(sp, sp);
+      s                = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
+    }
+    s                 = s + dt * vt;
+    const double kt   = 8.0 * g_star * std::sqrt(r_star * delta);
+    const double etat = alpha * std::sqrt(m_star * kt);
+    Vec3         ft   = -1.0 * (kt * s + etat * vt);
+    const double f2   = dot(ft, ft);
+    const double fmax = mu_s * fn;
+    if (f2 > fmax * fmax) {
+      const double f = std::sqrt(f2);
+      ft             = (fmax / f) * ft;
+      s              = (-1.0 / kt) * (ft + etat * vt);
+    }
+    store3(xi, s);
+    return ft;
+  }
+};
+
+} // namespace tumbler::dem

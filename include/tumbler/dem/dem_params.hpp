@@ -1,0 +1,47 @@
+/// @file
+/// @brief Parameters of the DEM: species, contact material and models, stepping.
+#pragma once
+#include "tumbler/dem/contact_normal.hpp"
+#include "tumbler/dem/contact_rolling.hpp"
+#include "tumbler/dem/material.hpp"
+
+#include <petscsys.h>
+#include <string>
+#include <vector>
+
+namespace tumbler::dem {
+
+/// One grain species (mono-sized).
+struct Species {
+  double   density  = 2500; ///< [kg/m3]
+  double   diameter = 2e-3; ///< [m]
+  PetscInt count    = 0;    ///< grains to insert [-]
+};
+
+struct DemParams {
+  std::vector<Species> species;
+  Material             material;
+  NormalModel          normal  = NormalModel::hertz;
+  RollingModel         rolling = RollingModel::cdt;
+  std::string          normal_name = "hertz", rolling_name = "cdt";
+  double               dt   = 5e-5;   ///< DEM step [s]
+  double               skin = 0.4e-3; ///< Verlet skin [m]
+  double               gravity[3] = {0.0, -9.81, 0.0}; ///< [m/s2]
+  /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
+  double               min_steps_per_collision = 3.5;
+  PetscInt             history_slots = 16; ///< contact-history slots per grain (partners remembered across rebuilds)
+  double               rebalance_tolerance = 1.05; ///< rebalance when max/mean local count exceeds this
+
+  double max_radius() const
+  {
+    double r = 0;
+    for (const auto &s : species) r = s.diameter / 2 > r ? s.diameter / 2 : r;
+    return r;
+  }
+};
+
+/// Reads -species_*, -contact_*, -dem_* (the one options block of the DEM) into @p p and
+/// checks each value (the error names the option, the value and the allowed range).
+PetscErrorCode dem_params_from_options(DemParams *p);
+
+} // namespace tumbler::dem

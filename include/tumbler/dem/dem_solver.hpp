@@ -1,0 +1,111 @@
+/// @file
+/// @brief The DEM: grains in a DMSwarm, Hertz-Mindlin contacts, drum walls, velocity Verlet.
+///
+/// One call to step() advances every grain by dt (velocity Verlet: half kick, drift,
+/// forces at the new positions with the half-step velocities, half kick; second order,
+/// tested). The neighbour list is rebuilt only when some grain has moved more than half
+/// the skin; each rebuild migrates grains between the x-slabs of the ranks (DMSwarmMigrate,
+/// basic type on the rank field), sorts them by cell and id (so the state after a rebuild
+/// does not depend on the order grains arrived in), refreshes the ghosts and carries the
+/// contact history over. The fluid coupling slots in as an extra per-grain force field.
+#pragma once
+#include "tumbler/config/drum.hpp"
+#include "tumbler/dem/contact_kernel.hpp"
+#include "tumbler/dem/dem_params.hpp"
+#include "tumbler/dem/neighbor_list.hpp"
+#include "tumbler/dem/slab_ghosts.hpp"
+#include "tumbler/dem/swarm_fields.hpp"
+#include "tumbler/io/particle_table.hpp"
+
+#include <petscdmda.h>
+#include <petscdmswarm.h>
+
+namespace tumbler::dem {
+
+/// Numbers derived from the parameters at set-up (reported in summary.json).
+struct DemDerived {
+  double impact_speed;        ///< largest expected impact speed used in the step check [m/s]
+  double collision_time;      ///< Hertz collision time of the stiffest pair at that speed [s]
+  double rayleigh_time;       ///< smallest Rayleigh time over the species [s]
+  double steps_per_collision; ///< collision_time / dt
+  double alpha;               ///< damping ratio alpha(e)
+  std::vector<double> grain_mass; ///< per species [kg]
+};
+
+/// Per-stage log events (one -log_view line each).
+struct DemLog {
+  PetscLogEvent neighbor, contacts, migrate, ghosts, integrate;
+};
+
+class DemSolver {
+public:
+  /// Creates the swarm (empty) and its cell DMDA, checks the physics of the parameters.
+  PetscErrorCode setup(MPI_Comm comm, const DemParams &p, const DrumGeometry &drum);
+  PetscErrorCode destroy();
+
+  /// Adds grains (rows of @p t on the calling rank; they reach their owner at the next rebuild).
+  /// Masses are derived from the species density and each grain's radius.
+  PetscErrorCode add(const io::ParticleTable &t);
+  /// Random, non-overlapping placement of every species' count inside the drum (rank 0, seeded).
+  PetscErrorCode insert_random(unsigned long long seed);
+
+  /// Forces at the current state (call once before the first step, after add/restore).
+  PetscErrorCode initialize();
+  /// One DEM step of dt with the drum turning at @p omega [rad/s].
+  PetscErrorCode step(double omega);
+  /// Marks the neighbour list stale so that the next step rebuilds it (checkpoints do this
+  /// so that a restarted run follows the same path bit for bit).
+  void request_rebuild() { force_rebuild_ = true; }
+  /// Writes the pair contact history into the grains' history slots (before output of the swarm).
+  PetscErrorCode pack_history();
+
+  /// Local grains as a table (ghosts excluded).
+  PetscErrorCode local_table(io::ParticleTable *t) const;
+  /// Global sums over the grains: translational + rotational kinetic energy [J].
+  PetscErrorCode kinetic_energy(double *ke) const;
+  /// Largest overlap over the contacts divided by the smaller diameter, and the grain where.
+  PetscErrorCode max_overlap(double *ratio, std::int64_t *where) const;
+  /// Checks that every local grain is finite and inside the drum (grown by one radius);
+  /// on failure names the grain, its position and the step.
+  PetscErrorCode check_state(PetscInt64 step) const;
+
+  DM        swarm() const { return sw_; }
+  PetscInt  local_count() const { return n_local_; }
+  PetscInt64 global_count() const;
+  const PairList &pairs() const { return pairs_; }
+  const DemDerived &derived() const { return derived_; }
+  const DemParams &params() const { return p_; }
+  PetscInt64 rebuilds() const { return rebuilds_; }
+  /// x-slab ownership in cells of the cell DMDA (restored from a checkpoint to continue exactly).
+  const std::vector<PetscInt> &slab_cells() const { return lx_; }
+  PetscErrorCode set_slab_cells(const std::vector<PetscInt> &lx);
+  DemLog log{};
+
+private:
+  template <class Rolling> void forces(SwarmView &s, double omega);
+  PetscErrorCode rebuild();
+  PetscErrorCode create_cell_dm(const std::vector<PetscInt> &lx);
+  PetscErrorCode rebalance();
+  PetscErrorCode sort_local();
+  PetscErrorCode unpack_history(const SwarmView &s);
+
+  MPI_Comm              comm_ = MPI_COMM_NULL;
+  int                   rank_ = 0, size_ = 1;
+  DemParams             p_;
+  DrumGeometry          drum_;
+  DemDerived            derived_;
+  ContactLaw            law_{};
+  DM                    sw_ = nullptr, da_ = nullptr;
+  std::vector<PetscInt> lx_;
+  PetscInt              mx_ = 1;
+  double                xlo_ = 0, hx_ = 0, slab_lo_ = 0, slab_hi_ = 0, cut_ = 0;
+  PetscInt              n_local_ = 0;
+  PairList              pairs_;
+  CellGrid              grid_;
+  SlabGhosts            ghosts_;
+  bool                  force_rebuild_ = true;
+  PetscInt64            rebuilds_ = 0;
+  double                omega_now_ = 0;
+};
+
+} // namespace tumbler::dem

@@ -1,0 +1,89 @@
+#include "tumbler/app/run_params.hpp"
+#include "tumbler/config/error.hpp"
+#include "tumbler/config/options.hpp"
+
+#include <vector>
+
+namespace tumbler::app {
+
+using options::check_range;
+using options::help;
+using options::Range;
+
+PetscErrorCode run_params_from_options(RunParams *r)
+{
+  char      buf[PETSC_MAX_PATH_LEN];
+  PetscBool set, t_set = PETSC_FALSE, rev_set = PETSC_FALSE;
+  std::string g = options::format_list(std::vector<double>{r->gravity[0], r->gravity[1], r->gravity[2]});
+  PetscReal seed = (PetscReal)r->seed;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
+  PetscCall(PetscOptionsReal("-drum_radius", help("inner radius R of the drum", "m").c_str(), "", r->drum.radius, &r->drum.radius, nullptr));
+  PetscCall(PetscOptionsReal("-drum_length", help("axial length W of the drum (end caps at z = 0 and z = W)", "m").c_str(), "", r->drum.length, &r->drum.length, nullptr));
+  PetscCall(PetscOptionsReal("-drum_rpm", help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", r->drum.rpm, &r->drum.rpm, nullptr));
+  PetscCall(PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
+  PetscCall(PetscOptionsString("-gravity", help("gravity gx,gy,gz", "m/s2").c_str(), "", g.c_str(), buf, sizeof buf, &set));
+  if (set) g = buf;
+  PetscCall(PetscOptionsReal("-t_end", help("simulated time after settling", "s").c_str(), "", r->t_end, &r->t_end, &t_set));
+  PetscCall(PetscOptionsReal("-revolutions", help("drum revolutions after settling (instead of -t_end)", "-").c_str(), "", r->revolutions, &r->revolutions, &rev_set));
+  PetscCall(PetscOptionsReal("-settle_time", help("settling under gravity with the drum at rest (default 0 with -particles_init)", "s").c_str(), "", r->settle_time, &r->settle_time, &set));
+  r->settle_set = set;
+  PetscCall(PetscOptionsReal("-seed", "seed of the random insertion [-]", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsString("-output_dir", "folder for all outputs (created)", "", r->output_dir.c_str(), buf, sizeof buf, &set));
+  if (set) r->output_dir = buf;
+  PetscCall(PetscOptionsString("-particles_init", "start from the grains in this particle CSV instead of inserting", "", "", buf, sizeof buf, &set));
+  if (set) r->particles_init = buf;
+  PetscCall(PetscOptionsString("-particles_final_csv", "write the final grains to this particle CSV", "", "", buf, sizeof buf, &set));
+  if (set) r->particles_final_csv = buf;
+  PetscCall(PetscOptionsString("-particles", "particle phase: dem | none (fluid alone, no swarm built)", "", r->particles.c_str(), buf, sizeof buf, &set));
+  if (set) r->particles = buf;
+  PetscCall(PetscOptionsString("-fluid", "fluid phase: none (dry run, no fluid objects built) | navier_stokes", "", r->fluid.c_str(), buf, sizeof buf, &set));
+  if (set) r->fluid = buf;
+  PetscCall(PetscOptionsString("-restart", "continue from this checkpoint file", "", "", buf, sizeof buf, &set));
+  if (set) r->restart = buf;
+  PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints, 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
+  PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval, nullptr));
+  PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval, &r->snapshot_interval, nullptr));
+  PetscCall(PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));
+  PetscCall(PetscOptionsReal("-lacey_cell", help("Lacey cell side, 0 = 2 d of the largest species", "m").c_str(), "", r->lacey_cell, &r->lacey_cell, nullptr));
+  PetscCall(PetscOptionsInt("-lacey_min_count", "Lacey: cells with fewer grains are left out [-]", "", r->lacey_min_count, &r->lacey_min_count, nullptr));
+  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer at each end cap for lacey_visible, 0 = 1 d", "m").c_str(), "", r->lacey_layer, &r->lacey_layer, nullptr));
+  PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor, &r->contact_factor, nullptr));
+  PetscCall(PetscOptionsReal("-dem_max_overlap", help("stop when an overlap exceeds this fraction of the smaller diameter", "-").c_str(), "", r->max_overlap, &r->max_overlap, nullptr));
+  PetscOptionsEnd();
+
+  std::vector<double> gv;
+  PetscCall(options::parse_real_list("-gravity", g, &gv));
+  TUMBLER_CHECK_INPUT(gv.size() == 3, "-gravity needs 3 components gx,gy,gz, got %zu", gv.size());
+  for (int d = 0; d < 3; ++d) r->gravity[d] = gv[d];
+  TUMBLER_CHECK_INPUT(!(t_set && rev_set), "give either -t_end or -revolutions, not both");
+  PetscCall(check_range("-drum_radius", r->drum.radius, Range::positive(), "m"));
+  PetscCall(check_range("-drum_length", r->drum.length, Range::positive(), "m"));
+  PetscCall(check_range("-drum_rpm", r->drum.rpm, Range::non_negative(), "rev/min"));
+  PetscCall(check_range("-drum_spinup_time", r->spinup_time, Range::non_negative(), "s"));
+  PetscCall(check_range("-t_end", r->t_end, Range::non_negative(), "s"));
+  if (rev_set) {
+    PetscCall(check_range("-revolutions", r->revolutions, Range::positive(), "-"));
+    TUMBLER_CHECK_INPUT(r->drum.rpm > 0, "-revolutions needs -drum_rpm > 0 (got %g)", r->drum.rpm);
+    r->t_end = r->revolutions * 60.0 / r->drum.rpm;
+  }
+  PetscCall(check_range("-settle_time", r->settle_time, Range::non_negative(), "s"));
+  PetscCall(check_range("-seed", seed, Range::closed(0, 1.8e19), "-"));
+  r->seed = (unsigned long long)seed;
+  PetscCall(check_range("-checkpoint_interval", r->checkpoint_interval, Range::non_negative(), "s"));
+  PetscCall(check_range("-monitor_interval", r->monitor_interval, Range::positive(), "s"));
+  PetscCall(check_range("-output_snapshot_interval", r->snapshot_interval, Range::non_negative(), "s"));
+  PetscCall(check_range("-progress_interval", r->progress_interval, Range::positive(), "s"));
+  PetscCall(check_range("-lacey_cell", r->lacey_cell, Range::non_negative(), "m"));
+  PetscCall(check_range("-lacey_layer", r->lacey_layer, Range::non_negative(), "m"));
+  PetscCall(options::check_int_range("-lacey_min_count", r->lacey_min_count, 1, 1000000));
+  PetscCall(check_range("-contact_count_factor", r->contact_factor, Range::closed(1.0, 2.0), "-"));
+  PetscCall(check_range("-dem_max_overlap", r->max_overlap, Range::open_closed(0.0, 1.0), "-"));
+  TUMBLER_CHECK_INPUT(r->particles == "dem" || r->particles == "none", "-particles: unknown value '%s'; valid choices: dem, none", r->particles.c_str());
+  TUMBLER_CHECK_INPUT(r->fluid == "none" || r->fluid == "navier_stokes", "-fluid: unknown value '%s'; valid choices: none, navier_stokes", r->fluid.c_str());
+  TUMBLER_CHECK_INPUT(!(r->particles == "none" && r->fluid == "none"), "-particles none with -fluid none leaves nothing to simulate");
+  if (!r->particles_init.empty() && !r->settle_set) r->settle_time = 0.0;
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::app

@@ -1,0 +1,182 @@
+#include "tumbler/app/simulation.hpp"
+#include "tumbler/config/error.hpp"
+#include "tumbler/io/atomic_file.hpp"
+#include "tumbler/io/json_writer.hpp"
+#include "tumbler/io/particle_csv.hpp"
+
+#include <cmath>
+
+namespace tumbler::app {
+
+static double now() { return MPI_Wtime(); }
+
+PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::DemParams &p)
+{
+  PetscFunctionBeginUser;
+  const double t0 = now();
+  wall0_          = t0;
+  comm_           = comm;
+  r_              = r;
+  p_              = p;
+  for (int d = 0; d < 3; ++d) p_.gravity[d] = r.gravity[d];
+  PetscCallMPI(MPI_Comm_rank(comm, &rank_));
+  PetscCall(monitor_.setup(r_, p_));
+  PetscCall(dem_.setup(comm, p_, r_.drum));
+  if (rank_ == 0) PetscCall(io::ensure_directory(r_.output_dir));
+  PetscCallMPI(MPI_Barrier(comm));
+
+  n_settle_      = (PetscInt64)std::llround(r_.settle_time / p_.dt);
+  n_total_       = n_settle_ + (PetscInt64)std::llround(r_.t_end / p_.dt);
+  monitor_every_ = std::max<PetscInt64>(1, std::llround(r_.monitor_interval / p_.dt));
+  snapshot_every_   = r_.snapshot_interval > 0 ? std::max<PetscInt64>(1, std::llround(r_.snapshot_interval / p_.dt)) : 0;
+  checkpoint_every_ = r_.checkpoint_interval > 0 ? std::max<PetscInt64>(1, std::llround(r_.checkpoint_interval / p_.dt)) : 0;
+
+  bool resume = false;
+  if (!r_.restart.empty()) {
+    PetscCall(read_checkpoint(r_.restart));
+    resume = true;
+  } else if (!r_.particles_init.empty()) {
+    io::ParticleTable t;
+    if (rank_ == 0) PetscCall(io::read_particle_csv(r_.particles_init, &t));
+    PetscCall(dem_.add(t));
+  } else {
+    PetscCall(dem_.insert_random(r_.seed));
+  }
+  PetscCall(dem_.initialize());
+  const std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
+                                      "neighbor_rebuilds", "wall_seconds"};
+  PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
+  times_.setup = now() - t0;
+  PetscFunctionReturn(0);
+}
+
+double Simulation::omega_at(double t) const
+{
+  if (t < 0) return 0.0;
+  const double w = r_.drum.omega();
+  if (r_.spinup_time > 0 && t < r_.spinup_time) return w * t / r_.spinup_time;
+  return w;
+}
+
+PetscErrorCode Simulation::monitor_row()
+{
+  PetscFunctionBeginUser;
+  const double t0 = now();
+  PetscCall(dem_.check_state(step_));
+  PetscCall(monitor_.measure(dem_, &last_));
+  TUMBLER_CHECK_INPUT(last_.max_overlap_ratio <= r_.max_overlap,
+                      "unstable run: grain %lld overlaps by %.3g of its diameter at t = %g s (DEM step %lld), beyond -dem_max_overlap %g; lower -dem_dt or raise -contact_young",
+                      (long long)last_.max_overlap_grain, last_.max_overlap_ratio, time_of(step_), (long long)step_, r_.max_overlap);
+  const double t = time_of(step_);
+  const double rev = t > 0 ? t * r_.drum.rpm / 60.0 : 0.0; // ramp-free count; exact for no spin-up
+  PetscCall(series_.append({t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
+                            omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_}));
+  times_.monitor += now() - t0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::run()
+{
+  PetscFunctionBeginUser;
+  double next_progress = now() + r_.progress_interval;
+  if (step_ == 0) PetscCall(monitor_row());
+  const double   run_t0 = now();
+  const PetscInt64 step0 = step_;
+  while (step_ < n_total_) {
+    const double t0 = now();
+    PetscCall(dem_.step(omega_at(time_of(step_ + 1))));
+    ++step_;
+    times_.dem += now() - t0;
+    ++steps_timed_;
+    if (step_ % monitor_every_ == 0 || step_ == n_total_) PetscCall(monitor_row());
+    if (snapshot_every_ && (step_ % snapshot_every_ == 0 || step_ == n_total_)) PetscCall(write_snapshot());
+    if (checkpoint_every_ && step_ % checkpoint_every_ == 0) PetscCall(write_checkpoint());
+    if (now() >= next_progress) {
+      const double el   = now() - run_t0;
+      const double rate = (step_ - step0) / el;
+      PetscCall(PetscPrintf(comm_, "t = %8.4f s  rev = %6.3f  M = %.3f  M_vis = %.3f  %8.1f steps/s  %.3g particle-steps/s  %6.0f s left\n", time_of(step_),
+                            std::max(0.0, time_of(step_)) * r_.drum.rpm / 60.0, last_.lacey_3d, last_.lacey_visible, rate, rate * dem_.global_count(),
+                            (n_total_ - step_) / rate));
+      next_progress = now() + r_.progress_interval;
+    }
+  }
+  if (!r_.particles_final_csv.empty()) {
+    io::ParticleTable t;
+    PetscCall(dem_.local_table(&t));
+    PetscCall(io::write_particle_csv(comm_, r_.particles_final_csv, t));
+  }
+  times_.total = now() - wall0_;
+  PetscCall(write_summary());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::write_summary()
+{
+  PetscFunctionBeginUser;
+  int size;
+  PetscCallMPI(MPI_Comm_size(comm_, &size));
+  const PetscInt64 N = dem_.global_count();
+  double           dem_max = times_.dem;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dem_max, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  if (rank_ == 0) {
+    io::JsonWriter j;
+    const auto    &d = dem_.derived();
+    j.begin_object();
+    j.key("inputs").begin_object();
+    j.field("drum_radius", r_.drum.radius).field("drum_length", r_.drum.length).field("drum_rpm", r_.drum.rpm);
+    j.field("gravity", std::vector<double>{r_.gravity[0], r_.gravity[1], r_.gravity[2]});
+    std::vector<double> rho, dia;
+    std::vector<std::int64_t> cnt;
+    for (auto &s : p_.species) {
+      rho.push_back(s.density);
+      dia.push_back(s.diameter);
+      cnt.push_back(s.count);
+    }
+    j.field("species_density", rho).field("species_diameter", dia).field("species_count", cnt);
+    j.field("contact_young", p_.material.young).field("contact_poisson", p_.material.poisson).field("contact_restitution", p_.material.restitution);
+    j.field("contact_friction", p_.material.friction).field("contact_rolling_friction", p_.material.rolling);
+    j.field("contact_normal_type", p_.normal_name).field("contact_rolling_type", p_.rolling_name);
+    j.field("dem_dt", p_.dt).field("dem_skin", p_.skin).field("settle_time", r_.settle_time).field("t_end", r_.t_end);
+    j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid);
+    j.field("lacey_cell", monitor_.lacey_cell()).field("lacey_layer", monitor_.lacey_layer()).field("lacey_min_count", (std::int64_t)r_.lacey_min_count);
+    j.field("mpi_ranks", size);
+    j.end_object();
+    j.key("derived").begin_object();
+    j.field("grains", (std::int64_t)N).field("grain_mass", d.grain_mass).field("heavy_species", monitor_.heavy_species());
+    double rho_h = p_.species[monitor_.heavy_species()].density, rho_l = rho_h;
+    for (auto &s : p_.species) rho_l = std::min(rho_l, s.density);
+    j.field("density_ratio_D", rho_h / rho_l);
+    j.field("impact_speed", d.impact_speed).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
+    j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
+    j.field("omega", r_.drum.omega()).field("wall_speed", r_.drum.omega() * r_.drum.radius);
+    j.end_object();
+    j.key("final").begin_object();
+    j.field("t", time_of(step_)).field("steps", (std::int64_t)step_).field("lacey_3d", last_.lacey_3d).field("lacey_visible", last_.lacey_visible);
+    j.field("z_hh", last_.z.z_hh).field("z_ll", last_.z.z_ll).field("z_hl", last_.z.z_hl).field("kinetic_energy", last_.kinetic_energy);
+    j.field("max_overlap_ratio", last_.max_overlap_ratio).field("neighbor_rebuilds", (std::int64_t)dem_.rebuilds());
+    j.end_object();
+    j.key("timing").begin_object();
+    j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", times_.monitor).field("output_seconds", times_.output);
+    j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_);
+    const double ps = steps_timed_ > 0 && dem_max > 0 ? (double)N * steps_timed_ / dem_max : 0.0;
+    j.field("particle_steps_per_second", ps).field("particle_steps_per_second_per_core", ps / size);
+    j.end_object();
+    j.end_object();
+    PetscCall(j.write(r_.output_dir + "/summary.json"));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::write_snapshot() { return 0; }
+PetscErrorCode Simulation::write_checkpoint() { return 0; }
+PetscErrorCode Simulation::read_checkpoint(const std::string &) { return 0; }
+
+PetscErrorCode Simulation::destroy()
+{
+  PetscFunctionBeginUser;
+  PetscCall(series_.close());
+  PetscCall(dem_.destroy());
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::app

@@ -1,0 +1,603 @@
+#include "tumbler/dem/dem_solver.hpp"
+#include "tumbler/config/error.hpp"
+#include "tumbler/dem/collision_time.hpp"
+#include "tumbler/dem/drum_walls.hpp"
+
+#include <petsc/private/dmswarmimpl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+namespace tumbler::dem {
+
+static double grain_mass(double density, double radius) { return density * 4.0 / 3.0 * M_PI * radius * radius * radius; }
+
+PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeometry &drum)
+{
+  PetscFunctionBeginUser;
+  comm_ = comm;
+  p_    = p;
+  drum_ = drum;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank_));
+  PetscCallMPI(MPI_Comm_size(comm, &size_));
+  TUMBLER_CHECK_INPUT(!p.species.empty(), "-species_density: at least one species is needed");
+
+  // --- physics checks before any work ---------------------------------------------------
+  const Material &m = p.material;
+  derived_.alpha    = hertz_alpha_of_restitution(m.restitution);
+  law_              = {m.e_star(), m.g_star(), derived_.alpha, m.friction, m.rolling, p.dt};
+  const double g    = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
+  // a grain can at most fall across the drum, or be hit by the wall at twice its speed
+  derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * drum.omega() * drum.radius, 1e-3});
+  derived_.collision_time = 1e300;
+  derived_.rayleigh_time  = 1e300;
+  derived_.grain_mass.clear();
+  const char *worst = "";
+  char        pair_name[64];
+  double      v_grains = 0;
+  for (size_t a = 0; a < p.species.size(); ++a) {
+    const double ra = p.species[a].diameter / 2, ma = grain_mass(p.species[a].density, ra);
+    derived_.grain_mass.push_back(ma);
+    v_grains += p.species[a].count * 4.0 / 3.0 * M_PI * ra * ra * ra;
+    derived_.rayleigh_time = std::min(derived_.rayleigh_time, rayleigh_time(ra, p.species[a].density, m.shear_modulus(), m.poisson));
+    const double tw = hertz_collision_time(ma, ra, m.e_star(), derived_.impact_speed);
+    if (tw < derived_.collision_time) {
+      derived_.collision_time = tw;
+      std::snprintf(pair_name, sizeof pair_name, "species %zu against a wall", a);
+      worst = pair_name;
+    }
+    for (size_t b = a; b < p.species.size(); ++b) {
+      const double rb = p.species[b].diameter / 2, mb = grain_mass(p.species[b].density, rb);
+      const double tc = hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), m.e_star(), derived_.impact_speed);
+      if (tc < derived_.collision_time) {
+        derived_.collision_time = tc;
+        std::snprintf(pair_name, sizeof pair_name, "species %zu - species %zu", a, b);
+        worst = pair_name;
+      }
+    }
+  }
+  derived_.steps_per_collision = derived_.collision_time / p.dt;
+  TUMBLER_CHECK_INPUT(derived_.steps_per_collision >= p.min_steps_per_collision,
+                      "-dem_dt = %g s is too large: the Hertz collision time of the stiffest pair (%s) at the largest expected impact speed %.3g m/s is %.4g s, "
+                      "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or -contact_young",
+                      p.dt, worst, derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
+  const double rcp = 0.64;
+  TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
+                      rcp, drum.volume());
+  for (const auto &s : p.species)
+    TUMBLER_CHECK_INPUT(s.diameter < drum.radius && s.diameter < drum.length, "-species_diameter = %g m does not fit a drum of radius %g m and length %g m", s.diameter,
+                        drum.radius, drum.length);
+
+  // --- PETSc objects ---------------------------------------------------------------------
+  PetscCall(PetscLogEventRegister("DEMNeighbor", DM_CLASSID, &log.neighbor));
+  PetscCall(PetscLogEventRegister("DEMContacts", DM_CLASSID, &log.contacts));
+  PetscCall(PetscLogEventRegister("DEMMigrate", DM_CLASSID, &log.migrate));
+  PetscCall(PetscLogEventRegister("DEMGhosts", DM_CLASSID, &log.ghosts));
+  PetscCall(PetscLogEventRegister("DEMIntegrate", DM_CLASSID, &log.integrate));
+  cut_ = 2.0 * p.max_radius() + p.skin;
+  xlo_ = drum.cx - drum.radius;
+  mx_  = std::max<PetscInt>(size_, (PetscInt)std::floor(2.0 * drum.radius / cut_));
+  hx_  = 2.0 * drum.radius / mx_;
+  std::vector<PetscInt> lx(size_, mx_ / size_);
+  for (PetscInt r = 0; r < mx_ % size_; ++r) ++lx[r];
+  PetscCall(DMCreate(comm, &sw_));
+  PetscCall(DMSetType(sw_, DMSWARM));
+  PetscCall(DMSetDimension(sw_, 3));
+  PetscCall(DMSwarmSetType(sw_, DMSWARM_PIC));
+  PetscCall(create_cell_dm(lx));
+  PetscCall(DMSwarmInitializeFieldRegister(sw_));
+  PetscCall(swarm_register_fields(sw_, p.history_slots));
+  PetscCall(DMSwarmFinalizeFieldRegister(sw_));
+  PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
+  PetscCall(DMSetUp(sw_)); // sets the PIC migrate type; overridden below
+  // Migrate by the rank field we set from the slab bounds (cheap), not by point location in
+  // the cell DM. PETSc 3.18 has no DMSwarmSetMigrateType (3.19 does): set it on the struct.
+  ((DM_Swarm *)sw_->data)->migrate_type = DMSWARM_MIGRATE_BASIC;
+  n_local_       = 0;
+  force_rebuild_ = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::create_cell_dm(const std::vector<PetscInt> &lx)
+{
+  PetscFunctionBeginUser;
+  if (da_) PetscCall(DMDestroy(&da_));
+  const PetscInt my = std::max<PetscInt>(1, (PetscInt)std::floor(2.0 * drum_.radius / cut_));
+  const PetscInt mz = std::max<PetscInt>(1, (PetscInt)std::floor(drum_.length / cut_));
+  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, mx_, my, mz, size_, 1, 1, 1, 1, lx.data(), nullptr, nullptr,
+                         &da_));
+  PetscCall(DMSetUp(da_));
+  PetscCall(DMDASetUniformCoordinates(da_, drum_.cx - drum_.radius, drum_.cx + drum_.radius, drum_.cy - drum_.radius, drum_.cy + drum_.radius, 0.0, drum_.length));
+  PetscCall(DMSwarmSetCellDM(sw_, da_));
+  lx_              = lx;
+  const PetscInt c = std::accumulate(lx.begin(), lx.begin() + rank_, (PetscInt)0);
+  slab_lo_         = rank_ == 0 ? -1e300 : xlo_ + c * hx_;
+  slab_hi_         = rank_ == size_ - 1 ? 1e300 : xlo_ + (c + lx[rank_]) * hx_;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::set_slab_cells(const std::vector<PetscInt> &lx)
+{
+  PetscFunctionBeginUser;
+  PetscCheck((int)lx.size() == size_ && std::accumulate(lx.begin(), lx.end(), (PetscInt)0) == mx_, comm_, PETSC_ERR_ARG_WRONG,
+             "slab layout of %zu ranks does not match this run's %d ranks and %" PetscInt_FMT " cells", lx.size(), size_, mx_);
+  PetscCall(create_cell_dm(lx));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::destroy()
+{
+  PetscFunctionBeginUser;
+  if (sw_) PetscCall(DMDestroy(&sw_));
+  if (da_) PetscCall(DMDestroy(&da_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::add(const io::ParticleTable &t)
+{
+  PetscInt  n0;
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(DMSwarmGetLocalSize(sw_, &n0));
+  PetscCheck(n0 == n_local_, comm_, PETSC_ERR_ARG_WRONGSTATE, "add() after ghosts were built");
+  PetscCall(DMSwarmAddNPoints(sw_, (PetscInt)t.size()));
+  PetscCall(swarm_get_view(sw_, &s));
+  const PetscInt K = p_.history_slots;
+  for (size_t k = 0; k < t.size(); ++k) {
+    const PetscInt i = n0 + (PetscInt)k;
+    PetscCheck(t.species[k] >= 0 && t.species[k] < (int)p_.species.size(), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+               "grain %lld has species %d but only %zu species are defined (-species_density)", (long long)t.id[k], t.species[k], p_.species.size());
+    s.id[i]            = t.id[k];
+    s.species[i]       = t.species[k];
+    s.radius[i]        = t.radius[k];
+    s.mass[i]          = grain_mass(p_.species[t.species[k]].density, t.radius[k]);
+    s.history_count[i] = 0;
+    for (int d = 0; d < 3; ++d) {
+      s.x[3 * i + d]     = t.x[3 * k + d];
+      s.v[3 * i + d]     = t.v[3 * k + d];
+      s.w[3 * i + d]     = t.has_omega ? t.w[3 * k + d] : 0.0;
+      s.f[3 * i + d]     = 0.0;
+      s.t[3 * i + d]     = 0.0;
+      s.x_ref[3 * i + d] = t.x[3 * k + d];
+    }
+    std::fill(s.wall_history + 9 * i, s.wall_history + 9 * i + 9, 0.0);
+    std::fill(s.history_partner + K * i, s.history_partner + K * (i + 1), -1);
+    std::fill(s.history_stretch + 3 * K * i, s.history_stretch + 3 * K * (i + 1), 0.0);
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  n_local_ += (PetscInt)t.size();
+  force_rebuild_ = true;
+  PetscFunctionReturn(0);
+}
+
+PetscInt64 DemSolver::global_count() const
+{
+  PetscInt64 n = n_local_, g = 0;
+  MPI_Allreduce(&n, &g, 1, MPIU_INT64, MPI_SUM, comm_);
+  return g;
+}
+
+PetscErrorCode DemSolver::local_table(io::ParticleTable *t) const
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  t->resize(n_local_);
+  t->has_omega = true;
+  for (PetscInt i = 0; i < n_local_; ++i) {
+    t->id[i]      = s.id[i];
+    t->species[i] = (int)s.species[i];
+    t->radius[i]  = s.radius[i];
+    for (int d = 0; d < 3; ++d) {
+      t->x[3 * i + d] = s.x[3 * i + d];
+      t->v[3 * i + d] = s.v[3 * i + d];
+      t->w[3 * i + d] = s.w[3 * i + d];
+    }
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Forces. Instantiated once per rolling model; everything per pair is inlined.
+template <class Rolling> void DemSolver::forces(SwarmView &s, double omega)
+{
+  const PetscInt n = n_local_;
+  const double  *g = p_.gravity;
+  for (PetscInt i = 0; i < n; ++i) {
+    const double m = s.mass[i];
+    s.f[3 * i]     = m * g[0];
+    s.f[3 * i + 1] = m * g[1];
+    s.f[3 * i + 2] = m * g[2];
+    s.t[3 * i] = s.t[3 * i + 1] = s.t[3 * i + 2] = 0.0;
+  }
+  const int    *A = pairs_.a.data(), *B = pairs_.b.data();
+  double       *H = pairs_.stretch.data();
+  const size_t  np = pairs_.size();
+  for (size_t k = 0; k < np; ++k) {
+    const int    a = A[k], b = B[k];
+    const Vec3   xa = load3(s.x + 3 * a), xb = load3(s.x + 3 * b);
+    const Vec3   dx = xa - xb;
+    const double ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
+    const double d2 = dot(dx, dx);
+    double      *h  = H + 3 * k;
+    if (d2 >= rs * rs) {
+      h[0] = h[1] = h[2] = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(d2), delta = rs - d;
+    const Vec3   nrm = (1.0 / d) * dx;
+    const double la = ra - 0.5 * delta, lb = rb - 0.5 * delta; // lever arms to the contact point
+    const Vec3   wa = load3(s.w + 3 * a), wb = load3(s.w + 3 * b);
+    const Vec3   vrel = (load3(s.v + 3 * a) - load3(s.v + 3 * b)) - cross(la * wa + lb * wb, nrm);
+    const double ma = s.mass[a], mb = s.mass[b];
+    const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
+    const ContactResult c = contact<Rolling>(law_, delta, nrm, vrel, wa - wb, ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib), h);
+    const Vec3 nxft = cross(nrm, c.ft);
+    if (a < n) {
+      add3(s.f + 3 * a, c.force);
+      add3(s.t + 3 * a, (-la) * nxft + c.rolling);
+    }
+    if (b < n) {
+      add3(s.f + 3 * b, -1.0 * c.force);
+      add3(s.t + 3 * b, (-lb) * nxft - c.rolling);
+    }
+  }
+  const Vec3 w_wall{0.0, 0.0, omega};
+  for (PetscInt i = 0; i < n; ++i) {
+    const Vec3   x = load3(s.x + 3 * i);
+    const double r = s.radius[i];
+    for (int k = 0; k < n_walls; ++k) {
+      WallTouch wt;
+      double   *h = s.wall_history + 9 * i + 3 * k;
+      if (!wall_touch(drum_, k, x, r, &wt)) {
+        h[0] = h[1] = h[2] = 0.0;
+        continue;
+      }
+      const double la = r - 0.5 * wt.delta;
+      const Vec3   w  = load3(s.w + 3 * i);
+      double       uw[3];
+      drum_.wall_velocity(omega, wt.point.x, wt.point.y, uw);
+      const Vec3          vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
+      const double        m    = s.mass[i];
+      const ContactResult c    = contact<Rolling>(law_, wt.delta, wt.n, vrel, w - w_wall, wt.r_star, m, 0.4 * m * r * r, h);
+      add3(s.f + 3 * i, c.force);
+      add3(s.t + 3 * i, (-la) * cross(wt.n, c.ft) + c.rolling);
+    }
+  }
+}
+
+PetscErrorCode DemSolver::initialize()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(rebuild());
+  PetscCall(swarm_get_view(sw_, &s));
+  PetscCall(PetscLogEventBegin(log.contacts, 0, 0, 0, 0));
+  if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega_now_);
+  else forces<RollingNone>(s, omega_now_);
+  PetscCall(PetscLogEventEnd(log.contacts, 0, 0, 0, 0));
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::step(double omega)
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  omega_now_ = omega;
+  const double   dt = p_.dt, hdt = 0.5 * dt;
+  const PetscInt n  = n_local_;
+  PetscCall(PetscLogEventBegin(log.integrate, 0, 0, 0, 0));
+  PetscCall(swarm_get_view(sw_, &s));
+  double       moved2 = 0.0;
+  for (PetscInt i = 0; i < n; ++i) {
+    const double im = hdt / s.mass[i], ii = hdt / (0.4 * s.mass[i] * s.radius[i] * s.radius[i]);
+    for (int d = 0; d < 3; ++d) {
+      s.v[3 * i + d] += im * s.f[3 * i + d];
+      s.w[3 * i + d] += ii * s.t[3 * i + d];
+      s.x[3 * i + d] += dt * s.v[3 * i + d];
+    }
+    const double ex = s.x[3 * i] - s.x_ref[3 * i], ey = s.x[3 * i + 1] - s.x_ref[3 * i + 1], ez = s.x[3 * i + 2] - s.x_ref[3 * i + 2];
+    moved2 = std::max(moved2, ex * ex + ey * ey + ez * ez);
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCall(PetscLogEventEnd(log.integrate, 0, 0, 0, 0));
+  int need = force_rebuild_ || moved2 > 0.25 * p_.skin * p_.skin;
+  if (size_ > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_LOR, comm_));
+  if (need) PetscCall(rebuild());
+  PetscCall(swarm_get_view(sw_, &s));
+  if (!need && size_ > 1) {
+    PetscCall(PetscLogEventBegin(log.ghosts, 0, 0, 0, 0));
+    PetscCall(ghosts_.update(comm_, n, s.x, s.v, s.w));
+    PetscCall(PetscLogEventEnd(log.ghosts, 0, 0, 0, 0));
+  }
+  PetscCall(PetscLogEventBegin(log.contacts, 0, 0, 0, 0));
+  if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega);
+  else forces<RollingNone>(s, omega);
+  PetscCall(PetscLogEventEnd(log.contacts, 0, 0, 0, 0));
+  PetscCall(PetscLogEventBegin(log.integrate, 0, 0, 0, 0));
+  for (PetscInt i = 0; i < n_local_; ++i) {
+    const double im = hdt / s.mass[i], ii = hdt / (0.4 * s.mass[i] * s.radius[i] * s.radius[i]);
+    for (int d = 0; d < 3; ++d) {
+      s.v[3 * i + d] += im * s.f[3 * i + d];
+      s.w[3 * i + d] += ii * s.t[3 * i + d];
+    }
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCall(PetscLogEventEnd(log.integrate, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Rebuild: ghosts dropped -> history packed -> rebalance/migrate -> sort -> ghosts -> pairs.
+PetscErrorCode DemSolver::pack_history()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  const PetscInt K = p_.history_slots;
+  for (PetscInt i = 0; i < n_local_; ++i) s.history_count[i] = 0;
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const double *h = pairs_.stretch.data() + 3 * k;
+    if (h[0] == 0.0 && h[1] == 0.0 && h[2] == 0.0) continue;
+    const int ends[2] = {pairs_.a[k], pairs_.b[k]};
+    for (int e = 0; e < 2; ++e) {
+      const int i = ends[e], j = ends[1 - e];
+      if (i >= n_local_) continue;
+      PetscInt &c = s.history_count[i];
+      PetscCheck(c < K, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "grain %lld has more than %" PetscInt_FMT " contacts with history: raise -dem_history_slots", (long long)s.id[i], K);
+      s.history_partner[K * i + c] = s.id[j];
+      std::memcpy(s.history_stretch + 3 * (K * i + c), h, 3 * sizeof(double));
+      ++c;
+    }
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::unpack_history(const SwarmView &s)
+{
+  PetscFunctionBeginUser;
+  const PetscInt K = p_.history_slots;
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const int a = pairs_.a[k], b = pairs_.b[k];
+    const int i = a < n_local_ ? a : b, j = i == a ? b : a;
+    const std::int64_t want = s.id[j];
+    for (PetscInt c = 0; c < s.history_count[i]; ++c)
+      if (s.history_partner[K * i + c] == want) {
+        std::memcpy(pairs_.stretch.data() + 3 * k, s.history_stretch + 3 * (K * i + c), 3 * sizeof(double));
+        break;
+      }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::rebalance()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  std::vector<PetscInt64> hist(mx_, 0);
+  PetscCall(swarm_get_view(sw_, &s));
+  for (PetscInt i = 0; i < n_local_; ++i) {
+    PetscInt c = (PetscInt)std::floor((s.x[3 * i] - xlo_) / hx_);
+    hist[std::min(mx_ - 1, std::max<PetscInt>(0, c))]++;
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist.data(), (int)mx_, MPIU_INT64, MPI_SUM, comm_));
+  const PetscInt64 total = std::accumulate(hist.begin(), hist.end(), (PetscInt64)0);
+  if (total == 0) PetscFunctionReturn(0);
+  // load of the current layout
+  auto max_load = [&](const std::vector<PetscInt> &lx) {
+    PetscInt64 worst = 0;
+    PetscInt   c     = 0;
+    for (int r = 0; r < size_; ++r) {
+      PetscInt64 load = 0;
+      for (PetscInt k = 0; k < lx[r]; ++k) load += hist[c++];
+      worst = std::max(worst, load);
+    }
+    return worst;
+  };
+  const double mean = (double)total / size_;
+  if (max_load(lx_) <= p_.rebalance_tolerance * mean) PetscFunctionReturn(0);
+  // cut where the cumulative count crosses r * total / size (each rank keeps >= 1 cell)
+  std::vector<PetscInt> lx(size_, 0);
+  PetscInt64            cum = 0;
+  PetscInt              c = 0;
+  for (int r = 0; r < size_ - 1; ++r) {
+    const double target = (double)total * (r + 1) / size_;
+    PetscInt     first  = c;
+    while (c < mx_ - (size_ - 1 - r) && (c == first || cum + hist[c] / 2 < target)) cum += hist[c++];
+    lx[r] = c - first;
+  }
+  lx[size_ - 1] = mx_ - c;
+  if (max_load(lx) < max_load(lx_)) PetscCall(create_cell_dm(lx));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::sort_local()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  const PetscInt n = n_local_;
+  grid_.bin(s.x, n, cut_);
+  std::vector<std::pair<std::int64_t, std::int64_t>> key(n);
+  for (PetscInt i = 0; i < n; ++i) key[i] = {grid_.cell_of(s.x + 3 * i), s.id[i]};
+  std::vector<PetscInt> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::sort(perm.begin(), perm.end(), [&](PetscInt a, PetscInt b) { return key[a] < key[b]; });
+  // note: the grid's origin is the grains' bounding box, so the order depends only on the grains
+  std::vector<char> tmp;
+  auto              apply = [&](void *base, size_t rec) {
+    tmp.resize(rec * n);
+    char *src = (char *)base;
+    for (PetscInt i = 0; i < n; ++i) std::memcpy(tmp.data() + rec * i, src + rec * perm[i], rec);
+    std::memcpy(src, tmp.data(), rec * n);
+  };
+  const size_t K = p_.history_slots;
+  apply(s.id, sizeof(std::int64_t));
+  apply(s.species, sizeof(PetscInt));
+  apply(s.radius, sizeof(double));
+  apply(s.mass, sizeof(double));
+  apply(s.x, 3 * sizeof(double));
+  apply(s.v, 3 * sizeof(double));
+  apply(s.w, 3 * sizeof(double));
+  apply(s.f, 3 * sizeof(double));
+  apply(s.t, 3 * sizeof(double));
+  apply(s.x_ref, 3 * sizeof(double));
+  apply(s.wall_history, 9 * sizeof(double));
+  apply(s.history_count, sizeof(PetscInt));
+  apply(s.history_partner, K * sizeof(std::int64_t));
+  apply(s.history_stretch, 3 * K * sizeof(double));
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::rebuild()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(log.migrate, 0, 0, 0, 0));
+  PetscCall(pack_history()); // reads the ghosts' ids: before they are dropped
+  PetscCall(DMSwarmSetLocalSizes(sw_, n_local_, 1024)); // drop the ghosts
+  if (size_ > 1) {
+    PetscCall(rebalance());
+    PetscInt *rank_field;
+    double   *x;
+    PetscCall(DMSwarmGetField(sw_, DMSwarmField_rank, nullptr, nullptr, (void **)&rank_field));
+    PetscCall(DMSwarmGetField(sw_, DMSwarmPICField_coor, nullptr, nullptr, (void **)&x));
+    std::vector<double> bounds(size_ + 1);
+    bounds[0] = -1e300;
+    PetscInt c = 0;
+    for (int r = 0; r < size_; ++r) {
+      c += lx_[r];
+      bounds[r + 1] = r == size_ - 1 ? 1e300 : xlo_ + c * hx_;
+    }
+    for (PetscInt i = 0; i < n_local_; ++i) {
+      const int r   = (int)(std::upper_bound(bounds.begin(), bounds.end(), x[3 * i]) - bounds.begin()) - 1;
+      rank_field[i] = std::min(size_ - 1, std::max(0, r));
+    }
+    PetscCall(DMSwarmRestoreField(sw_, DMSwarmPICField_coor, nullptr, nullptr, (void **)&x));
+    PetscCall(DMSwarmRestoreField(sw_, DMSwarmField_rank, nullptr, nullptr, (void **)&rank_field));
+    PetscCall(DMSwarmMigrate(sw_, PETSC_TRUE));
+    PetscCall(DMSwarmGetLocalSize(sw_, &n_local_));
+  }
+  PetscCall(sort_local());
+  PetscCall(PetscLogEventEnd(log.migrate, 0, 0, 0, 0));
+
+  PetscCall(PetscLogEventBegin(log.ghosts, 0, 0, 0, 0));
+  if (size_ > 1) {
+    std::vector<GhostRecord> recv;
+    PetscCall(swarm_get_view(sw_, &s));
+    PetscCall(ghosts_.exchange(comm_, slab_lo_, slab_hi_, cut_, n_local_, s.id, s.species, s.radius, s.mass, s.x, s.v, s.w, &recv));
+    PetscCall(swarm_restore_view(sw_, &s));
+    PetscCall(DMSwarmAddNPoints(sw_, (PetscInt)recv.size()));
+    PetscCall(swarm_get_view(sw_, &s));
+    for (size_t k = 0; k < recv.size(); ++k) {
+      const PetscInt i = n_local_ + (PetscInt)k;
+      s.id[i]          = recv[k].id;
+      s.species[i]     = recv[k].species;
+      s.radius[i]      = recv[k].radius;
+      s.mass[i]        = recv[k].mass;
+      std::memcpy(s.x + 3 * i, recv[k].x, 3 * sizeof(double));
+      std::memcpy(s.v + 3 * i, recv[k].v, 3 * sizeof(double));
+      std::memcpy(s.w + 3 * i, recv[k].w, 3 * sizeof(double));
+      s.history_count[i] = 0;
+    }
+    PetscCall(swarm_restore_view(sw_, &s));
+  }
+  PetscCall(PetscLogEventEnd(log.ghosts, 0, 0, 0, 0));
+
+  PetscCall(PetscLogEventBegin(log.neighbor, 0, 0, 0, 0));
+  PetscCall(swarm_get_view(sw_, &s));
+  build_pairs(s.x, s.radius, s.id, n_local_, s.n, p_.skin, p_.max_radius(), grid_, &pairs_);
+  PetscCall(unpack_history(s));
+  std::memcpy(s.x_ref, s.x, 3 * sizeof(double) * n_local_);
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCall(PetscLogEventEnd(log.neighbor, 0, 0, 0, 0));
+  force_rebuild_ = false;
+  ++rebuilds_;
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------
+PetscErrorCode DemSolver::kinetic_energy(double *ke) const
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  double e = 0;
+  for (PetscInt i = 0; i < n_local_; ++i) {
+    const double m = s.mass[i], I = 0.4 * m * s.radius[i] * s.radius[i];
+    e += 0.5 * m * (s.v[3 * i] * s.v[3 * i] + s.v[3 * i + 1] * s.v[3 * i + 1] + s.v[3 * i + 2] * s.v[3 * i + 2]);
+    e += 0.5 * I * (s.w[3 * i] * s.w[3 * i] + s.w[3 * i + 1] * s.w[3 * i + 1] + s.w[3 * i + 2] * s.w[3 * i + 2]);
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCallMPI(MPI_Allreduce(&e, ke, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::max_overlap(double *ratio, std::int64_t *where) const
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  struct {
+    double v;
+    int    rank;
+  } loc{0.0, rank_}, glob;
+  std::int64_t at = -1;
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const int    a = pairs_.a[k], b = pairs_.b[k];
+    const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
+    const double ov = s.radius[a] + s.radius[b] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double r  = ov / (2.0 * std::min(s.radius[a], s.radius[b]));
+    if (r > loc.v) {
+      loc.v = r;
+      at    = s.id[a];
+    }
+  }
+  for (PetscInt i = 0; i < n_local_; ++i)
+    for (int k = 0; k < n_walls; ++k) {
+      WallTouch t;
+      if (wall_touch(drum_, k, load3(s.x + 3 * i), s.radius[i], &t) && t.delta / (2 * s.radius[i]) > loc.v) {
+        loc.v = t.delta / (2 * s.radius[i]);
+        at    = s.id[i];
+      }
+    }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_));
+  PetscCallMPI(MPI_Bcast(&at, 1, MPIU_INT64, glob.rank, comm_));
+  *ratio = glob.v;
+  if (where) *where = at;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::check_state(PetscInt64 step) const
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  PetscInt bad = -1;
+  for (PetscInt i = 0; i < n_local_ && bad < 0; ++i) {
+    const double dx = s.x[3 * i] - drum_.cx, dy = s.x[3 * i + 1] - drum_.cy, z = s.x[3 * i + 2];
+    bool ok = std::isfinite(dx) && std::isfinite(dy) && std::isfinite(z) && std::isfinite(s.v[3 * i]) && std::isfinite(s.v[3 * i + 1]) && std::isfinite(s.v[3 * i + 2]);
+    ok      = ok && dx * dx + dy * dy <= drum_.radius * drum_.radius && z >= -s.radius[i] && z <= drum_.length + s.radius[i];
+    if (!ok) bad = i;
+  }
+  char msg[512] = "";
+  if (bad >= 0)
+    std::snprintf(msg, sizeof msg, "unstable run: grain %lld (species %d) is at (%g, %g, %g) m with velocity (%g, %g, %g) m/s at DEM step %lld, outside the drum or not finite; lower -dem_dt or -contact_young",
+                  (long long)s.id[bad], (int)s.species[bad], s.x[3 * bad], s.x[3 * bad + 1], s.x[3 * bad + 2], s.v[3 * bad], s.v[3 * bad + 1], s.v[3 * bad + 2], (long long)step);
+  PetscCall(swarm_restore_view(sw_, &s));
+  int any = bad >= 0, glob = 0;
+  PetscCallMPI(MPI_Allreduce(&any, &glob, 1, MPI_INT, MPI_LOR, comm_));
+  if (any) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%d] %s\n", rank_, msg));
+  PetscCheck(!glob, comm_, PETSC_ERR_NOT_CONVERGED, "the DEM went unstable (see the grain named above)");
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::dem
