@@ -1,4 +1,5 @@
 #include "tumbler/io/particle_csv.hpp"
+#include "table_check.hpp"
 #include "text_fields.hpp"
 #include "tumbler/config/error.hpp"
 #include "tumbler/io/atomic_file.hpp"
@@ -98,22 +99,6 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
 
 namespace {
 
-int check_table_quiet(const ParticleTable &t)
-{
-  const std::size_t n = t.size();
-  return t.species.size() == n && t.radius.size() == n && t.x.size() == 3 * n && t.v.size() == 3 * n && (!t.has_omega || t.w.size() == 3 * n);
-}
-
-PetscErrorCode check_table(const ParticleTable &t)
-{
-  PetscFunctionBeginUser;
-  const std::size_t n = t.size();
-  PetscCheck(t.species.size() == n && t.radius.size() == n && t.x.size() == 3 * n && t.v.size() == 3 * n && (!t.has_omega || t.w.size() == 3 * n),
-             PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "inconsistent ParticleTable: %zu ids, %zu species, %zu radii, %zu/%zu/%zu position/velocity/omega entries (want 3 per grain)",
-             n, t.species.size(), t.radius.size(), t.x.size(), t.v.size(), t.w.size());
-  PetscFunctionReturn(0);
-}
-
 // Rank 0's part of write_particle_csv: the gathered table, sorted and written.
 PetscErrorCode write_sorted(const std::string &path, const ParticleTable &all, bool has_omega)
 {
@@ -188,11 +173,7 @@ PetscErrorCode gather_rows(MPI_Comm comm, const T *local, int local_rows, int pe
 PetscErrorCode write_particle_csv(MPI_Comm comm, const std::string &path, const ParticleTable &local)
 {
   PetscFunctionBeginUser;
-  // Checked collectively so that a bad table on one rank cannot leave the others waiting.
-  int ok = check_table_quiet(local);
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_LAND, comm));
-  if (!ok) PetscCall(check_table(local));
-  PetscCheck(ok, comm, PETSC_ERR_ARG_SIZ, "writing '%s': inconsistent ParticleTable on another rank", path.c_str());
+  PetscCall(detail::check_table(comm, local, path));
   int rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));

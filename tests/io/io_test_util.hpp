@@ -83,13 +83,18 @@ inline std::string read_text(const std::string &path)
   return ss.str();
 }
 
-/// Runs python3 on @p script (a file path) with @p arg; true if it exits 0. A missing
-/// python3 counts as a failure, so that a check can never pass silently.
-inline bool python_check(const std::string &dir, const std::string &code, const std::string &arg)
+/// Runs the python3 program @p code (saved in @p dir) with arguments @p args; true if it
+/// exits 0 ($TUMBLER_PYTHON, else python3 on PATH). A missing interpreter counts as a
+/// failure, so that a check never passes silently.
+/// Its output lands in dir/check.log.
+inline bool python_check(const std::string &dir, const std::string &code, const std::vector<std::string> &args)
 {
   const std::string script = dir + "/check.py";
   write_text(script, code);
-  const std::string cmd = "python3 '" + script + "' '" + arg + "' > '" + dir + "/check.log' 2>&1";
+  const char *py  = std::getenv("TUMBLER_PYTHON");
+  std::string cmd = std::string(py && *py ? py : "python3") + " '" + script + "'";
+  for (const auto &a : args) cmd += " '" + a + "'";
+  cmd += " > '" + dir + "/check.log' 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 

@@ -85,7 +85,7 @@ assert d["M"] == [0.3, 0.31, None]
 assert d["empty_obj"] == {} and d["empty_arr"] == []
 assert [v["x"] for v in d["vortices"]] == [0.0, 0.01]
 )";
-  CHECK(testing::python_check(dir.path(), check, path));
+  CHECK(testing::python_check(dir.path(), check, {path}));
   JsonWriter compact(0);
   compact.begin_array().value(1).value(true).value("a").end_array();
   CHECK(compact.str() == "[1,true,\"a\"]");

@@ -18,6 +18,12 @@ struct ParticleTable {
   bool                      has_omega = false; ///< input carried wx,wy,wz
 
   std::size_t size() const { return id.size(); }
+  /// Every array has its length for size() grains (w only needed when has_omega).
+  bool consistent() const
+  {
+    const std::size_t n = size();
+    return species.size() == n && radius.size() == n && x.size() == 3 * n && v.size() == 3 * n && (!has_omega || w.size() == 3 * n);
+  }
   void        resize(std::size_t n)
   {
     id.resize(n);
