@@ -1,0 +1,31 @@
+/// @file
+/// @brief Checks that a particle table is fit for analysis, with errors naming file and line.
+#pragma once
+#include "tumbler/config/drum.hpp"
+#include "tumbler/io/particle_table.hpp"
+
+#include <petscsys.h>
+#include <string>
+#include <vector>
+
+namespace tumbler::analysis {
+
+/// @brief How to name grain p in messages: "path:line" when @p lines is given (the file
+/// line of each row), else "path: grain id N (row p)".
+struct RowLabels {
+  std::string              path;
+  std::vector<long>        lines;
+  std::string              operator()(const io::ParticleTable &t, std::size_t p) const;
+};
+
+/// @brief Errors (PETSC_ERR_USER_INPUT, PETSC_COMM_SELF) on: no grains, a non-finite value,
+/// radius <= 0, a centre outside the drum (radial distance > R or z outside [0, W], with a
+/// relative slack of 1e-9), a negative species, a species in [0, max] without grains, fewer
+/// than two species.
+PetscErrorCode check_particles(const io::ParticleTable &t, const DrumGeometry &drum, const RowLabels &label);
+
+/// File lines of the data rows of a CSV (lines that are not blank, not '#', not the header),
+/// in the order the io CSV reader returns its rows.
+PetscErrorCode csv_data_lines(const std::string &path, std::vector<long> *lines);
+
+} // namespace tumbler::analysis

@@ -1,0 +1,272 @@
+#include "tumbler/analysis/analyze.hpp"
+#include "tumbler/analysis/numeric_table.hpp"
+#include "tumbler/analysis/particle_checks.hpp"
+#include "tumbler/config/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace tumbler::analysis {
+
+static const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double mean_diameter(const io::ParticleTable &t)
+{
+  double s = 0;
+  for (double r : t.radius) s += 2 * r;
+  return t.size() ? s / (double)t.size() : kNaN;
+}
+
+void resolve_defaults(double d, AnalysisParams *p)
+{
+  if (p->lacey.cell <= 0) p->lacey.cell = 2 * d;
+  if (p->lacey.layer <= 0) p->lacey.layer = d;
+  if (p->vortex.grid <= 0) p->vortex.grid = d;
+  if (p->vortex.layer <= 0) p->vortex.layer = p->lacey.layer;
+  if (p->vortex.min_area <= 0) p->vortex.min_area = 4 * p->vortex.grid * p->vortex.grid * (1 - 1e-12);
+  if (p->grain_diameter <= 0) p->grain_diameter = d;
+}
+
+void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m)
+{
+  const DrumGeometry &dr  = p.drum;
+  const double        lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
+  LaceyBins           b3(lo, hi, p.lacey.cell, false), front(lo, hi, p.lacey.cell, true), back(lo, hi, p.lacey.cell, true);
+  const double        layer = p.lacey.layer;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double *x      = &t.x[3 * i];
+    const bool    tracer = t.species[i] == 0;
+    b3.add(x, tracer);
+    if (x[2] <= layer) front.add(x, tracer);
+    if (x[2] >= dr.length - layer) back.add(x, tracer);
+  }
+  m->grains        = (long long)t.size();
+  m->lacey_3d      = b3.compute(p.lacey.min_count);
+  m->lacey_front   = front.compute(p.lacey.min_count);
+  m->lacey_back    = back.compute(p.lacey.min_count);
+  m->lacey_visible = lacey_pooled({&front, &back}, p.lacey.min_count);
+  m->contacts      = contact_ratios(t, (int)p.heavy_species, p.contact_factor);
+}
+
+FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParams &p)
+{
+  FieldResult r;
+  r.field    = field;
+  r.velocity = f;
+  r.gamma    = gamma_criteria(f, (int)p.vortex.halfwidth, p.vortex.shape);
+  r.vortices = find_vortices(f.grid, r.gamma, p.vortex.min_area, p.grain_diameter, field);
+  return r;
+}
+
+int AnalysisReport::n_vortices() const
+{
+  int n = 0;
+  for (const FieldResult &f : fields)
+    if (f.field >= 0) n += (int)f.vortices.size();
+  return n;
+}
+
+// Per-snapshot results travel as a fixed row of doubles; a snapshot's row is non-zero on
+// its owner only, so a sum over ranks reproduces it exactly.
+static constexpr int kLaceyVals = 8, kRow = 4 + 4 * kLaceyVals + 6;
+
+static void pack_lacey(const LaceyResult &l, double *o)
+{
+  o[0] = l.M, o[1] = (double)l.cells, o[2] = l.n_mean, o[3] = l.phi_m, o[4] = l.sigma2, o[5] = l.sigma0_2, o[6] = l.sigmar_2, o[7] = l.valid ? 1 : 0;
+}
+static LaceyResult unpack_lacey(const double *o)
+{
+  LaceyResult l;
+  l.M = o[0], l.cells = (long long)o[1], l.n_mean = o[2], l.phi_m = o[3], l.sigma2 = o[4], l.sigma0_2 = o[5], l.sigmar_2 = o[6], l.valid = o[7] != 0;
+  return l;
+}
+static void pack(const SnapshotMeasures &m, double *o)
+{
+  o[0] = m.time, o[1] = (double)m.step, o[2] = (double)m.grains, o[3] = m.averaged ? 1 : 0;
+  pack_lacey(m.lacey_3d, o + 4);
+  pack_lacey(m.lacey_visible, o + 4 + kLaceyVals);
+  pack_lacey(m.lacey_front, o + 4 + 2 * kLaceyVals);
+  pack_lacey(m.lacey_back, o + 4 + 3 * kLaceyVals);
+  double *c = o + 4 + 4 * kLaceyVals;
+  c[0] = m.contacts.z_hh, c[1] = m.contacts.z_ll, c[2] = m.contacts.z_hl;
+  c[3] = (double)m.contacts.counts.hh, c[4] = (double)m.contacts.counts.ll, c[5] = (double)m.contacts.counts.hl;
+}
+static SnapshotMeasures unpack(const double *o)
+{
+  SnapshotMeasures m;
+  m.time = o[0], m.step = (long long)o[1], m.grains = (long long)o[2], m.averaged = o[3] != 0;
+  m.lacey_3d      = unpack_lacey(o + 4);
+  m.lacey_visible = unpack_lacey(o + 4 + kLaceyVals);
+  m.lacey_front   = unpack_lacey(o + 4 + 2 * kLaceyVals);
+  m.lacey_back    = unpack_lacey(o + 4 + 3 * kLaceyVals);
+  const double *c = o + 4 + 4 * kLaceyVals;
+  m.contacts.z_hh = c[0], m.contacts.z_ll = c[1], m.contacts.z_hl = c[2];
+  m.contacts.counts.hh = (long long)c[3], m.contacts.counts.ll = (long long)c[4], m.contacts.counts.hl = (long long)c[5];
+  return m;
+}
+
+// Reads and checks one snapshot; species beyond the first snapshot's count are an error.
+static PetscErrorCode load(const SnapshotRef &ref, const AnalysisParams &p, int nspecies, Snapshot *s)
+{
+  PetscFunctionBeginUser;
+  PetscCall(read_snapshot(ref, p.type_to_species, s));
+  RowLabels label;
+  label.path  = ref.kind == FileKind::lammps_dump ? ref.path + " (frame " + std::to_string((long long)ref.frame) + ")" : ref.path;
+  label.lines = s->lines;
+  PetscCall(check_particles(s->particles, p.drum, label));
+  if (nspecies > 0) {
+    const int ns = 1 + *std::max_element(s->particles.species.begin(), s->particles.species.end());
+    PetscCheck(ns == nspecies, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s: %d species, the first snapshot has %d", label.path.c_str(), ns, nspecies);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::string> &files, AnalysisReport *r)
+{
+  PetscFunctionBeginUser;
+  PetscMPIInt rank, size;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  r->ranks = size;
+  if (files.empty()) PetscFunctionReturn(0);
+  // Every rank lists the snapshots (cheap: dumps are scanned for frame headers only).
+  PetscCall(list_snapshots(files, &r->snapshots));
+  const std::size_t n = r->snapshots.size();
+
+  // The first snapshot fixes d (for the defaults) and the species count: rank 0 reads it.
+  Snapshot       first;
+  double         info[3] = {0, 0, 0}; // error, d, nspecies
+  PetscErrorCode ierr    = 0;
+  if (rank == 0) {
+    ierr = load(r->snapshots[0], r->params, 0, &first);
+    if (!ierr) {
+      info[1] = mean_diameter(first.particles);
+      info[2] = 1 + *std::max_element(first.particles.species.begin(), first.particles.species.end());
+    }
+    info[0] = ierr;
+  }
+  PetscCallMPI(MPI_Bcast(info, 3, MPI_DOUBLE, 0, comm));
+  PetscCheck(info[0] == 0, comm, PETSC_ERR_USER_INPUT, "%s could not be analysed (see the message above)", r->snapshots[0].path.c_str());
+  r->nspecies = (int)info[2];
+  resolve_defaults(r->params.grain_diameter > 0 ? r->params.grain_diameter : info[1], &r->params);
+  r->grain_diameter = r->params.grain_diameter;
+  PetscCheck(r->params.heavy_species < r->nspecies, comm, PETSC_ERR_USER_INPUT, "-analysis_heavy_species = %" PetscInt_FMT " is out of range: allowed [0, %d] (species in %s)", r->params.heavy_species, r->nspecies - 1,
+             r->snapshots[0].path.c_str());
+
+  const AnalysisParams &p = r->params;
+  VelocityAverager      avg(Grid2D::covering_drum(p.drum, p.vortex.grid), r->nspecies);
+  std::vector<double>   rows(n * kRow, 0.0);
+  for (std::size_t k = (std::size_t)rank; k < n && !ierr; k += (std::size_t)size) {
+    Snapshot  other;
+    Snapshot *s = &first;
+    if (k != 0) {
+      ierr = load(r->snapshots[k], p, r->nspecies, &other);
+      if (ierr) break;
+      s = &other;
+    }
+    SnapshotMeasures m;
+    measure_snapshot(s->particles, p, &m);
+    m.time     = s->time;
+    m.step     = s->step;
+    m.averaged = !(s->time < p.average_from); // NaN time: averaged
+    if (m.averaged) avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
+    pack(m, &rows[k * kRow]);
+  }
+  PetscErrorCode gerr = 0;
+  PetscCallMPI(MPI_Allreduce(&ierr, &gerr, 1, MPI_INT, MPI_MAX, comm));
+  PetscCheck(!gerr, comm, PETSC_ERR_USER_INPUT, "a snapshot could not be analysed (see the message above)");
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, rows.data(), (int)rows.size(), MPI_DOUBLE, MPI_SUM, comm));
+  PetscCall(avg.allreduce(comm));
+
+  r->series.resize(n);
+  double sums[5] = {0, 0, 0, 0, 0};
+  int    cnt[5]  = {0, 0, 0, 0, 0};
+  r->averaged    = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    r->series[k] = unpack(&rows[k * kRow]);
+    const SnapshotMeasures &m = r->series[k];
+    if (!m.averaged) continue;
+    ++r->averaged;
+    const double v[5] = {m.lacey_3d.M, m.lacey_visible.M, m.contacts.z_hh, m.contacts.z_ll, m.contacts.z_hl};
+    for (int j = 0; j < 5; ++j)
+      if (std::isfinite(v[j])) sums[j] += v[j], ++cnt[j];
+  }
+  double *out[5] = {&r->lacey_3d, &r->lacey_visible, &r->z_hh, &r->z_ll, &r->z_hl};
+  for (int j = 0; j < 5; ++j) *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
+
+  for (int f = 0; f <= r->nspecies; ++f) r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f)
+{
+  PetscFunctionBeginUser;
+  NumericTable t;
+  PetscCall(read_numeric_csv(path, &t));
+  const int cx = t.column({"x"}), cy = t.column({"y"}), cu = t.column({"u", "vx"}), cv = t.column({"v", "vy"});
+  TUMBLER_CHECK_INPUT(cx >= 0 && cy >= 0 && cu >= 0 && cv >= 0, "%s: a velocity field needs the columns x, y, u, v (or vx, vy); the header has %zu columns", path.c_str(), t.names.size());
+  TUMBLER_CHECK_INPUT(t.rows.size() >= 4, "%s: %zu points; a 2-D grid needs at least 2 x 2", path.c_str(), t.rows.size());
+  std::vector<double> xs, ys;
+  for (const auto &row : t.rows) xs.push_back(row[cx]), ys.push_back(row[cy]);
+  auto axis = [&](std::vector<double> v, const char *name, double *o, double *h, int *nn) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    std::sort(v.begin(), v.end());
+    const double span = v.back() - v.front();
+    v.erase(std::unique(v.begin(), v.end(), [&](double a, double b) { return std::fabs(a - b) <= 1e-9 * (span + 1e-300); }), v.end());
+    TUMBLER_CHECK_INPUT(v.size() >= 2, "%s: all points share one %s; a 2-D grid needs two or more", path.c_str(), name);
+    double hmin = 1e300;
+    for (std::size_t i = 1; i < v.size(); ++i) hmin = std::min(hmin, v[i] - v[i - 1]);
+    const double steps = span / hmin;
+    TUMBLER_CHECK_INPUT(std::fabs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps), "%s: the %s values are not on a regular grid (smallest spacing %g m does not divide the span %g m)", path.c_str(), name, hmin, span);
+    *o  = v.front();
+    *nn = (int)std::lround(steps) + 1;
+    *h  = span / (*nn - 1);
+    PetscFunctionReturn(0);
+  };
+  double ox, oy, hx, hy;
+  int    nx, ny;
+  PetscCall(axis(xs, "x", &ox, &hx, &nx));
+  PetscCall(axis(ys, "y", &oy, &hy, &ny));
+  TUMBLER_CHECK_INPUT(std::fabs(hx - hy) <= 1e-6 * hx, "%s: grid spacings differ (x: %g m, y: %g m); the Gamma criteria need square cells", path.c_str(), hx, hy);
+  Grid2D g;
+  g.h = hx, g.nx = nx, g.ny = ny, g.x0 = ox - 0.5 * hx, g.y0 = oy - 0.5 * hx;
+  f->resize(g);
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const double si = (t.rows[k][cx] - ox) / hx, sj = (t.rows[k][cy] - oy) / hx;
+    const long   i = std::lround(si), j = std::lround(sj);
+    TUMBLER_CHECK_INPUT(std::fabs(si - i) < 1e-6 && std::fabs(sj - j) < 1e-6, "%s:%ld: point (%g, %g) is off the grid (spacing %g m)", path.c_str(), t.lines[k], t.rows[k][cx], t.rows[k][cy], hx);
+    const long long c = (long long)j * nx + i;
+    TUMBLER_CHECK_INPUT(!f->valid[c], "%s:%ld: point (%g, %g) appears twice", path.c_str(), t.lines[k], t.rows[k][cx], t.rows[k][cy]);
+    f->u[c] = t.rows[k][cu], f->v[c] = t.rows[k][cv], f->valid[c] = 1;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode read_run_table(const std::string &path, const AnalysisParams &p, double d, std::vector<RunPoint> *runs)
+{
+  PetscFunctionBeginUser;
+  NumericTable t;
+  PetscCall(read_numeric_csv(path, &t));
+  const int cD = t.column({"d"}), cM = t.column({"m"}), cRe = t.column({"re_g", "reg", "re"}), cOm = t.column({"omega"}), cRpm = t.column({"rpm", "omega_rpm"});
+  TUMBLER_CHECK_INPUT(cD >= 0 && cM >= 0, "%s: a run table needs the columns D and M", path.c_str());
+  TUMBLER_CHECK_INPUT(cRe >= 0 || cOm >= 0 || cRpm >= 0, "%s: a run table needs Re_g, omega [rad/s] or rpm", path.c_str());
+  runs->clear();
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const auto &row = t.rows[k];
+    double      re;
+    if (cRe >= 0) re = row[cRe];
+    else {
+      const double om = cOm >= 0 ? row[cOm] : row[cRpm] * 2 * M_PI / 60;
+      re              = p.fit.fluid_density * om * p.drum.radius * d / p.fit.fluid_viscosity;
+    }
+    TUMBLER_CHECK_INPUT(re > 0, "%s:%ld: Re_g = %g is not positive", path.c_str(), t.lines[k], re);
+    TUMBLER_CHECK_INPUT(row[cD] >= 1, "%s:%ld: D = %g: the effective density ratio of heavy over light is >= 1", path.c_str(), t.lines[k], row[cD]);
+    runs->push_back({row[cD], row[cM], re});
+  }
+  TUMBLER_CHECK_INPUT(!runs->empty(), "%s: no runs", path.c_str());
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::analysis
