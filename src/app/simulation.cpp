@@ -46,6 +46,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   const std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
                                       "neighbor_rebuilds", "wall_seconds"};
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
+  if (snapshot_every_) PetscCall(snapshots_.open(comm, r_.output_dir, "particles", resume, time_of(step_)));
   times_.setup = now() - t0;
   PetscFunctionReturn(0);
 }
@@ -79,7 +80,10 @@ PetscErrorCode Simulation::run()
 {
   PetscFunctionBeginUser;
   double next_progress = now() + r_.progress_interval;
-  if (step_ == 0) PetscCall(monitor_row());
+  if (step_ == 0) {
+    PetscCall(monitor_row());
+    if (snapshot_every_) PetscCall(write_snapshot());
+  }
   const double   run_t0 = now();
   const PetscInt64 step0 = step_;
   while (step_ < n_total_) {
@@ -167,7 +171,16 @@ PetscErrorCode Simulation::write_summary()
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Simulation::write_snapshot() { return 0; }
+PetscErrorCode Simulation::write_snapshot()
+{
+  io::ParticleTable t;
+  PetscFunctionBeginUser;
+  const double t0 = now();
+  PetscCall(dem_.local_table(&t));
+  PetscCall(snapshots_.write(time_of(step_), (PetscInt)step_, t));
+  times_.output += now() - t0;
+  PetscFunctionReturn(0);
+}
 PetscErrorCode Simulation::write_checkpoint() { return 0; }
 PetscErrorCode Simulation::read_checkpoint(const std::string &) { return 0; }
 

@@ -8,11 +8,20 @@
 
 namespace tumbler::app {
 
+/// Defaults are the built-in scene: a small dry binary drum (R = 30 mm, W = 10 mm,
+/// 733 steel + 733 POM grains of 2 mm, 20 rpm, one revolution after 0.3 s of settling)
+/// that runs in well under 2 minutes on one core. cases/ holds the paper's scenes.
 struct RunParams {
+  RunParams()
+  {
+    drum.radius = 0.03;
+    drum.length = 0.01;
+    drum.rpm    = 20.0;
+  }
   DrumGeometry drum;
   double       gravity[3]   = {0.0, -9.81, 0.0};
   std::string  output_dir   = "tumbler-output";
-  double       t_end        = 2.0;  ///< simulated time after settling [s]
+  double       t_end        = 3.0;  ///< simulated time after settling [s] (one revolution at 20 rpm)
   double       revolutions  = 0;    ///< if > 0, t_end = revolutions * 60 / rpm
   double       settle_time  = 0.3;  ///< drum at rest before it turns [s]
   double       spinup_time  = 0.0;  ///< linear ramp of the drum speed [s]

@@ -8,6 +8,7 @@
 #include "tumbler/app/monitor.hpp"
 #include "tumbler/app/run_params.hpp"
 #include "tumbler/dem/dem_solver.hpp"
+#include "tumbler/io/particle_snapshot.hpp"
 #include "tumbler/io/timeseries_csv.hpp"
 
 namespace tumbler::app {
@@ -42,8 +43,8 @@ private:
   Monitor            monitor_;
   MonitorRow         last_{};
   io::TimeSeriesCsv  series_;
+  io::ParticleSnapshotWriter snapshots_;
   PetscInt64         step_ = 0, n_settle_ = 0, n_total_ = 0, monitor_every_ = 1, snapshot_every_ = 0, checkpoint_every_ = 0;
-  PetscInt           snapshot_index_ = 0;
   StageTimes         times_;
   double             wall0_ = 0;
   PetscInt64         steps_timed_ = 0;
