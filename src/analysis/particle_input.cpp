@@ -2,6 +2,7 @@
 #include "tumbler/analysis/particle_checks.hpp"
 #include "tumbler/io/lammps_dump.hpp"
 #include "tumbler/io/particle_csv.hpp"
+#include "tumbler/io/particle_snapshot.hpp"
 
 #include <cctype>
 #include <cstring>
@@ -79,9 +80,11 @@ PetscErrorCode read_snapshot(const SnapshotRef &ref, const std::vector<int> &typ
     out->step      = fr.timestep;
     if (fr.has_time) out->time = fr.time;
   } break;
-  case FileKind::hdf5:
-    // io's parallel HDF5 snapshot reader (read_particle_snapshot) has not landed yet.
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "%s: HDF5 particle snapshots are not readable yet (tumbler::io::read_particle_snapshot is missing)", ref.path.c_str());
+  case FileKind::hdf5: {
+    PetscInt step = -1;
+    PetscCall(io::read_particle_snapshot(ref.path, &out->particles, &out->time, &step));
+    out->step = step;
+  } break;
   }
   PetscFunctionReturn(0);
 }

@@ -3,3 +3,5 @@ tumbler_test(NAME analysis_contact_ratio SOURCES test_contact_ratio.cpp LABELS u
 tumbler_test(NAME analysis_gamma SOURCES test_gamma.cpp LABELS unit verification MODULES config io analysis)
 tumbler_test(NAME analysis_fit SOURCES test_fit.cpp LABELS unit MODULES config io analysis)
 tumbler_test(NAME analysis_pipeline SOURCES test_pipeline.cpp LABELS unit MODULES config io analysis)
+tumbler_test(NAME analysis_parallel SOURCES test_parallel.cpp LABELS unit MODULES config io analysis)
+tumbler_test(NAME analysis_parallel SOURCES test_parallel.cpp RANKS 2 LABELS mpi MODULES config io analysis)
