@@ -34,6 +34,13 @@ public:
   }
   operator hid_t() const { return id_; }
   hid_t get() const { return id_; }
+  /// Gives the id up without closing it.
+  hid_t release()
+  {
+    const hid_t id = id_;
+    id_            = H5I_INVALID_HID;
+    return id;
+  }
   bool  valid() const { return id_ >= 0; }
   /// Closes now; returns the HDF5 status (negative on failure, e.g. a failed flush).
   herr_t reset();

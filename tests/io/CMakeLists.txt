@@ -23,3 +23,6 @@ if(Python3_Interpreter_FOUND)
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "TUMBLER_PYTHON=${tumbler_io_python}")
   endforeach()
 endif()
+
+tumbler_test(NAME io_checkpoint SOURCES test_checkpoint.cpp LABELS unit MODULES config io)
+tumbler_test(NAME io_checkpoint SOURCES test_checkpoint.cpp RANKS 2 LABELS mpi MODULES config io)

@@ -1,0 +1,394 @@
+#include "tumbler/io/checkpoint.hpp"
+#include "hdf5_util.hpp"
+#include "tumbler/io/atomic_file.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+
+namespace tumbler::io {
+
+using detail::H5Id;
+static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is kept in an int64");
+
+namespace {
+
+constexpr std::int64_t format_version = 1;
+
+const char *kind_name(int k) { return k == 0 ? "float64" : k == 1 ? "int64" : "int32"; }
+
+} // namespace
+
+// ---------------------------------------------------------------- writer
+
+PetscErrorCode CheckpointWriter::check_name(const std::string &name, bool array) const
+{
+  PetscFunctionBeginUser;
+  PetscCheck(!name.empty() && name.find('/') == std::string::npos && name != "." && name.find('\n') == std::string::npos, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+             "invalid checkpoint %s name '%s' (empty, or holds '/' or a newline)", array ? "array" : "attribute", name.c_str());
+  if (array)
+    for (const auto &a : arrays_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint array '%s' added twice", name.c_str());
+  else
+    for (const auto &a : attributes_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint attribute '%s' added twice", name.c_str());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointWriter::add(const std::string &name, Kind kind, const void *data, std::size_t elem, PetscInt rows, PetscInt components)
+{
+  PetscFunctionBeginUser;
+  PetscCall(check_name(name, true));
+  PetscCheck(rows >= 0 && components > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "checkpoint array '%s': %" PetscInt_FMT " rows of %" PetscInt_FMT " components",
+             name.c_str(), rows, components);
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(components) * elem;
+  PetscCheck(n == 0 || data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "checkpoint array '%s': null data for %" PetscInt_FMT " rows", name.c_str(), rows);
+  Array a{name, kind, rows, components, std::vector<std::uint8_t>(n)};
+  if (n) std::memcpy(a.bytes.data(), data, n);
+  arrays_.push_back(std::move(a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointWriter::add_array(const std::string &name, const double *data, PetscInt rows, PetscInt components)
+{
+  return add(name, Kind::f64, data, sizeof(double), rows, components);
+}
+PetscErrorCode CheckpointWriter::add_array(const std::string &name, const std::int64_t *data, PetscInt rows, PetscInt components)
+{
+  return add(name, Kind::i64, data, sizeof(std::int64_t), rows, components);
+}
+PetscErrorCode CheckpointWriter::add_array(const std::string &name, const std::int32_t *data, PetscInt rows, PetscInt components)
+{
+  return add(name, Kind::i32, data, sizeof(std::int32_t), rows, components);
+}
+
+PetscErrorCode CheckpointWriter::add_attribute(const std::string &name, double v)
+{
+  PetscFunctionBeginUser;
+  PetscCall(check_name(name, false));
+  Attribute a;
+  a.name = name;
+  a.kind = Kind::f64;
+  a.d    = v;
+  attributes_.push_back(a);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointWriter::add_attribute(const std::string &name, std::int64_t v)
+{
+  PetscFunctionBeginUser;
+  PetscCall(check_name(name, false));
+  Attribute a;
+  a.name = name;
+  a.kind = Kind::i64;
+  a.i    = v;
+  attributes_.push_back(a);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointWriter::add_attribute(const std::string &name, const std::string &v)
+{
+  PetscFunctionBeginUser;
+  PetscCall(check_name(name, false));
+  Attribute a;
+  a.name = name;
+  a.kind = Kind::str;
+  a.s    = v;
+  attributes_.push_back(a);
+  PetscFunctionReturn(0);
+}
+
+void CheckpointWriter::clear()
+{
+  arrays_.clear();
+  attributes_.clear();
+}
+
+// Everything the ranks must agree on, as text: array names, types and components, and the
+// attributes with their exact values (reals by their bits).
+std::string CheckpointWriter::describe() const
+{
+  std::string d;
+  char        buf[64];
+  for (const auto &a : arrays_) {
+    std::snprintf(buf, sizeof buf, ":%d:%" PetscInt_FMT "\n", static_cast<int>(a.kind), a.components);
+    d += "array " + a.name + buf;
+  }
+  for (const auto &a : attributes_) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &a.d, sizeof bits);
+    if (a.kind == Kind::f64) std::snprintf(buf, sizeof buf, "f:%016" PRIx64, bits);
+    else if (a.kind == Kind::i64) std::snprintf(buf, sizeof buf, "i:%" PRId64, a.i);
+    else std::snprintf(buf, sizeof buf, "s:%zu:", a.s.size());
+    d += "attribute " + a.name + ":" + buf + (a.kind == Kind::str ? a.s : "") + "\n";
+  }
+  return d;
+}
+
+namespace {
+
+// Collective: true on every rank iff every rank's @p text equals rank 0's.
+PetscErrorCode agree(MPI_Comm comm, const std::string &text, bool *same)
+{
+  PetscFunctionBeginUser;
+  unsigned long n = text.size();
+  PetscCallMPI(MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, comm));
+  std::string root(n, '\0');
+  int         rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) root = text;
+  if (n) PetscCallMPI(MPI_Bcast(&root[0], static_cast<int>(n), MPI_CHAR, 0, comm));
+  int ok = root == text;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_LAND, comm));
+  *same = ok;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode make_group(hid_t file, const char *name, H5Id *g)
+{
+  PetscFunctionBeginUser;
+  *g = H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  TUMBLER_H5CALL(g->get(), "cannot create the group '%s'", name);
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) const
+{
+  PetscFunctionBeginUser;
+  int rank, size;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  bool same = false;
+  PetscCall(agree(comm, describe(), &same));
+  PetscCheck(same, comm, PETSC_ERR_ARG_INCOMP,
+             "checkpoint '%s': the ranks disagree on the arrays (names, types, components, order) or on the attributes (names, values)", path.c_str());
+  const std::string tmp = temporary_name(path);
+  {
+    H5Id fapl;
+    PetscCall(detail::file_access(comm, true, &fapl));
+    H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
+    TUMBLER_H5CALL(file.get(), "cannot create the checkpoint '%s'", tmp.c_str());
+    PetscCall(detail::write_attr(file, "tumbler_checkpoint", format_version));
+    PetscCall(detail::write_attr(file, "writer_ranks", static_cast<std::int64_t>(size)));
+    H5Id arrays, rows, attrs;
+    PetscCall(make_group(file, "arrays", &arrays));
+    PetscCall(make_group(file, "rank_rows", &rows));
+    PetscCall(make_group(file, "attributes", &attrs));
+    for (const auto &a : arrays_) {
+      const hid_t ftype = a.kind == Kind::f64 ? H5T_IEEE_F64LE : a.kind == Kind::i64 ? H5T_STD_I64LE : H5T_STD_I32LE;
+      const hid_t mtype = a.kind == Kind::f64 ? H5T_NATIVE_DOUBLE : a.kind == Kind::i64 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
+      detail::RowBlock b;
+      PetscCall(detail::row_block(comm, static_cast<hsize_t>(a.rows), &b));
+      PetscCall(detail::write_rows(arrays, a.name.c_str(), ftype, mtype, a.bytes.data(), b, static_cast<hsize_t>(a.components), true));
+      const std::int64_t mine = a.rows;
+      const detail::RowBlock one{static_cast<hsize_t>(size), static_cast<hsize_t>(rank), 1};
+      PetscCall(detail::write_rows(rows, a.name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, &mine, one, 1, true));
+      H5Id dset(H5Dopen2(arrays, a.name.c_str(), H5P_DEFAULT));
+      TUMBLER_H5CALL(dset.get(), "cannot reopen the dataset '%s'", a.name.c_str());
+      PetscCall(detail::write_attr(dset, "components", static_cast<std::int64_t>(a.components)));
+    }
+    for (const auto &a : attributes_) {
+      if (a.kind == Kind::f64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.d));
+      else if (a.kind == Kind::i64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.i));
+      else PetscCall(detail::write_attr(attrs, a.name.c_str(), a.s));
+    }
+    arrays.reset();
+    rows.reset();
+    attrs.reset();
+    TUMBLER_H5CALL(file.reset(), "cannot close the checkpoint '%s'", tmp.c_str());
+  }
+  PetscCallMPI(MPI_Barrier(comm));
+  PetscErrorCode status = 0;
+  if (rank == 0) status = finish_temporary(tmp, path);
+  PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
+  PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------- reader
+
+CheckpointReader::~CheckpointReader()
+{
+  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+}
+
+PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
+{
+  PetscFunctionBeginUser;
+  PetscCall(close());
+  comm_ = comm;
+  path_ = path;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank_));
+  PetscCallMPI(MPI_Comm_size(comm, &size_));
+  H5Id file;
+  PetscCall(detail::open_file(path, comm, true, &file));
+  PetscCheck(detail::has_attr(file, "tumbler_checkpoint") && detail::has_link(file, "arrays") && detail::has_link(file, "rank_rows") &&
+               detail::has_link(file, "attributes"),
+             PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a tumbler checkpoint", path.c_str());
+  std::int64_t version = 0, writers = 0;
+  PetscCall(detail::read_attr(file, "tumbler_checkpoint", &version));
+  PetscCheck(version == format_version, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s': checkpoint format %" PRId64 ", this build reads format %" PRId64,
+             path.c_str(), version, format_version);
+  PetscCall(detail::read_attr(file, "writer_ranks", &writers));
+  PetscCheck(writers > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s': writer_ranks = %" PRId64, path.c_str(), writers);
+  writer_ranks_ = static_cast<PetscInt>(writers);
+  file_         = file.release();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointReader::close()
+{
+  PetscFunctionBeginUser;
+  if (file_ >= 0) {
+    const herr_t rc = H5Fclose(static_cast<hid_t>(file_));
+    file_           = -1;
+    TUMBLER_H5CALL(rc, "cannot close the checkpoint '%s'", path_.c_str());
+  }
+  PetscFunctionReturn(0);
+}
+
+std::vector<std::string> CheckpointReader::array_names() const
+{
+  std::vector<std::string> names;
+  if (file_ < 0) return names;
+  H5Id     g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
+  H5G_info_t info;
+  if (!g.valid() || H5Gget_info(g, &info) < 0) return names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (n < 0) continue;
+    std::string s(static_cast<std::size_t>(n) + 1, '\0');
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, &s[0], s.size(), H5P_DEFAULT);
+    s.resize(static_cast<std::size_t>(n));
+    names.push_back(s);
+  }
+  return names;
+}
+
+bool CheckpointReader::has_array(const std::string &name) const
+{
+  if (file_ < 0 || name.empty() || name.find('/') != std::string::npos) return false;
+  return detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str());
+}
+
+bool CheckpointReader::has_attribute(const std::string &name) const
+{
+  if (file_ < 0) return false;
+  H5Id g(H5Gopen2(static_cast<hid_t>(file_), "attributes", H5P_DEFAULT));
+  return g.valid() && detail::has_attr(g, name.c_str());
+}
+
+PetscErrorCode CheckpointReader::array_shape(const std::string &name, PetscInt *global_rows, PetscInt *components) const
+{
+  PetscFunctionBeginUser;
+  PetscCheck(file_ >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "CheckpointReader used before open()");
+  PetscCheck(has_array(name), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint '%s' has no array '%s'", path_.c_str(), name.c_str());
+  H5Id    g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
+  hsize_t rows, comps;
+  PetscCall(detail::dataset_shape(g, name.c_str(), &rows, &comps, nullptr, nullptr, nullptr));
+  H5Id         dset(H5Dopen2(g, name.c_str(), H5P_DEFAULT));
+  std::int64_t c = static_cast<std::int64_t>(comps);
+  if (detail::has_attr(dset, "components")) PetscCall(detail::read_attr(dset, "components", &c));
+  if (global_rows) *global_rows = static_cast<PetscInt>(rows);
+  if (components) *components = static_cast<PetscInt>(c);
+  PetscFunctionReturn(0);
+}
+
+namespace {
+
+template <class T> struct Stored;
+template <> struct Stored<double> {
+  static constexpr H5T_class_t cls = H5T_FLOAT;
+  static hid_t                 mem() { return H5T_NATIVE_DOUBLE; }
+  static constexpr int         kind = 0;
+};
+template <> struct Stored<std::int64_t> {
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static hid_t                 mem() { return H5T_NATIVE_INT64; }
+  static constexpr int         kind = 1;
+};
+template <> struct Stored<std::int32_t> {
+  static constexpr H5T_class_t cls = H5T_INTEGER;
+  static hid_t                 mem() { return H5T_NATIVE_INT32; }
+  static constexpr int         kind = 2;
+};
+
+} // namespace
+
+template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string &name, std::vector<T> *local, PetscInt *components) const
+{
+  PetscFunctionBeginUser;
+  PetscCheck(file_ >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "CheckpointReader used before open()");
+  PetscCheck(has_array(name), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint '%s' has no array '%s'", path_.c_str(), name.c_str());
+  H5Id        arrays(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
+  H5Id        rank_rows(H5Gopen2(static_cast<hid_t>(file_), "rank_rows", H5P_DEFAULT));
+  hsize_t     total, comps, nw, one;
+  H5T_class_t cls;
+  size_t      size;
+  bool        is_signed;
+  PetscCall(detail::dataset_shape(arrays, name.c_str(), &total, &comps, &cls, &size, &is_signed));
+  PetscCheck(cls == Stored<T>::cls && size == sizeof(T) && (cls == H5T_FLOAT || is_signed), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint '%s': array '%s' is not stored as %s", path_.c_str(), name.c_str(), kind_name(Stored<T>::kind));
+  PetscInt c;
+  PetscCall(array_shape(name, nullptr, &c));
+  detail::RowBlock b;
+  b.total = total;
+  if (same_layout()) {
+    PetscCall(detail::dataset_shape(rank_rows, name.c_str(), &nw, &one, nullptr, nullptr, nullptr));
+    PetscCheck(nw == static_cast<hsize_t>(writer_ranks_), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s': rank_rows/%s has %llu entries for %" PetscInt_FMT " ranks",
+               path_.c_str(), name.c_str(), (unsigned long long)nw, writer_ranks_);
+    std::vector<std::int64_t> rows(nw);
+    PetscCall(detail::read_rows(rank_rows, name.c_str(), H5T_NATIVE_INT64, rows.data(), detail::RowBlock{nw, 0, nw}, 1, false));
+    std::int64_t sum = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (static_cast<int>(r) == rank_) b.offset = static_cast<hsize_t>(sum);
+      sum += rows[r];
+    }
+    PetscCheck(sum == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s': rank_rows/%s sums to %" PRId64 ", not %llu rows",
+               path_.c_str(), name.c_str(), sum, (unsigned long long)total);
+    b.count = static_cast<hsize_t>(rows[rank_]);
+  } else {
+    const hsize_t base = total / size_, extra = total % size_, r = static_cast<hsize_t>(rank_);
+    b.count  = base + (r < extra ? 1 : 0);
+    b.offset = r * base + std::min(r, extra);
+  }
+  local->resize(b.count * comps);
+  PetscCall(detail::read_rows(arrays, name.c_str(), Stored<T>::mem(), local->data(), b, comps, true));
+  if (components) *components = c;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<double> *local, PetscInt *components) const
+{
+  return read_typed(name, local, components);
+}
+PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<std::int64_t> *local, PetscInt *components) const
+{
+  return read_typed(name, local, components);
+}
+PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<std::int32_t> *local, PetscInt *components) const
+{
+  return read_typed(name, local, components);
+}
+
+namespace {
+
+template <class T> PetscErrorCode read_attribute_in(std::int64_t file, const std::string &path, const std::string &name, T *v)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "CheckpointReader used before open()");
+  H5Id g(H5Gopen2(static_cast<hid_t>(file), "attributes", H5P_DEFAULT));
+  TUMBLER_H5CALL(g.get(), "checkpoint '%s': no /attributes group", path.c_str());
+  PetscCheck(detail::has_attr(g, name.c_str()), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint '%s' has no attribute '%s'", path.c_str(), name.c_str());
+  PetscCall(detail::read_attr(g, name.c_str(), v));
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, double *v) const { return read_attribute_in(file_, path_, name, v); }
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::int64_t *v) const { return read_attribute_in(file_, path_, name, v); }
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::string *v) const { return read_attribute_in(file_, path_, name, v); }
+
+} // namespace tumbler::io
