@@ -50,6 +50,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer at each end cap for lacey_visible, 0 = 1 d", "m").c_str(), "", r->lacey_layer, &r->lacey_layer, nullptr));
   PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor, &r->contact_factor, nullptr));
   PetscCall(PetscOptionsReal("-dem_max_overlap", help("stop when an overlap exceeds this fraction of the smaller diameter", "-").c_str(), "", r->max_overlap, &r->max_overlap, nullptr));
+  PetscCall(PetscOptionsInt("-timing_warmup_steps", "DEM steps left out of the particle-steps/s figure in summary.json [-]", "", r->timing_warmup_steps, &r->timing_warmup_steps, nullptr));
   PetscOptionsEnd();
 
   std::vector<double> gv;
@@ -78,6 +79,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(check_range("-lacey_layer", r->lacey_layer, Range::non_negative(), "m"));
   PetscCall(options::check_int_range("-lacey_min_count", r->lacey_min_count, 1, 1000000));
   PetscCall(check_range("-contact_count_factor", r->contact_factor, Range::closed(1.0, 2.0), "-"));
+  PetscCall(options::check_int_range("-timing_warmup_steps", r->timing_warmup_steps, 0, 1000000000));
   PetscCall(check_range("-dem_max_overlap", r->max_overlap, Range::open_closed(0.0, 1.0), "-"));
   TUMBLER_CHECK_INPUT(r->particles == "dem" || r->particles == "none", "-particles: unknown value '%s'; valid choices: dem, none", r->particles.c_str());
   TUMBLER_CHECK_INPUT(r->fluid == "none" || r->fluid == "navier_stokes", "-fluid: unknown value '%s'; valid choices: none, navier_stokes", r->fluid.c_str());

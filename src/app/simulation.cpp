@@ -79,7 +79,9 @@ PetscErrorCode Simulation::monitor_row()
 PetscErrorCode Simulation::run()
 {
   PetscFunctionBeginUser;
+  // The progress line is decided by each rank's own clock: it must not call anything collective.
   double next_progress = now() + r_.progress_interval;
+  const PetscInt64 grains = dem_.global_count();
   if (step_ == 0) {
     PetscCall(monitor_row());
     if (snapshot_every_) PetscCall(write_snapshot());
@@ -90,8 +92,10 @@ PetscErrorCode Simulation::run()
     const double t0 = now();
     PetscCall(dem_.step(omega_at(time_of(step_ + 1))));
     ++step_;
-    times_.dem += now() - t0;
-    ++steps_timed_;
+    if (step_ - step0 > r_.timing_warmup_steps) {
+      times_.dem += now() - t0;
+      ++steps_timed_;
+    }
     if (step_ % monitor_every_ == 0 || step_ == n_total_) PetscCall(monitor_row());
     if (snapshot_every_ && (step_ % snapshot_every_ == 0 || step_ == n_total_)) PetscCall(write_snapshot());
     if (checkpoint_every_ && step_ % checkpoint_every_ == 0) PetscCall(write_checkpoint());
@@ -99,7 +103,7 @@ PetscErrorCode Simulation::run()
       const double el   = now() - run_t0;
       const double rate = (step_ - step0) / el;
       PetscCall(PetscPrintf(comm_, "t = %8.4f s  rev = %6.3f  M = %.3f  M_vis = %.3f  %8.1f steps/s  %.3g particle-steps/s  %6.0f s left\n", time_of(step_),
-                            std::max(0.0, time_of(step_)) * r_.drum.rpm / 60.0, last_.lacey_3d, last_.lacey_visible, rate, rate * dem_.global_count(),
+                            std::max(0.0, time_of(step_)) * r_.drum.rpm / 60.0, last_.lacey_3d, last_.lacey_visible, rate, rate * grains,
                             (n_total_ - step_) / rate));
       next_progress = now() + r_.progress_interval;
     }

@@ -37,6 +37,7 @@ struct RunParams {
   PetscInt     lacey_min_count  = 3;
   double       contact_factor   = 1.05; ///< contact criterion l <= factor (r_i + r_j)
   double       max_overlap      = 0.2;  ///< stop when an overlap exceeds this fraction of a diameter
+  PetscInt     timing_warmup_steps = 0;  ///< DEM steps left out of the particle-steps/s figure
   bool         settle_set = false;
 };
 
