@@ -1,0 +1,168 @@
+/// @file
+/// @brief The fluid phase of the drum: locally averaged incompressible Navier-Stokes on a DMDA
+/// over the drum's bounding box, with a rotating-wall immersed boundary.
+///
+/// Equations (DESIGN.md section 2; paper Eq. 1-2), with eps the fluid fraction:
+///   d(eps)/dt + div(eps u) = 0
+///   eps rho (du/dt + u.grad u) = -eps grad p + div(eps tau) + eps rho g + f - beta u
+/// f [N/m3] and beta [kg/m3/s] come from the coupling (set_momentum_source); the coupling
+/// puts beta u_p into f, so the fluid sees beta (u_p - u) with the -beta u part implicit.
+///
+/// Discretisation:
+/// - MAC (staggered) grid: p, eps, beta at cell centres, u_x, u_y, u_z at the faces; 2nd order
+///   in space on the interior.
+/// - Time: incremental pressure-correction projection (Van Kan / Goda). Predictor: backward
+///   Euler for viscosity (div(eps mu grad u), implicit, KSP prefix momentum_) and for the drag
+///   beta; the transpose part div(eps mu grad u^T) (non-zero only where eps varies) and the
+///   advection are explicit. Projection: div(eps grad phi) = rho/dt (div(eps u*) + d(eps)/dt),
+///   KSP prefix pressure_, constant null space attached; u = u* - dt/rho grad phi, p += phi.
+///   First order in time; the steady states the tests check carry no time error.
+/// - Advection: conservative flux form minus u div(u), upwind-biased face values with van Leer
+///   limited slopes by default (-fluid_advection).
+/// - Gravity enters through the pressure: the solver carries p_dyn = p - rho g.(x - x_c), so a
+///   fluid at rest under gravity stays at rest exactly; pressure() returns p = p_dyn + rho g.(x - x_c)
+///   with x_c the drum centre (0, 0, W/2 in the drum frame).
+/// - Immersed boundary: sharp-interface direct forcing (Fadlun et al. 2000, J. Comput. Phys. 161):
+///   at each velocity point inside the fluid with a grid neighbour in the solid, the velocity is
+///   the linear interpolation between the wall point (where the grid line crosses the cylinder,
+///   wall velocity omega x r) and the next fluid point: second order in space. Points in the solid
+///   follow the solid velocity (omega x r outside the drum, 0 in a fixed core). Both are imposed
+///   implicitly as a stiff penalty K rho/dt in the predictor (K = -fluid_ib_stiffness), which keeps
+///   the whole-box projection consistent (a steady state exists, the divergence is at the KSP
+///   tolerance in every cell). End caps: no-slip walls moving with omega x r, by a reflected ghost
+///   (second order).
+#pragma once
+#include "tumbler/config/drum.hpp"
+#include "tumbler/fluid/fluid_params.hpp"
+
+#include <petscdmda.h>
+#include <petscksp.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tumbler::fluid {
+
+/// Velocity field u(x) [m/s] at time t with wall speed omega.
+using VelocityFn = std::function<void(double t, double omega, const double x[3], double u[3])>;
+
+/// Diagnostics of the last step.
+struct StepStats {
+  PetscInt pressure_its = 0, momentum_its = 0;
+  double   div_max = 0;   ///< max over cells of |div(eps u) + d(eps)/dt| after projection [1/s]
+  double   div_l2  = 0;   ///< volume-weighted L2 norm of the same [1/s]
+  double   div_star_max = 0; ///< the same for the predicted velocity u*, before projection [1/s]
+  double   cfl     = 0;   ///< max |u_c| dt / h_c after the step
+};
+
+class FluidSolver {
+public:
+  FluidSolver() = default;
+  FluidSolver(const FluidSolver &)            = delete;
+  FluidSolver &operator=(const FluidSolver &) = delete;
+  ~FluidSolver() = default; // no PETSc work here: call destroy()
+
+  /// Builds the grid (cell -fluid_cell over the bounding box [cx-R, cx+R] x [cy-R, cy+R] x [0, W]),
+  /// the operators and the solvers; checks the CFL (omega R dt/h <= cfl_max, omega from drum.rpm).
+  PetscErrorCode setup(MPI_Comm comm, const DrumGeometry &drum, const FluidParams &p, const double gravity[3]);
+  /// Cell-centred fluid fraction on dm() (copied; set to 1 in the cells outside the drum, which hold
+  /// no grains). Default: uniform 1. Set it before step(); d(eps)/dt uses the value of the last step.
+  PetscErrorCode set_fluid_fraction(Vec eps);
+  /// Per-cell drag coefficient beta [kg/m3/s] on dm() and force density f [N/m3] on dm_vector()
+  /// (copied; either may be nullptr for zero). The fluid feels f - beta u, -beta u implicit.
+  PetscErrorCode set_momentum_source(Vec beta, Vec f);
+  /// Velocity on the box walls when the immersed boundary is off (tests); default omega x r.
+  PetscErrorCode set_boundary_velocity(VelocityFn fn);
+  /// Sets the (staggered) velocity from a function, e.g. an initial condition.
+  PetscErrorCode set_velocity(VelocityFn fn, double t, double omega);
+  /// One CFD step from t to t + dt; omega [rad/s] is the wall angular speed at t + dt.
+  PetscErrorCode step(double t, double omega);
+
+  DM  dm() const { return da_s_; }         ///< cell-centred scalar DMDA (eps, beta, p)
+  DM  dm_vector() const { return da_v_; }  ///< same cells, 3 components (f, cell velocity, grad p)
+  Vec velocity() const { return U_; }      ///< staggered: component c at the face (i,j,k) + e_c/2 [m/s]
+  Vec pressure() const { return P_; }      ///< absolute pressure p at cell centres [Pa]
+  Vec fluid_fraction() const { return eps_; }
+  /// Velocity interpolated to cell centres (on dm_vector()) [m/s].
+  PetscErrorCode cell_velocity(Vec *u);
+  /// grad p at cell centres including the hydrostatic part rho g (on dm_vector()) [Pa/m].
+  PetscErrorCode pressure_gradient(Vec *gp);
+  /// Velocity gradient at cell centres, 9 components d u_a / d x_b stored at a*3+b [1/s]; owned by the caller.
+  PetscErrorCode velocity_gradient(Vec *grad);
+
+  const StepStats &stats() const { return stats_; }
+  /// Continuity residual div(eps u) + d(eps)/dt per cell after the last step (on dm()) [1/s].
+  Vec continuity_residual() const { return div_; }
+  /// L2 (RMS over points) and max error of the velocity against @p exact over the velocity points that
+  /// are fluid unknowns (not solid, not on the box walls); all components; also the point count.
+  PetscErrorCode velocity_error(const VelocityFn &exact, double t, double omega, double *l2, double *linf, PetscInt *n);
+  /// Kinetic energy of the fluid inside the drum, sum 0.5 rho eps |u|^2 V [J].
+  PetscErrorCode kinetic_energy(double *ke);
+  /// Fluid volume sum eps V over the cells inside the drum [m3].
+  PetscErrorCode fluid_volume(double *vol);
+  /// True if the point (x, y) lies in the fluid region (inside the drum, outside the core).
+  bool in_fluid(double x, double y) const;
+  /// Cell centre of global cell (i, j, k) [m].
+  void cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
+  void grid_size(PetscInt n[3]) const { n[0] = n_[0]; n[1] = n_[1]; n[2] = n_[2]; }
+  void spacing(double h[3]) const { h[0] = h_[0]; h[1] = h_[1]; h[2] = h_[2]; }
+  const FluidParams &params() const { return p_; }
+
+  /// HDF5 snapshot dir/fluid_<index>.h5 (eps, u at cell centres, p) with fluid_<index>.xmf beside it;
+  /// both written to a temporary name and renamed.
+  PetscErrorCode write_hdf5(const std::string &dir, PetscInt index, double time);
+  PetscErrorCode destroy();
+
+private:
+  enum PointType : unsigned char { FLUID = 0, FORCING = 1, SOLID = 2, WALL = 3 };
+  struct Forcing {
+    PetscInt di[3]; ///< offset from P to the fluid partner F (one grid step away from the wall)
+    double   w;     ///< u_P = w u_F + (1 - w) u_W
+    double   xw[3]; ///< wall point
+    bool     outer; ///< true: drum wall (omega x r); false: fixed core (0)
+  };
+
+  void position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
+  void solid_velocity(double omega, const double x[3], double u[3]) const;
+  void boundary_value(double t, double omega, const double x[3], double u[3]) const;
+  PetscErrorCode classify();
+  PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
+  PetscErrorCode assemble_momentum();
+  PetscErrorCode assemble_pressure();
+  PetscErrorCode momentum_rhs(double t, double omega, Vec b);
+  PetscErrorCode divergence(Vec U, Vec div, double t, double omega); // div(eps u) [1/s] per cell
+  PetscErrorCode update_pressure_total();
+  PetscErrorCode check_ksp(KSP ksp, const char *name);
+  size_t lidx(int c, PetscInt i, PetscInt j, PetscInt k) const
+  {
+    return (((size_t)(k - zs_) * ym_ + (size_t)(j - ys_)) * xm_ + (size_t)(i - xs_)) * 3 + c;
+  }
+
+  MPI_Comm    comm_ = MPI_COMM_NULL;
+  DrumGeometry drum_;
+  FluidParams p_;
+  double      g_[3] = {0, 0, 0};
+  double      t_last_ = 0.0, omega_last_ = 0.0; ///< time and wall speed of the current velocity field
+  PetscInt    n_[3] = {0, 0, 0};
+  double      h_[3] = {0, 0, 0}, x0_[3] = {0, 0, 0}, xc_[3] = {0, 0, 0};
+  PetscInt    xs_ = 0, ys_ = 0, zs_ = 0, xm_ = 0, ym_ = 0, zm_ = 0;
+  DM          da_s_ = nullptr, da_v_ = nullptr, da_m_ = nullptr;
+  Vec         U_ = nullptr, Ustar_ = nullptr, Uloc_ = nullptr, bm_ = nullptr;
+  Vec         P_ = nullptr, Pdyn_ = nullptr, phi_ = nullptr, bp_ = nullptr, div_ = nullptr, Sloc_ = nullptr;
+  Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, betaloc_ = nullptr, f_ = nullptr, floc_ = nullptr;
+  Vec         cellu_ = nullptr, gradp_ = nullptr;
+  Mat         Am_ = nullptr, Ap_ = nullptr;
+  MatNullSpace nullsp_ = nullptr;
+  KSP         kspm_ = nullptr, kspp_ = nullptr;
+  bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
+  std::vector<unsigned char> type_;
+  std::vector<Forcing>       forcing_;
+  std::vector<PetscInt>      forcing_of_; // index into forcing_ per owned point, -1 if none
+  VelocityFn  boundary_fn_;
+  StepStats   stats_;
+  PetscLogStage stage_mom_ = -1, stage_p_ = -1;
+  PetscLogEvent ev_mom_ = -1, ev_p_ = -1, ev_proj_ = -1;
+};
+
+} // namespace tumbler::fluid
