@@ -37,7 +37,10 @@ PetscErrorCode ensure_directory(const std::string &dir)
   PetscFunctionReturn(0);
 }
 
-AtomicFile::~AtomicFile() { abandon(); }
+AtomicFile::~AtomicFile()
+{
+  abandon();
+}
 
 void AtomicFile::abandon()
 {
@@ -66,11 +69,13 @@ PetscErrorCode AtomicFile::commit(bool durable)
   PetscCheck(fp_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "AtomicFile::commit() without a successful open()");
   // A write error (disk full) may surface only at flush or close: check both.
   bool ok = std::ferror(fp_) == 0 && std::fflush(fp_) == 0;
-  if (durable) ok = ok && fsync(fileno(fp_)) == 0;
+  if (durable)
+    ok = ok && fsync(fileno(fp_)) == 0;
   const int err = errno;
-  ok      = (std::fclose(fp_) == 0) && ok;
-  fp_     = nullptr;
-  if (!ok) std::remove(tmp_.c_str());
+  ok            = (std::fclose(fp_) == 0) && ok;
+  fp_           = nullptr;
+  if (!ok)
+    std::remove(tmp_.c_str());
   PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write '%s': %s", path_.c_str(), std::strerror(err ? err : errno));
   PetscCall(finish_temporary(tmp_, path_));
   PetscFunctionReturn(0);

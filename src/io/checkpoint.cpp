@@ -16,7 +16,10 @@ namespace {
 
 constexpr std::int64_t format_version = 1;
 
-const char *kind_name(int k) { return k == 0 ? "float64" : k == 1 ? "int64" : "int32"; }
+const char *kind_name(int k)
+{
+  return k == 0 ? "float64" : k == 1 ? "int64" : "int32";
+}
 
 } // namespace
 
@@ -28,9 +31,11 @@ PetscErrorCode CheckpointWriter::check_name(const std::string &name, bool array)
   PetscCheck(!name.empty() && name.find('/') == std::string::npos && name != "." && name.find('\n') == std::string::npos, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
              "invalid checkpoint %s name '%s' (empty, or holds '/' or a newline)", array ? "array" : "attribute", name.c_str());
   if (array)
-    for (const auto &a : arrays_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint array '%s' added twice", name.c_str());
+    for (const auto &a : arrays_)
+      PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint array '%s' added twice", name.c_str());
   else
-    for (const auto &a : attributes_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint attribute '%s' added twice", name.c_str());
+    for (const auto &a : attributes_)
+      PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint attribute '%s' added twice", name.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -38,12 +43,13 @@ PetscErrorCode CheckpointWriter::add(const std::string &name, Kind kind, const v
 {
   PetscFunctionBeginUser;
   PetscCall(check_name(name, true));
-  PetscCheck(rows >= 0 && components > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "checkpoint array '%s': %" PetscInt_FMT " rows of %" PetscInt_FMT " components",
-             name.c_str(), rows, components);
+  PetscCheck(rows >= 0 && components > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "checkpoint array '%s': %" PetscInt_FMT " rows of %" PetscInt_FMT " components", name.c_str(), rows, components);
   const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(components) * elem;
   PetscCheck(n == 0 || data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "checkpoint array '%s': null data for %" PetscInt_FMT " rows", name.c_str(), rows);
   Array a{name, kind, rows, components, std::vector<std::uint8_t>(n)};
-  if (n) std::memcpy(a.bytes.data(), data, n);
+  if (n)
+    std::memcpy(a.bytes.data(), data, n);
   arrays_.push_back(std::move(a));
   PetscFunctionReturn(0);
 }
@@ -116,9 +122,12 @@ std::string CheckpointWriter::describe() const
   for (const auto &a : attributes_) {
     std::uint64_t bits;
     std::memcpy(&bits, &a.d, sizeof bits);
-    if (a.kind == Kind::f64) std::snprintf(buf, sizeof buf, "f:%016" PRIx64, bits);
-    else if (a.kind == Kind::i64) std::snprintf(buf, sizeof buf, "i:%" PRId64, a.i);
-    else std::snprintf(buf, sizeof buf, "s:%zu:", a.s.size());
+    if (a.kind == Kind::f64)
+      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, bits);
+    else if (a.kind == Kind::i64)
+      std::snprintf(buf, sizeof buf, "i:%" PRId64, a.i);
+    else
+      std::snprintf(buf, sizeof buf, "s:%zu:", a.s.size());
     d += "attribute " + a.name + ":" + buf + (a.kind == Kind::str ? a.s : "") + "\n";
   }
   return d;
@@ -135,8 +144,10 @@ PetscErrorCode agree(MPI_Comm comm, const std::string &text, bool *same)
   std::string root(n, '\0');
   int         rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) root = text;
-  if (n) PetscCallMPI(MPI_Bcast(&root[0], static_cast<int>(n), MPI_CHAR, 0, comm));
+  if (rank == 0)
+    root = text;
+  if (n)
+    PetscCallMPI(MPI_Bcast(&root[0], static_cast<int>(n), MPI_CHAR, 0, comm));
   int ok = root == text;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_LAND, comm));
   *same = ok;
@@ -176,12 +187,12 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
     PetscCall(make_group(file, "rank_rows", &rows));
     PetscCall(make_group(file, "attributes", &attrs));
     for (const auto &a : arrays_) {
-      const hid_t ftype = a.kind == Kind::f64 ? H5T_IEEE_F64LE : a.kind == Kind::i64 ? H5T_STD_I64LE : H5T_STD_I32LE;
-      const hid_t mtype = a.kind == Kind::f64 ? H5T_NATIVE_DOUBLE : a.kind == Kind::i64 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
+      const hid_t      ftype = a.kind == Kind::f64 ? H5T_IEEE_F64LE : a.kind == Kind::i64 ? H5T_STD_I64LE : H5T_STD_I32LE;
+      const hid_t      mtype = a.kind == Kind::f64 ? H5T_NATIVE_DOUBLE : a.kind == Kind::i64 ? H5T_NATIVE_INT64 : H5T_NATIVE_INT32;
       detail::RowBlock b;
       PetscCall(detail::row_block(comm, static_cast<hsize_t>(a.rows), &b));
       PetscCall(detail::write_rows(arrays, a.name.c_str(), ftype, mtype, a.bytes.data(), b, static_cast<hsize_t>(a.components), true));
-      const std::int64_t mine = a.rows;
+      const std::int64_t     mine = a.rows;
       const detail::RowBlock one{static_cast<hsize_t>(size), static_cast<hsize_t>(rank), 1};
       PetscCall(detail::write_rows(rows, a.name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, &mine, one, 1, true));
       H5Id dset(H5Dopen2(arrays, a.name.c_str(), H5P_DEFAULT));
@@ -189,9 +200,12 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
       PetscCall(detail::write_attr(dset, "components", static_cast<std::int64_t>(a.components)));
     }
     for (const auto &a : attributes_) {
-      if (a.kind == Kind::f64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.d));
-      else if (a.kind == Kind::i64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.i));
-      else PetscCall(detail::write_attr(attrs, a.name.c_str(), a.s));
+      if (a.kind == Kind::f64)
+        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.d));
+      else if (a.kind == Kind::i64)
+        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.i));
+      else
+        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.s));
     }
     arrays.reset();
     rows.reset();
@@ -200,7 +214,8 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   }
   PetscCallMPI(MPI_Barrier(comm));
   PetscErrorCode status = 0;
-  if (rank == 0) status = finish_temporary(tmp, path);
+  if (rank == 0)
+    status = finish_temporary(tmp, path);
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
   PetscFunctionReturn(0);
@@ -210,7 +225,8 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
 
 CheckpointReader::~CheckpointReader()
 {
-  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+  if (file_ >= 0)
+    H5Fclose(static_cast<hid_t>(file_));
 }
 
 PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
@@ -224,7 +240,7 @@ PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
   H5Id file;
   PetscCall(detail::open_file(path, comm, true, &file));
   PetscCheck(detail::has_attr(file, "tumbler_checkpoint") && detail::has_link(file, "arrays") && detail::has_link(file, "rank_rows") &&
-               detail::has_link(file, "attributes"),
+                 detail::has_link(file, "attributes"),
              PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a tumbler checkpoint", path.c_str());
   std::int64_t version = 0, writers = 0;
   PetscCall(detail::read_attr(file, "tumbler_checkpoint", &version));
@@ -251,13 +267,16 @@ PetscErrorCode CheckpointReader::close()
 std::vector<std::string> CheckpointReader::array_names() const
 {
   std::vector<std::string> names;
-  if (file_ < 0) return names;
-  H5Id     g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
+  if (file_ < 0)
+    return names;
+  H5Id       g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
   H5G_info_t info;
-  if (!g.valid() || H5Gget_info(g, &info) < 0) return names;
+  if (!g.valid() || H5Gget_info(g, &info) < 0)
+    return names;
   for (hsize_t k = 0; k < info.nlinks; ++k) {
     const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-    if (n < 0) continue;
+    if (n < 0)
+      continue;
     std::string s(static_cast<std::size_t>(n) + 1, '\0');
     H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, &s[0], s.size(), H5P_DEFAULT);
     s.resize(static_cast<std::size_t>(n));
@@ -268,13 +287,15 @@ std::vector<std::string> CheckpointReader::array_names() const
 
 bool CheckpointReader::has_array(const std::string &name) const
 {
-  if (file_ < 0 || name.empty() || name.find('/') != std::string::npos) return false;
+  if (file_ < 0 || name.empty() || name.find('/') != std::string::npos)
+    return false;
   return detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str());
 }
 
 bool CheckpointReader::has_attribute(const std::string &name) const
 {
-  if (file_ < 0) return false;
+  if (file_ < 0)
+    return false;
   H5Id g(H5Gopen2(static_cast<hid_t>(file_), "attributes", H5P_DEFAULT));
   return g.valid() && detail::has_attr(g, name.c_str());
 }
@@ -289,9 +310,12 @@ PetscErrorCode CheckpointReader::array_shape(const std::string &name, PetscInt *
   PetscCall(detail::dataset_shape(g, name.c_str(), &rows, &comps, nullptr, nullptr, nullptr));
   H5Id         dset(H5Dopen2(g, name.c_str(), H5P_DEFAULT));
   std::int64_t c = static_cast<std::int64_t>(comps);
-  if (detail::has_attr(dset, "components")) PetscCall(detail::read_attr(dset, "components", &c));
-  if (global_rows) *global_rows = static_cast<PetscInt>(rows);
-  if (components) *components = static_cast<PetscInt>(c);
+  if (detail::has_attr(dset, "components"))
+    PetscCall(detail::read_attr(dset, "components", &c));
+  if (global_rows)
+    *global_rows = static_cast<PetscInt>(rows);
+  if (components)
+    *components = static_cast<PetscInt>(c);
   PetscFunctionReturn(0);
 }
 
@@ -336,17 +360,19 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   b.total = total;
   if (same_layout()) {
     PetscCall(detail::dataset_shape(rank_rows, name.c_str(), &nw, &one, nullptr, nullptr, nullptr));
-    PetscCheck(nw == static_cast<hsize_t>(writer_ranks_), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s': rank_rows/%s has %llu entries for %" PetscInt_FMT " ranks",
-               path_.c_str(), name.c_str(), (unsigned long long)nw, writer_ranks_);
+    PetscCheck(nw == static_cast<hsize_t>(writer_ranks_), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint '%s': rank_rows/%s has %llu entries for %" PetscInt_FMT " ranks", path_.c_str(), name.c_str(), (unsigned long long)nw,
+               writer_ranks_);
     std::vector<std::int64_t> rows(nw);
     PetscCall(detail::read_rows(rank_rows, name.c_str(), H5T_NATIVE_INT64, rows.data(), detail::RowBlock{nw, 0, nw}, 1, false));
     std::int64_t sum = 0;
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (static_cast<int>(r) == rank_) b.offset = static_cast<hsize_t>(sum);
+      if (static_cast<int>(r) == rank_)
+        b.offset = static_cast<hsize_t>(sum);
       sum += rows[r];
     }
-    PetscCheck(sum == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s': rank_rows/%s sums to %" PRId64 ", not %llu rows",
-               path_.c_str(), name.c_str(), sum, (unsigned long long)total);
+    PetscCheck(sum == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint '%s': rank_rows/%s sums to %" PRId64 ", not %llu rows", path_.c_str(), name.c_str(), sum, (unsigned long long)total);
     b.count = static_cast<hsize_t>(rows[rank_]);
   } else {
     const hsize_t base = total / size_, extra = total % size_, r = static_cast<hsize_t>(rank_);
@@ -355,7 +381,8 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   }
   local->resize(b.count * comps);
   PetscCall(detail::read_rows(arrays, name.c_str(), Stored<T>::mem(), local->data(), b, comps, true));
-  if (components) *components = c;
+  if (components)
+    *components = c;
   PetscFunctionReturn(0);
 }
 
@@ -387,8 +414,17 @@ template <class T> PetscErrorCode read_attribute_in(std::int64_t file, const std
 
 } // namespace
 
-PetscErrorCode CheckpointReader::read_attribute(const std::string &name, double *v) const { return read_attribute_in(file_, path_, name, v); }
-PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::int64_t *v) const { return read_attribute_in(file_, path_, name, v); }
-PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::string *v) const { return read_attribute_in(file_, path_, name, v); }
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, double *v) const
+{
+  return read_attribute_in(file_, path_, name, v);
+}
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::int64_t *v) const
+{
+  return read_attribute_in(file_, path_, name, v);
+}
+PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::string *v) const
+{
+  return read_attribute_in(file_, path_, name, v);
+}
 
 } // namespace tumbler::io

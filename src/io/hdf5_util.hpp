@@ -2,8 +2,8 @@
 // row-block layout (each rank writes its rows at its offset) shared by snapshots and
 // checkpoints. Datasets are [rows] for one component and [rows, components] otherwise.
 #pragma once
-#include <petscsys.h>
 #include <hdf5.h>
+#include <petscsys.h>
 
 #include <cstdint>
 #include <string>
@@ -14,7 +14,8 @@ namespace tumbler::io::detail {
 /// Errors (PETSC_ERR_LIB) naming @p what when an HDF5 call returns a negative value.
 #define TUMBLER_H5CALL(expr, ...)                                                                                                                              \
   do {                                                                                                                                                         \
-    if ((expr) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, __VA_ARGS__);                                                                                     \
+    if ((expr) < 0)                                                                                                                                            \
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, __VA_ARGS__);                                                                                                    \
   } while (0)
 
 /// An HDF5 identifier closed (by its kind) when the handle dies.
@@ -32,7 +33,7 @@ public:
     id_ = id;
     return *this;
   }
-  operator hid_t() const { return id_; }
+        operator hid_t() const { return id_; }
   hid_t get() const { return id_; }
   /// Gives the id up without closing it.
   hid_t release()
@@ -41,7 +42,7 @@ public:
     id_            = H5I_INVALID_HID;
     return id;
   }
-  bool  valid() const { return id_ >= 0; }
+  bool valid() const { return id_ >= 0; }
   /// Closes now; returns the HDF5 status (negative on failure, e.g. a failed flush).
   herr_t reset();
 

@@ -23,16 +23,19 @@ struct Lines {
   explicit Lines(const std::string &p) : in(p, std::ios::binary), path(p) {}
   bool next()
   {
-    if (!std::getline(in, line)) return false;
+    if (!std::getline(in, line))
+      return false;
     ++lineno;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
     return true;
   }
   // Next line that is not blank.
   bool next_nonblank()
   {
     while (next())
-      if (!detail::trim(line).empty()) return true;
+      if (!detail::trim(line).empty())
+        return true;
     return false;
   }
 };
@@ -44,7 +47,10 @@ PetscErrorCode open_lines(Lines *l)
   PetscFunctionReturn(0);
 }
 
-bool starts_with(const std::string &s, const char *prefix) { return s.compare(0, std::strlen(prefix), prefix) == 0; }
+bool starts_with(const std::string &s, const char *prefix)
+{
+  return s.compare(0, std::strlen(prefix), prefix) == 0;
+}
 
 PetscErrorCode check_map(const std::string &path, const std::vector<int> &map)
 {
@@ -71,8 +77,8 @@ PetscErrorCode read_int(Lines *l, const std::string &field, const char *what, st
 
 // Where each needed quantity sits on an atom line.
 struct Layout {
-  int  id = -1, type = -1, pos[3] = {-1, -1, -1}, vel[3] = {-1, -1, -1}, omega[3] = {-1, -1, -1}, size = -1;
-  bool scaled = false, diameter = false, has_omega = false;
+  int         id = -1, type = -1, pos[3] = {-1, -1, -1}, vel[3] = {-1, -1, -1}, omega[3] = {-1, -1, -1}, size = -1;
+  bool        scaled = false, diameter = false, has_omega = false;
   std::size_t ncols = 0;
 };
 
@@ -86,7 +92,8 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
   auto              find          = [&](const char *name) {
     int at = -1;
     for (std::size_t k = 0; k < cols.size(); ++k)
-      if (cols[k] == name) at = static_cast<int>(k);
+      if (cols[k] == name)
+        at = static_cast<int>(k);
     return at;
   };
   for (std::size_t a = 0; a < cols.size(); ++a)
@@ -98,11 +105,13 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
   TUMBLER_CHECK_INPUT(lay->type >= 0, "%s:%d: ITEM: ATOMS has no 'type' column", l->path.c_str(), l->lineno);
   for (int t = 0; t < 4 && lay->pos[0] < 0; ++t) {
     int at[3], found = 0;
-    for (int d = 0; d < 3; ++d) found += (at[d] = find(triples[t][d])) >= 0;
-    TUMBLER_CHECK_INPUT(found == 0 || found == 3, "%s:%d: ITEM: ATOMS has only some of the columns %s %s %s", l->path.c_str(), l->lineno, triples[t][0], triples[t][1],
-                        triples[t][2]);
+    for (int d = 0; d < 3; ++d)
+      found += (at[d] = find(triples[t][d])) >= 0;
+    TUMBLER_CHECK_INPUT(found == 0 || found == 3, "%s:%d: ITEM: ATOMS has only some of the columns %s %s %s", l->path.c_str(), l->lineno, triples[t][0],
+                        triples[t][1], triples[t][2]);
     if (found == 3) {
-      for (int d = 0; d < 3; ++d) lay->pos[d] = at[d];
+      for (int d = 0; d < 3; ++d)
+        lay->pos[d] = at[d];
       lay->scaled = t >= 2;
     }
   }
@@ -110,7 +119,7 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
   TUMBLER_CHECK_INPUT(!(lay->scaled && box.triclinic), "%s:%d: scaled coordinates in a triclinic box are not supported; dump x y z instead", l->path.c_str(),
                       l->lineno);
   const char *vel[3] = {"vx", "vy", "vz"}, *om[3] = {"omegax", "omegay", "omegaz"};
-  int         n_om   = 0;
+  int         n_om = 0;
   for (int d = 0; d < 3; ++d) {
     lay->vel[d] = find(vel[d]);
     TUMBLER_CHECK_INPUT(lay->vel[d] >= 0, "%s:%d: ITEM: ATOMS has no '%s' column", l->path.c_str(), l->lineno, vel[d]);
@@ -129,12 +138,13 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
 PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
 {
   PetscFunctionBeginUser;
-  *f                     = DumpFrame();
-  const int      start   = l->lineno;
-  std::int64_t   natoms  = -1;
-  bool           has_box = false;
+  *f                               = DumpFrame();
+  const int                start   = l->lineno;
+  std::int64_t             natoms  = -1;
+  bool                     has_box = false;
   std::vector<std::string> fields;
-  TUMBLER_CHECK_INPUT(starts_with(l->line, "ITEM: TIMESTEP"), "%s:%d: expected 'ITEM: TIMESTEP' (more atom lines than NUMBER OF ATOMS?), found '%s'", l->path.c_str(), l->lineno, l->line.c_str());
+  TUMBLER_CHECK_INPUT(starts_with(l->line, "ITEM: TIMESTEP"), "%s:%d: expected 'ITEM: TIMESTEP' (more atom lines than NUMBER OF ATOMS?), found '%s'",
+                      l->path.c_str(), l->lineno, l->line.c_str());
   TUMBLER_CHECK_INPUT(l->next_nonblank(), "%s:%d: the file ends inside ITEM: TIMESTEP", l->path.c_str(), l->lineno);
   PetscCall(read_int(l, detail::trim(l->line), "timestep", &f->timestep));
   for (;;) {
@@ -155,7 +165,8 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
       detail::split_blanks(item.substr(std::strlen("ITEM: BOX BOUNDS")), &fields);
       f->box.triclinic = fields.size() >= 3 && fields[0] == "xy" && fields[1] == "xz" && fields[2] == "yz";
       f->box.boundary.clear();
-      for (std::size_t k = f->box.triclinic ? 3 : 0; k < fields.size(); ++k) f->box.boundary += (f->box.boundary.empty() ? "" : " ") + fields[k];
+      for (std::size_t k = f->box.triclinic ? 3 : 0; k < fields.size(); ++k)
+        f->box.boundary += (f->box.boundary.empty() ? "" : " ") + fields[k];
       for (int d = 0; d < 3; ++d) {
         TUMBLER_CHECK_INPUT(l->next_nonblank(), "%s:%d: the file ends inside ITEM: BOX BOUNDS", l->path.c_str(), l->lineno);
         detail::split_blanks(l->line, &fields);
@@ -163,7 +174,8 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
         TUMBLER_CHECK_INPUT(fields.size() == want, "%s:%d: a BOX BOUNDS line needs %zu numbers, found %zu", l->path.c_str(), l->lineno, want, fields.size());
         PetscCall(read_real(l, fields[0], "box bound", &f->box.lo[d]));
         PetscCall(read_real(l, fields[1], "box bound", &f->box.hi[d]));
-        if (f->box.triclinic) PetscCall(read_real(l, fields[2], "box tilt", &f->box.tilt[d]));
+        if (f->box.triclinic)
+          PetscCall(read_real(l, fields[2], "box tilt", &f->box.tilt[d]));
       }
       has_box = true;
     } else if (starts_with(item, "ITEM: ATOMS")) {
@@ -186,12 +198,13 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
   first_line.reserve(static_cast<std::size_t>(natoms));
   const char *pos_names[3] = {"x", "y", "z"}, *vel_names[3] = {"vx", "vy", "vz"}, *om_names[3] = {"omegax", "omegay", "omegaz"};
   for (std::int64_t i = 0; i < natoms; ++i) {
-    TUMBLER_CHECK_INPUT(l->next(), "%s:%d: the file ends after %" PRId64 " of the %" PRId64 " atoms of timestep %" PRId64, l->path.c_str(), l->lineno, i, natoms,
-                        f->timestep);
+    TUMBLER_CHECK_INPUT(l->next(), "%s:%d: the file ends after %" PRId64 " of the %" PRId64 " atoms of timestep %" PRId64, l->path.c_str(), l->lineno, i,
+                        natoms, f->timestep);
     detail::split_blanks(l->line, &fields);
     TUMBLER_CHECK_INPUT(!fields.empty() && fields[0] != "ITEM:", "%s:%d: found '%s' after %" PRId64 " of the %" PRId64 " atoms of timestep %" PRId64,
                         l->path.c_str(), l->lineno, detail::trim(l->line).c_str(), i, natoms, f->timestep);
-    TUMBLER_CHECK_INPUT(fields.size() == lay.ncols, "%s:%d: %zu fields, but ITEM: ATOMS names %zu columns", l->path.c_str(), l->lineno, fields.size(), lay.ncols);
+    TUMBLER_CHECK_INPUT(fields.size() == lay.ncols, "%s:%d: %zu fields, but ITEM: ATOMS names %zu columns", l->path.c_str(), l->lineno, fields.size(),
+                        lay.ncols);
     std::int64_t id, type;
     PetscCall(read_int(l, fields[lay.id], "id", &id));
     PetscCall(read_int(l, fields[lay.type], "type", &type));
@@ -213,7 +226,8 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
       PetscCall(read_real(l, fields[lay.pos[d]], pos_names[d], &p));
       t.x[3 * i + d] = lay.scaled ? f->box.lo[d] + p * (f->box.hi[d] - f->box.lo[d]) : p;
       PetscCall(read_real(l, fields[lay.vel[d]], vel_names[d], &t.v[3 * i + d]));
-      if (lay.has_omega) PetscCall(read_real(l, fields[lay.omega[d]], om_names[d], &t.w[3 * i + d]));
+      if (lay.has_omega)
+        PetscCall(read_real(l, fields[lay.omega[d]], om_names[d], &t.w[3 * i + d]));
     }
   }
   PetscFunctionReturn(0);
@@ -227,7 +241,8 @@ PetscErrorCode index_frames(Lines *l, std::vector<std::streampos> *pos, std::vec
   lines->clear();
   for (;;) {
     const std::streampos here = l->in.tellg();
-    if (!l->next()) break;
+    if (!l->next())
+      break;
     if (starts_with(l->line, "ITEM: TIMESTEP")) {
       pos->push_back(here);
       lines->push_back(l->lineno);
@@ -262,7 +277,9 @@ PetscErrorCode read_lammps_dump_frame(const std::string &path, PetscInt index, c
   const PetscInt n = static_cast<PetscInt>(pos.size());
   TUMBLER_CHECK_INPUT(n > 0, "%s: no ITEM: TIMESTEP found: not a LAMMPS text dump", path.c_str());
   const PetscInt k = index < 0 ? n + index : index;
-  TUMBLER_CHECK_INPUT(k >= 0 && k < n, "%s: frame %" PetscInt_FMT " requested, but the file holds %" PetscInt_FMT " frames (valid: 0..%" PetscInt_FMT " or -1..-%" PetscInt_FMT ")",
+  TUMBLER_CHECK_INPUT(k >= 0 && k < n,
+                      "%s: frame %" PetscInt_FMT " requested, but the file holds %" PetscInt_FMT " frames (valid: 0..%" PetscInt_FMT " or -1..-%" PetscInt_FMT
+                      ")",
                       path.c_str(), index, n, n - 1, n);
   l.in.clear();
   l.in.seekg(pos[k]);

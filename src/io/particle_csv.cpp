@@ -61,7 +61,8 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = detail::trim(line);
-    if (t.empty() || t[0] == '#') continue;
+    if (t.empty() || t[0] == '#')
+      continue;
     detail::split(t, ',', &fields);
     if (!ncols) {
       PetscCall(parse_header(path, lineno, fields, where, &has_omega));
@@ -71,7 +72,8 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
     TUMBLER_CHECK_INPUT(fields.size() == ncols, "%s:%d: %zu fields, but the header has %zu columns", path.c_str(), lineno, fields.size(), ncols);
     double val[NCOL] = {0};
     for (int c = RADIUS; c < NCOL; ++c) {
-      if (where[c] < 0) continue;
+      if (where[c] < 0)
+        continue;
       const std::string &f = fields[where[c]];
       TUMBLER_CHECK_INPUT(detail::parse_double(f, &val[c]), "%s:%d: column '%s': cannot read '%s' as a number", path.c_str(), lineno, col_names[c], f.c_str());
       TUMBLER_CHECK_INPUT(std::isfinite(val[c]), "%s:%d: column '%s': '%s' is not a finite number", path.c_str(), lineno, col_names[c], f.c_str());
@@ -79,8 +81,8 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
     std::int64_t id = 0, species = 0;
     TUMBLER_CHECK_INPUT(detail::parse_int64(fields[where[ID]], &id), "%s:%d: column 'id': cannot read '%s' as an integer", path.c_str(), lineno,
                         fields[where[ID]].c_str());
-    TUMBLER_CHECK_INPUT(detail::parse_int64(fields[where[SPECIES]], &species), "%s:%d: column 'species': cannot read '%s' as an integer", path.c_str(),
-                        lineno, fields[where[SPECIES]].c_str());
+    TUMBLER_CHECK_INPUT(detail::parse_int64(fields[where[SPECIES]], &species), "%s:%d: column 'species': cannot read '%s' as an integer", path.c_str(), lineno,
+                        fields[where[SPECIES]].c_str());
     TUMBLER_CHECK_INPUT(species >= 0 && species <= INT_MAX, "%s:%d: species = %" PRId64 " must be >= 0 (species are 0-based)", path.c_str(), lineno, species);
     TUMBLER_CHECK_INPUT(val[RADIUS] > 0, "%s:%d: radius = %s m must be > 0", path.c_str(), lineno, fields[where[RADIUS]].c_str());
     const auto seen = first_line.emplace(id, lineno);
@@ -123,10 +125,13 @@ PetscErrorCode write_sorted(const std::string &path, const ParticleTable &all, b
     std::snprintf(num, sizeof num, "%" PRId64 ",%d", all.id[i], all.species[i]);
     buf += num;
     put(all.radius[i]);
-    for (int d = 0; d < 3; ++d) put(all.x[3 * i + d]);
-    for (int d = 0; d < 3; ++d) put(all.v[3 * i + d]);
+    for (int d = 0; d < 3; ++d)
+      put(all.x[3 * i + d]);
+    for (int d = 0; d < 3; ++d)
+      put(all.v[3 * i + d]);
     if (has_omega)
-      for (int d = 0; d < 3; ++d) put(all.w[3 * i + d]);
+      for (int d = 0; d < 3; ++d)
+        put(all.w[3 * i + d]);
     buf += '\n';
     if (buf.size() > (1u << 20) || k + 1 == n) {
       PetscCheck(std::fwrite(buf.data(), 1, buf.size(), f.file()) == buf.size(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write '%s': %s", path.c_str(),
@@ -142,13 +147,21 @@ PetscErrorCode write_sorted(const std::string &path, const ParticleTable &all, b
 }
 
 template <class T> MPI_Datatype mpi_type();
-template <> MPI_Datatype mpi_type<double>() { return MPI_DOUBLE; }
-template <> MPI_Datatype mpi_type<int>() { return MPI_INT; }
-template <> MPI_Datatype mpi_type<std::int64_t>() { return MPI_INT64_T; }
+template <> MPI_Datatype        mpi_type<double>()
+{
+  return MPI_DOUBLE;
+}
+template <> MPI_Datatype mpi_type<int>()
+{
+  return MPI_INT;
+}
+template <> MPI_Datatype mpi_type<std::int64_t>()
+{
+  return MPI_INT64_T;
+}
 
 // Gathers per_row entries per row of every rank onto rank 0 (rows[] known on rank 0).
-template <class T>
-PetscErrorCode gather_rows(MPI_Comm comm, const T *local, int local_rows, int per_row, const std::vector<int> &rows, std::vector<T> *all)
+template <class T> PetscErrorCode gather_rows(MPI_Comm comm, const T *local, int local_rows, int per_row, const std::vector<int> &rows, std::vector<T> *all)
 {
   PetscFunctionBeginUser;
   int rank;
@@ -163,12 +176,12 @@ PetscErrorCode gather_rows(MPI_Comm comm, const T *local, int local_rows, int pe
     }
     all->resize(off);
   }
-  PetscCallMPI(MPI_Gatherv(local, local_rows * per_row, mpi_type<T>(), rank == 0 ? all->data() : nullptr, counts.data(), displs.data(), mpi_type<T>(), 0, comm));
+  PetscCallMPI(
+      MPI_Gatherv(local, local_rows * per_row, mpi_type<T>(), rank == 0 ? all->data() : nullptr, counts.data(), displs.data(), mpi_type<T>(), 0, comm));
   PetscFunctionReturn(0);
 }
 
 } // namespace
-
 
 PetscErrorCode write_particle_csv(MPI_Comm comm, const std::string &path, const ParticleTable &local)
 {
@@ -183,7 +196,7 @@ PetscErrorCode write_particle_csv(MPI_Comm comm, const std::string &path, const 
   const int           n = static_cast<int>(local.size());
   std::vector<double> zeros;
   const double       *w = local.w.data();
-  if (has_omega && !local.has_omega && local.w.size() != 3 * local.size()) {
+  if (has_omega && !local.has_omega) {
     zeros.assign(3 * local.size(), 0.0);
     w = zeros.data();
   }
@@ -195,10 +208,12 @@ PetscErrorCode write_particle_csv(MPI_Comm comm, const std::string &path, const 
   PetscCall(gather_rows(comm, local.radius.data(), n, 1, rows, &all.radius));
   PetscCall(gather_rows(comm, local.x.data(), n, 3, rows, &all.x));
   PetscCall(gather_rows(comm, local.v.data(), n, 3, rows, &all.v));
-  if (has_omega) PetscCall(gather_rows(comm, w, n, 3, rows, &all.w));
+  if (has_omega)
+    PetscCall(gather_rows(comm, w, n, 3, rows, &all.w));
   // Rank 0 alone writes; its verdict is shared so that every rank returns the same code.
   PetscErrorCode status = 0;
-  if (rank == 0) status = write_sorted(path, all, has_omega != 0);
+  if (rank == 0)
+    status = write_sorted(path, all, has_omega != 0);
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "writing the particle file '%s' failed on rank 0", path.c_str());
   PetscFunctionReturn(0);

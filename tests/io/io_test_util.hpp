@@ -22,13 +22,14 @@ public:
     MPI_Comm_rank(comm_, &rank);
     char buf[4096] = {0};
     if (rank == 0) {
-      const char         *bin  = std::getenv("TUMBLER_BINARY_DIR");
+      const char           *bin  = std::getenv("TUMBLER_BINARY_DIR");
       std::filesystem::path base = bin ? std::filesystem::path(bin) / "test-tmp" : std::filesystem::temp_directory_path();
       std::filesystem::create_directories(base);
-      std::string tmpl = (base / "io-XXXXXX").string();
+      std::string       tmpl = (base / "io-XXXXXX").string();
       std::vector<char> t(tmpl.begin(), tmpl.end());
       t.push_back('\0');
-      if (mkdtemp(t.data())) std::snprintf(buf, sizeof buf, "%s", t.data());
+      if (mkdtemp(t.data()))
+        std::snprintf(buf, sizeof buf, "%s", t.data());
     }
     MPI_Bcast(buf, sizeof buf, MPI_CHAR, 0, comm_);
     path_ = buf;
@@ -39,7 +40,8 @@ public:
     MPI_Barrier(comm_);
     MPI_Comm_rank(comm_, &rank);
     std::error_code ec;
-    if (rank == 0 && !path_.empty() && !std::getenv("TUMBLER_KEEP_TEST_FILES")) std::filesystem::remove_all(path_, ec);
+    if (rank == 0 && !path_.empty() && !std::getenv("TUMBLER_KEEP_TEST_FILES"))
+      std::filesystem::remove_all(path_, ec);
   }
   const std::string &path() const { return path_; }
   std::string        file(const std::string &name) const { return path_ + "/" + name; }
@@ -63,7 +65,8 @@ private:
   static PetscErrorCode handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
   {
     auto *self = static_cast<ErrorCapture *>(ctx);
-    if (p == PETSC_ERROR_INITIAL && self->message_.empty()) self->message_ = mess ? mess : "";
+    if (p == PETSC_ERROR_INITIAL && self->message_.empty())
+      self->message_ = mess ? mess : "";
     return n;
   }
   std::string message_;
@@ -93,7 +96,8 @@ inline bool python_check(const std::string &dir, const std::string &code, const 
   write_text(script, code);
   const char *py  = std::getenv("TUMBLER_PYTHON");
   std::string cmd = std::string(py && *py ? py : "python3") + " '" + script + "'";
-  for (const auto &a : args) cmd += " '" + a + "'";
+  for (const auto &a : args)
+    cmd += " '" + a + "'";
   cmd += " > '" + dir + "/check.log' 2>&1";
   return std::system(cmd.c_str()) == 0;
 }

@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
 #include "io_test_util.hpp"
 #include "tumbler/io/checkpoint.hpp"
 #include "tumbler/io/particle_snapshot.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -40,19 +40,22 @@ std::vector<double> positions(std::int64_t first, std::int64_t n)
 {
   std::vector<double> v;
   for (std::int64_t r = first; r < first + n; ++r)
-    for (int d = 0; d < 3; ++d) v.push_back(awkward(3 * r + d));
+    for (int d = 0; d < 3; ++d)
+      v.push_back(awkward(3 * r + d));
   return v;
 }
 std::vector<std::int64_t> ids(std::int64_t first, std::int64_t n)
 {
   std::vector<std::int64_t> v;
-  for (std::int64_t r = first; r < first + n; ++r) v.push_back(r == 0 ? std::numeric_limits<std::int64_t>::min() : r == 1 ? std::numeric_limits<std::int64_t>::max() : 10 * r);
+  for (std::int64_t r = first; r < first + n; ++r)
+    v.push_back(r == 0 ? std::numeric_limits<std::int64_t>::min() : r == 1 ? std::numeric_limits<std::int64_t>::max() : 10 * r);
   return v;
 }
 std::vector<std::int32_t> species(std::int64_t first, std::int64_t n)
 {
   std::vector<std::int32_t> v;
-  for (std::int64_t r = first; r < first + n; ++r) v.push_back(static_cast<std::int32_t>(r % 2 ? -r : r));
+  for (std::int64_t r = first; r < first + n; ++r)
+    v.push_back(static_cast<std::int32_t>(r % 2 ? -r : r));
   return v;
 }
 
@@ -62,11 +65,15 @@ template <class T> bool same_bits(const std::vector<T> &a, const std::vector<T> 
 }
 
 // Rank r of a size-rank run holds 3 + 2 r rows (rank 0 of "halo" holds none).
-std::int64_t rows_of(int r) { return 3 + 2 * r; }
+std::int64_t rows_of(int r)
+{
+  return 3 + 2 * r;
+}
 std::int64_t first_of(int r)
 {
   std::int64_t f = 0;
-  for (int q = 0; q < r; ++q) f += rows_of(q);
+  for (int q = 0; q < r; ++q)
+    f += rows_of(q);
   return f;
 }
 
@@ -125,7 +132,7 @@ TEST_CASE("checkpoints give every rank its own rows back, bit for bit", "[unit][
   CHECK(same_bits(halo, rank == 0 ? std::vector<double>() : positions(100 + rank, 2)));
   REQUIRE(r.array_shape("position", &rows, &comps) == 0);
   CHECK(rows == first_of(size));
-  double       t = 0;
+  double       t    = 0;
   std::int64_t step = 0;
   std::string  scene, empty = "x";
   REQUIRE(r.read_attribute("time", &t) == 0);
@@ -193,8 +200,8 @@ TEST_CASE("a checkpoint read on another rank count is split evenly in order", "[
     REQUIRE(r.open(PETSC_COMM_WORLD, dir.file("one.h5")) == 0);
     CHECK(r.writer_ranks() == 1);
     CHECK_FALSE(r.same_layout());
-    const std::int64_t base = total / size, extra = total % size;
-    const std::int64_t n = base + (rank < extra), f = rank * base + std::min<std::int64_t>(rank, extra);
+    const std::int64_t  base = total / size, extra = total % size;
+    const std::int64_t  n = base + (rank < extra), f = rank * base + std::min<std::int64_t>(rank, extra);
     std::vector<double> x;
     REQUIRE(r.read_array("position", &x) == 0);
     CHECK(same_bits(x, positions(f, n)));
@@ -211,10 +218,10 @@ TEST_CASE("checkpoint misuse is caught before anything is written", "[unit][mpi]
 {
   int rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  TempDir           dir;
-  const std::string p = dir.file("c.h5");
-  ErrorCapture      err;
-  CheckpointWriter  w;
+  TempDir                   dir;
+  const std::string         p = dir.file("c.h5");
+  ErrorCapture              err;
+  CheckpointWriter          w;
   const std::vector<double> x(6, 1.0);
   CHECK(w.add_array("x", x, 4) == PETSC_ERR_ARG_SIZ);
   REQUIRE(w.add_array("x", x, 3) == 0);

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
 #include "io_test_util.hpp"
 #include "tumbler/io/atomic_file.hpp"
 #include "tumbler/io/json_writer.hpp"
 #include "tumbler/io/number_format.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -31,7 +31,7 @@ TEST_CASE("reals print in their shortest form that reads back bit for bit", "[un
 
 TEST_CASE("atomic text files replace the target whole and leave no temporary", "[unit][io]")
 {
-  TempDir dir(PETSC_COMM_SELF);
+  TempDir           dir(PETSC_COMM_SELF);
   const std::string p = dir.file("a.txt");
   REQUIRE(write_text_atomically(p, "first\n") == 0);
   REQUIRE(write_text_atomically(p, "second\n", true) == 0);
@@ -67,11 +67,21 @@ TEST_CASE("JSON output parses and holds the values written", "[unit][io]")
       .field("inf", HUGE_VAL)
       .field("steps", static_cast<std::int64_t>(1) << 53)
       .field("dry", false)
+      .field("grains", std::size_t(28548))
+      .field("rank", PetscInt(-3))
+      .field("big", std::uint64_t(18446744073709551615ULL))
+      .field("species", std::vector<std::string>{"pom", "glass"})
       .field("M", std::vector<double>{0.3, 0.31, std::nan("")})
-      .key("empty_obj").begin_object().end_object()
-      .key("empty_arr").begin_array().end_array()
-      .key("vortices").begin_array();
-  for (int i = 0; i < 2; ++i) j.begin_object().field("x", 0.01 * i).field("area", 1e-6).end_object();
+      .key("empty_obj")
+      .begin_object()
+      .end_object()
+      .key("empty_arr")
+      .begin_array()
+      .end_array()
+      .key("vortices")
+      .begin_array();
+  for (int i = 0; i < 2; ++i)
+    j.begin_object().field("x", 0.01 * i).field("area", 1e-6).end_object();
   j.end_array().key("none").null().end_object();
   const std::string path = dir.file("summary.json");
   REQUIRE(j.write(path) == 0);
@@ -81,6 +91,8 @@ assert d["name"] == 'drum "A"\\ tab\t nl\n ctl\x01 \u00e9', repr(d["name"])
 assert d["D"] == 3.25 and d["tiny"] == 5e-324 and d["third"] == 1.0/3.0
 assert d["nan"] is None and d["inf"] is None and d["none"] is None
 assert d["steps"] == 2**53 and d["dry"] is False
+assert d["grains"] == 28548 and d["rank"] == -3 and d["big"] == 2**64 - 1
+assert d["species"] == ["pom", "glass"]
 assert d["M"] == [0.3, 0.31, None]
 assert d["empty_obj"] == {} and d["empty_arr"] == []
 assert [v["x"] for v in d["vortices"]] == [0.0, 0.01]

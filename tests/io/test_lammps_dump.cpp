@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
 #include "io_test_util.hpp"
 #include "tumbler/io/lammps_dump.hpp"
+#include <catch2/catch.hpp>
 
 using namespace tumbler::io;
 using tumbler::io::testing::ErrorCapture;
@@ -103,11 +103,11 @@ TEST_CASE("bad LAMMPS dumps are rejected with file, line and problem", "[unit][i
   const std::string cols = "ITEM: ATOMS id type x y z vx vy vz radius\n";
   const std::string a1 = "1 1 0 0 0 0 0 0 0.001\n", a2 = "2 2 0 0 0 0 0 0 0.001\n";
   struct Case {
-    const char *what;
-    std::string text;
-    PetscInt    index;
+    const char      *what;
+    std::string      text;
+    PetscInt         index;
     std::vector<int> map;
-    const char *message;
+    const char      *message;
   };
   const Case cases[] = {
       {"no frames", "hello\n", -1, {}, "no ITEM: TIMESTEP found"},
@@ -130,8 +130,11 @@ TEST_CASE("bad LAMMPS dumps are rejected with file, line and problem", "[unit][i
       {"zero radius", head + cols + a1 + "2 2 0 0 0 0 0 0 0\n", 0, {}, "dump:11: radius = 0 must be > 0"},
       {"no atom count", "ITEM: TIMESTEP\n1\nITEM: ATOMS id type x y z vx vy vz radius\n", 0, {}, "dump:3: ITEM: ATOMS before ITEM: NUMBER OF ATOMS"},
       {"short box", "ITEM: TIMESTEP\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0\n", 0, {}, "dump:5: a BOX BOUNDS line needs 2 numbers, found 1"},
-      {"scaled triclinic", "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 1 0\n0 1 0\n0 1 0\nITEM: ATOMS id type xs ys zs vx vy vz radius\n",
-       0, {}, "dump:9: scaled coordinates in a triclinic box are not supported"},
+      {"scaled triclinic",
+       "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 1 0\n0 1 0\n0 1 0\nITEM: ATOMS id type xs ys zs vx vy vz radius\n",
+       0,
+       {},
+       "dump:9: scaled coordinates in a triclinic box are not supported"},
       {"unknown item", "ITEM: TIMESTEP\n1\nITEM: BONDS\n", 0, {}, "dump:3: unknown item 'ITEM: BONDS'"},
   };
   ErrorCapture err;

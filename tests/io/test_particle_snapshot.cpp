@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
 #include "io_test_util.hpp"
 #include "tumbler/io/number_format.hpp"
 #include "tumbler/io/particle_snapshot.hpp"
+#include <catch2/catch.hpp>
 
 #include <hdf5.h>
 
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
 
 using namespace tumbler::io;
 using tumbler::io::testing::ErrorCapture;
@@ -34,9 +35,11 @@ ParticleTable block(std::int64_t first, std::int64_t n, int s, bool omega)
 {
   ParticleTable t;
   t.resize(n);
-  for (std::int64_t i = 0; i < n; ++i) grain(&t, i, first + i, s);
+  for (std::int64_t i = 0; i < n; ++i)
+    grain(&t, i, first + i, s);
   t.has_omega = omega;
-  if (!omega) std::fill(t.w.begin(), t.w.end(), 0.0);
+  if (!omega)
+    std::fill(t.w.begin(), t.w.end(), 0.0);
   return t;
 }
 
@@ -49,8 +52,16 @@ bool rank0_python_check(const TempDir &dir, const std::string &code, const std::
 {
   int rank, ok = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0) ok = testing::python_check(dir.path(), code, args);
-  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (rank == 0)
+    ok = testing::python_check(dir.path(), code, args);
+  // The other ranks wait without spinning, so that they leave python the cores.
+  MPI_Request req;
+  MPI_Ibcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD, &req);
+  for (int done = 0; !done;) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (!done)
+      usleep(2000);
+  }
   return ok;
 }
 
@@ -103,17 +114,19 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
   std::string want;
   for (int s = 0; s < 3; ++s) {
     std::vector<std::int64_t> counts(size);
-    for (int r = 0; r < size; ++r) counts[r] = (s == 1 && r == size - 1 && size > 1) ? 0 : 4 + 3 * r + s;
+    for (int r = 0; r < size; ++r)
+      counts[r] = (s == 1 && r == size - 1 && size > 1) ? 0 : 4 + 3 * r + s;
     std::int64_t first = 0, total = 0;
     for (int r = 0; r < size; ++r) {
-      if (r < rank) first += counts[r];
+      if (r < rank)
+        first += counts[r];
       total += counts[r];
     }
     const double time = 0.25 * s + 1.0 / 3.0;
     REQUIRE(w.write(time, 100 * s, block(first, counts[rank], s, s != 2)) == 0);
     want += (want.empty() ? "" : ",") + format_double(time) + ":" + std::to_string(total);
     ParticleTable back;
-    double        t = -1;
+    double        t    = -1;
     PetscInt      step = -1;
     REQUIRE(read_particle_snapshot(w.snapshot_path(s), &back, &t, &step) == 0);
     const ParticleTable expect = block(0, total, s, s != 2);
@@ -129,7 +142,8 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
   }
   CHECK(w.count() == 3);
   MPI_Barrier(PETSC_COMM_WORLD);
-  for (const auto &e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.'); // no temporaries left
+  for (const auto &e : std::filesystem::directory_iterator(out))
+    CHECK(e.path().filename().string()[0] != '.'); // no temporaries left
   CHECK(rank0_python_check(dir, xdmf_check, {w.xdmf_path(), want}));
 
   SECTION("a restart keeps the snapshots up to its time and continues the numbering")
@@ -137,6 +151,7 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
     ParticleSnapshotWriter r;
     REQUIRE(r.open(PETSC_COMM_WORLD, out, "particles", true, 0.6) == 0);
     CHECK(r.count() == 2);
+    CHECK(rank0_python_check(dir, xdmf_check, {r.xdmf_path(), want.substr(0, want.rfind(','))}));
     REQUIRE(r.write(0.7, 250, block(rank * 2, 2, 7, true)) == 0);
     CHECK(r.count() == 3);
     ParticleTable back;
@@ -162,10 +177,12 @@ TEST_CASE("30k-grain snapshots take milliseconds", "[unit][mpi][io]")
   REQUIRE(w.write(0.0, 0, t) == 0); // warm-up (first MPI-IO use)
   const auto start = std::chrono::steady_clock::now();
   const int  reps  = 5;
-  for (int k = 0; k < reps; ++k) REQUIRE(w.write(0.1 * k, k, t) == 0);
+  for (int k = 0; k < reps; ++k)
+    REQUIRE(w.write(0.1 * k, k, t) == 0);
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / reps;
   MPI_Allreduce(MPI_IN_PLACE, &ms, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  if (rank == 0) WARN("snapshot of " << n * size << " grains on " << size << " rank(s): " << ms << " ms per write");
+  if (rank == 0)
+    WARN("snapshot of " << n * size << " grains on " << size << " rank(s): " << ms << " ms per write");
   CHECK(ms < 1000); // catches a pathological writer only: busy shared machines stretch a ~6 ms write 50-fold
   ParticleTable back;
   REQUIRE(read_particle_snapshot(w.snapshot_path(reps), &back, nullptr) == 0);
@@ -186,7 +203,7 @@ TEST_CASE("a snapshot without grains reads back empty and stays out of the XDMF 
   CHECK(t == 1.5);
   CHECK(step == 3);
   CHECK(testing::read_text(w.xdmf_path()).find("<Grid Name=\"empty_000000\"") == std::string::npos);
-  ErrorCapture err;
+  ErrorCapture  err;
   ParticleTable bad = block(0, 2, 0, true);
   bad.radius.pop_back();
   CHECK(w.write(2.0, 4, bad) == PETSC_ERR_ARG_SIZ);
@@ -195,8 +212,8 @@ TEST_CASE("a snapshot without grains reads back empty and stays out of the XDMF 
 
 TEST_CASE("reading something that is not a snapshot says what is wrong", "[unit][io]")
 {
-  TempDir      dir(PETSC_COMM_SELF);
-  ErrorCapture err;
+  TempDir       dir(PETSC_COMM_SELF);
+  ErrorCapture  err;
   ParticleTable t;
   double        time;
   CHECK(read_particle_snapshot(dir.file("absent.h5"), &t, &time) == PETSC_ERR_FILE_OPEN);
@@ -206,10 +223,10 @@ TEST_CASE("reading something that is not a snapshot says what is wrong", "[unit]
   CHECK(read_particle_snapshot(dir.file("text.h5"), &t, &time) == PETSC_ERR_FILE_UNEXPECTED);
   CHECK(err.message().find("not an HDF5 file") != std::string::npos);
   // an HDF5 file with only /id
-  hid_t         f    = H5Fcreate(dir.file("partial.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  const hsize_t n    = 2;
-  hid_t         sp   = H5Screate_simple(1, &n, nullptr);
-  hid_t         d    = H5Dcreate2(f, "id", H5T_STD_I64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t              f      = H5Fcreate(dir.file("partial.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t      n      = 2;
+  hid_t              sp     = H5Screate_simple(1, &n, nullptr);
+  hid_t              d      = H5Dcreate2(f, "id", H5T_STD_I64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const std::int64_t ids[2] = {1, 2};
   H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids);
   H5Dclose(d);

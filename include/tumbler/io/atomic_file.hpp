@@ -7,8 +7,8 @@
 /// is atomic. Its name is deterministic, so that every MPI rank writing one file
 /// collectively computes the same temporary.
 #pragma once
-#include <petscsys.h>
 #include <cstdio>
+#include <petscsys.h>
 #include <string>
 
 namespace tumbler::io {
@@ -34,7 +34,7 @@ PetscErrorCode ensure_directory(const std::string &dir);
 /// and the target is untouched. Not collective.
 class AtomicFile {
 public:
-  AtomicFile() = default;
+  AtomicFile()                              = default;
   AtomicFile(const AtomicFile &)            = delete;
   AtomicFile &operator=(const AtomicFile &) = delete;
   ~AtomicFile();

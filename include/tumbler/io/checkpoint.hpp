@@ -16,8 +16,8 @@
 /// writer rank), /attributes (one HDF5 attribute per scalar), root attributes
 /// tumbler_checkpoint (format version) and writer_ranks.
 #pragma once
-#include <petscsys.h>
 #include <cstdint>
+#include <petscsys.h>
 #include <string>
 #include <vector>
 
@@ -80,7 +80,7 @@ private:
 
 class CheckpointReader {
 public:
-  CheckpointReader() = default;
+  CheckpointReader()                                    = default;
   CheckpointReader(const CheckpointReader &)            = delete;
   CheckpointReader &operator=(const CheckpointReader &) = delete;
   ~CheckpointReader();
@@ -92,15 +92,15 @@ public:
   PetscErrorCode close();
 
   /// Ranks of the run that wrote the file.
-  PetscInt                 writer_ranks() const { return writer_ranks_; }
+  PetscInt writer_ranks() const { return writer_ranks_; }
   /// True when this run has as many ranks as the writer: each rank gets its own rows back.
-  bool                     same_layout() const { return writer_ranks_ == size_; }
+  bool same_layout() const { return writer_ranks_ == size_; }
   /// Names of the arrays in the file (sorted).
   std::vector<std::string> array_names() const;
   bool                     has_array(const std::string &name) const;
   bool                     has_attribute(const std::string &name) const;
   /// Global rows and components of array @p name.
-  PetscErrorCode           array_shape(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
+  PetscErrorCode array_shape(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
 
   /// @brief Collective: this rank's rows of array @p name (rows x components values).
   /// The stored type must match (float64, int64, int32), else PETSC_ERR_FILE_UNEXPECTED.
@@ -119,7 +119,7 @@ private:
   MPI_Comm     comm_ = MPI_COMM_NULL;
   int          rank_ = 0, size_ = 1;
   PetscInt     writer_ranks_ = 0;
-  std::int64_t file_ = -1; ///< HDF5 file id (hid_t)
+  std::int64_t file_         = -1; ///< HDF5 file id (hid_t)
   std::string  path_;
 };
 

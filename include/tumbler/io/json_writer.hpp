@@ -7,9 +7,10 @@
 /// pass through. Misuse (a value without a key inside an object, unbalanced end_*) does not
 /// throw: it is remembered and reported as a PETSc error by finish() or write().
 #pragma once
-#include <petscsys.h>
 #include <cstdint>
+#include <petscsys.h>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace tumbler::io {
@@ -27,13 +28,17 @@ public:
   JsonWriter &key(const std::string &k);
 
   JsonWriter &value(double v); ///< NaN/inf -> null
-  JsonWriter &value(std::int64_t v);
-  JsonWriter &value(int v) { return value(static_cast<std::int64_t>(v)); }
   JsonWriter &value(bool v);
+  /// Any integer type (int, PetscInt, std::size_t, std::int64_t, ...), written exactly.
+  template <class T, std::enable_if_t<std::is_integral<T>::value && !std::is_same<T, bool>::value, int> = 0> JsonWriter &value(T v)
+  {
+    return std::is_signed<T>::value ? value_signed(static_cast<std::int64_t>(v)) : value_unsigned(static_cast<std::uint64_t>(v));
+  }
   JsonWriter &value(const std::string &v);
   JsonWriter &value(const char *v) { return value(std::string(v ? v : "")); }
   JsonWriter &value(const std::vector<double> &v);
   JsonWriter &value(const std::vector<std::int64_t> &v);
+  JsonWriter &value(const std::vector<std::string> &v);
   JsonWriter &null();
 
   /// key(k) then value(v).
@@ -52,15 +57,18 @@ public:
 private:
   struct Level {
     bool object;
-    bool empty = true;
-    bool has_key = false;
+    bool empty     = true;
+    bool has_key   = false;
     bool multiline = false; ///< a child started on its own line
   };
-  void before_value(bool container);
-  void newline(std::size_t depth);
-  void fail(const std::string &why)
+  JsonWriter &value_signed(std::int64_t v);
+  JsonWriter &value_unsigned(std::uint64_t v);
+  void        before_value(bool container);
+  void        newline(std::size_t depth);
+  void        fail(const std::string &why)
   {
-    if (error_.empty()) error_ = why;
+    if (error_.empty())
+      error_ = why;
   }
 
   int                indent_;

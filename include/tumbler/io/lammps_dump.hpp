@@ -13,8 +13,8 @@
 #pragma once
 #include "tumbler/io/particle_table.hpp"
 
-#include <petscsys.h>
 #include <cstdint>
+#include <petscsys.h>
 #include <string>
 #include <vector>
 

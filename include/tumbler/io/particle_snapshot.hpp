@@ -26,7 +26,8 @@ public:
   /// With @p resume (a restart at time @p resume_time [s]) the existing snapshots
   /// basename_000000.h5, ... whose time is <= resume_time stay in the index (the numbering
   /// continues after the last of them; later ones will be overwritten); otherwise the index
-  /// starts empty and old files of the same names are overwritten as the run goes.
+  /// starts empty and old files of the same names are overwritten as the run goes. The XDMF
+  /// index is rewritten at once to list just the kept snapshots.
   PetscErrorCode open(MPI_Comm comm, const std::string &dir, const std::string &basename = "particles", bool resume = false, double resume_time = 0.0);
 
   /// @brief Collective: writes every rank's grains of @p local at @p time [s], step @p step.
@@ -34,11 +35,11 @@ public:
   PetscErrorCode write(double time, PetscInt step, const ParticleTable &local);
 
   /// Number of snapshots in the index (kept from a resumed run plus written).
-  std::size_t        count() const { return entries_.size(); }
+  std::size_t count() const { return entries_.size(); }
   /// Path of the XDMF index.
-  std::string        xdmf_path() const;
+  std::string xdmf_path() const;
   /// Path of snapshot number @p index.
-  std::string        snapshot_path(std::size_t index) const;
+  std::string snapshot_path(std::size_t index) const;
 
 private:
   struct Entry {

@@ -24,7 +24,7 @@ struct ParticleTable {
     const std::size_t n = size();
     return species.size() == n && radius.size() == n && x.size() == 3 * n && v.size() == 3 * n && (!has_omega || w.size() == 3 * n);
   }
-  void        resize(std::size_t n)
+  void resize(std::size_t n)
   {
     id.resize(n);
     species.resize(n);

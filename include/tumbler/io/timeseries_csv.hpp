@@ -7,8 +7,8 @@
 /// leaves every complete row readable. Reals are written in their shortest round-trip
 /// form (NaN as "nan"). The first column is the time [s] used when resuming.
 #pragma once
-#include <petscsys.h>
 #include <cstdio>
+#include <petscsys.h>
 #include <string>
 #include <vector>
 
@@ -16,7 +16,7 @@ namespace tumbler::io {
 
 class TimeSeriesCsv {
 public:
-  TimeSeriesCsv() = default;
+  TimeSeriesCsv()                                 = default;
   TimeSeriesCsv(const TimeSeriesCsv &)            = delete;
   TimeSeriesCsv &operator=(const TimeSeriesCsv &) = delete;
   ~TimeSeriesCsv();
@@ -39,7 +39,7 @@ public:
   bool                            is_open() const { return open_; }
   const std::vector<std::string> &columns() const { return columns_; }
   /// Rows kept from the previous run by a resuming open().
-  std::size_t                     kept_rows() const { return kept_; }
+  std::size_t kept_rows() const { return kept_; }
 
 private:
   MPI_Comm                 comm_ = MPI_COMM_NULL;
