@@ -1,0 +1,8 @@
+# DEM verification tests: analytic answers through the whole solver (restitution, Coulomb
+# sliding, rolling resistance, energy, rotating walls, order of the integrator), bad input,
+# and 1 vs 2 ranks.
+tumbler_test(NAME dem_restitution SOURCES test_restitution.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_friction SOURCES test_friction.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_energy_order SOURCES test_energy_order.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_walls SOURCES test_walls.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_inputs SOURCES test_inputs.cpp LABELS unit MODULES config io dem)
