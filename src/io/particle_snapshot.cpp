@@ -111,26 +111,62 @@ PetscErrorCode ParticleSnapshotWriter::write_xdmf() const
   PetscFunctionReturn(0);
 }
 
+namespace {
+
+std::string numbered(const std::string &dir, const std::string &base, std::size_t index)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%06zu.h5", index);
+  return (dir.empty() ? std::string(".") : dir) + "/" + base + buf;
+}
+
+PetscErrorCode snapshot_info(const std::string &p, SnapshotInfo *info)
+{
+  PetscFunctionBeginUser;
+  H5Id file;
+  PetscCall(detail::open_file(p, PETSC_COMM_SELF, false, &file));
+  for (const char *a : {"time", "step"})
+    PetscCheck(detail::has_attr(file, a), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a particle snapshot: no attribute '%s'", p.c_str(), a);
+  PetscCheck(detail::has_link(file, "id"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a particle snapshot: no dataset /id", p.c_str());
+  std::int64_t step = 0;
+  hsize_t      rows, comps;
+  info->path = p;
+  PetscCall(detail::read_attr(file, "time", &info->time));
+  PetscCall(detail::read_attr(file, "step", &step));
+  PetscCall(detail::dataset_shape(file, "id", &rows, &comps, nullptr, nullptr, nullptr));
+  info->step   = static_cast<PetscInt>(step);
+  info->grains = static_cast<std::int64_t>(rows);
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+PetscErrorCode list_particle_snapshots(const std::string &dir, const std::string &basename, std::vector<SnapshotInfo> *out)
+{
+  PetscFunctionBeginUser;
+  out->clear();
+  for (std::size_t k = 0;; ++k) {
+    const std::string p = numbered(dir, basename, k);
+    if (!file_exists(p))
+      break;
+    SnapshotInfo info;
+    PetscCall(snapshot_info(p, &info));
+    out->push_back(info);
+  }
+  PetscFunctionReturn(0);
+}
+
 // Rank 0: the leading run of existing snapshots with time <= resume_time.
 PetscErrorCode ParticleSnapshotWriter::scan_existing(double resume_time)
 {
   PetscFunctionBeginUser;
   entries_.clear();
-  for (std::size_t k = 0;; ++k) {
-    const std::string p = snapshot_path(k);
-    if (!file_exists(p))
-      break;
-    H5Id file;
-    PetscCall(detail::open_file(p, PETSC_COMM_SELF, false, &file));
-    Entry e{k, 0.0, 0, 0};
-    PetscCall(detail::read_attr(file, "time", &e.time));
-    PetscCall(detail::read_attr(file, "step", &e.step));
-    hsize_t rows, comps;
-    PetscCall(detail::dataset_shape(file, "id", &rows, &comps, nullptr, nullptr, nullptr));
-    e.n = static_cast<std::int64_t>(rows);
-    if (!(e.time <= resume_time))
+  std::vector<SnapshotInfo> found;
+  PetscCall(list_particle_snapshots(dir_, base_, &found));
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    if (!(found[k].time <= resume_time))
       break; // written after the checkpoint: will be overwritten
-    entries_.push_back(e);
+    entries_.push_back({k, found[k].time, static_cast<std::int64_t>(found[k].step), found[k].grains});
   }
   PetscFunctionReturn(0);
 }

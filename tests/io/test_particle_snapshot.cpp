@@ -142,6 +142,13 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
   }
   CHECK(w.count() == 3);
   MPI_Barrier(PETSC_COMM_WORLD);
+  std::vector<SnapshotInfo> list;
+  REQUIRE(list_particle_snapshots(out, "particles", &list) == 0);
+  REQUIRE(list.size() == 3);
+  CHECK(list[1].path == w.snapshot_path(1));
+  CHECK(list[2].time == 0.5 + 1.0 / 3.0);
+  CHECK(list[2].step == 200);
+  CHECK(list[0].grains == 4 * size + 3 * size * (size - 1) / 2);
   for (const auto &e : std::filesystem::directory_iterator(out))
     CHECK(e.path().filename().string()[0] != '.'); // no temporaries left
   CHECK(rank0_python_check(dir, xdmf_check, {w.xdmf_path(), want}));

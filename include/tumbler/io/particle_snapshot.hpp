@@ -13,6 +13,7 @@
 #pragma once
 #include "tumbler/io/particle_table.hpp"
 
+#include <cstdint>
 #include <petscsys.h>
 #include <string>
 #include <vector>
@@ -58,6 +59,18 @@ private:
   std::vector<Entry> entries_;
   std::size_t        next_ = 0;
 };
+
+/// @brief What the analysis tool needs to pick snapshots without reading them.
+struct SnapshotInfo {
+  std::string  path;
+  double       time   = 0; ///< [s]
+  PetscInt     step   = 0;
+  std::int64_t grains = 0;
+};
+
+/// @brief Lists dir/<basename>_000000.h5, _000001.h5, ... up to the first missing number
+/// (serial; reads only attributes and sizes). Errors if one of them is not a snapshot.
+PetscErrorCode list_particle_snapshots(const std::string &dir, const std::string &basename, std::vector<SnapshotInfo> *out);
 
 /// @brief Reads a snapshot written by ParticleSnapshotWriter on any number of ranks (serial).
 /// @param time its time attribute [s] (may be null); @param step its step (may be null).
