@@ -747,6 +747,7 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   const double rho = p_.density, dt = p_.dt, V = h_[0] * h_[1] * h_[2];
   t_last_     = t + dt;
   omega_last_ = omega;
+  double w0 = MPI_Wtime();
   PetscCall(PetscLogStagePush(stage_momentum));
   PetscCall(PetscLogEventBegin(event_momentum, 0, 0, 0, 0));
   if (momentum_dirty_) PetscCall(assemble_momentum());
@@ -761,6 +762,7 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   PetscCall(PetscLogEventEnd(event_momentum, 0, 0, 0, 0));
   PetscCall(PetscLogStagePop());
 
+  double w1 = MPI_Wtime();
   PetscCall(PetscLogStagePush(stage_pressure));
   PetscCall(PetscLogEventBegin(event_pressure, 0, 0, 0, 0));
   if (pressure_dirty_) PetscCall(assemble_pressure());
@@ -823,6 +825,8 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   stepped_ = true;
   PetscCall(PetscLogEventEnd(event_project, 0, 0, 0, 0));
   PetscCall(PetscLogStagePop());
+  stats_.t_momentum = w1 - w0;
+  stats_.t_pressure = MPI_Wtime() - w1;
   PetscCheck(std::isfinite(stats_.cfl) && stats_.cfl <= 1.0, comm_, PETSC_ERR_FP, "fluid step at t = %g s went unstable: CFL max|u| dt/h = %g > 1 (-fluid_dt = %g s); reduce -fluid_dt", t + dt, stats_.cfl, dt);
   PetscFunctionReturn(0);
 }

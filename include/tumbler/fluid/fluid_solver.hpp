@@ -54,6 +54,7 @@ struct StepStats {
   double   div_l2  = 0;   ///< volume-weighted L2 norm of the same [1/s]
   double   div_star_max = 0; ///< the same for the predicted velocity u*, before projection [1/s]
   double   cfl     = 0;   ///< max |u_c| dt / h_c after the step
+  double   t_momentum = 0, t_pressure = 0; ///< wall time of the predictor and of the pressure solve + projection [s]
 };
 
 class FluidSolver {
