@@ -3,7 +3,7 @@ project(tumbler VERSION 0.1.0 LANGUAGES C CXX)
 
 # tumbler: coupled CFD-DEM for granular mixtures in rotating drums, on PETSc.
 # Module dependency order (checked by tests/app/module_order.cmake):
-#   config <- io <- analysis ; config <- dem ; config <- fluid ; dem + fluid <- coupling ;
+#   config <- io <- analysis ; io <- dem (checkpoints) ; config <- fluid ; dem + fluid <- coupling ;
 #   everything <- app
 
 set(CMAKE_CXX_STANDARD 17)
@@ -49,7 +49,7 @@ endfunction()
 tumbler_module(config)
 tumbler_module(io DEPENDS config)
 tumbler_module(analysis DEPENDS config io)
-tumbler_module(dem DEPENDS config)
+tumbler_module(dem DEPENDS config io)
 tumbler_module(fluid DEPENDS config)
 tumbler_module(coupling DEPENDS config dem fluid)
 tumbler_module(app DEPENDS config analysis io dem fluid coupling)

@@ -1,6 +1,7 @@
 #include "tumbler/app/simulation.hpp"
 #include "tumbler/config/error.hpp"
 #include "tumbler/io/atomic_file.hpp"
+#include "tumbler/io/checkpoint.hpp"
 #include "tumbler/io/json_writer.hpp"
 #include "tumbler/io/particle_csv.hpp"
 
@@ -42,7 +43,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   } else {
     PetscCall(dem_.insert_random(r_.seed));
   }
-  PetscCall(dem_.initialize());
+  if (!resume) PetscCall(dem_.initialize()); // a restart takes forces and history from the file
   const std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
                                       "neighbor_rebuilds", "wall_seconds"};
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
@@ -185,8 +186,43 @@ PetscErrorCode Simulation::write_snapshot()
   times_.output += now() - t0;
   PetscFunctionReturn(0);
 }
-PetscErrorCode Simulation::write_checkpoint() { return 0; }
-PetscErrorCode Simulation::read_checkpoint(const std::string &) { return 0; }
+// A checkpoint holds the DEM state and where the run is; the time series and snapshots on
+// disk are resumed from the checkpoint's time (later rows are dropped).
+PetscErrorCode Simulation::write_checkpoint()
+{
+  io::CheckpointWriter w;
+  PetscFunctionBeginUser;
+  const double t0 = now();
+  PetscCall(w.add_attribute("run_step", (std::int64_t)step_));
+  PetscCall(w.add_attribute("run_n_settle", (std::int64_t)n_settle_));
+  PetscCall(w.add_attribute("run_dem_dt", p_.dt));
+  PetscCall(w.add_attribute("run_time", time_of(step_)));
+  PetscCall(dem_.write_state(&w));
+  PetscCall(w.write(comm_, r_.output_dir + "/checkpoint.h5"));
+  times_.output += now() - t0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::read_checkpoint(const std::string &path)
+{
+  io::CheckpointReader rd;
+  std::int64_t         step = 0, n_settle = 0;
+  double               dt = 0;
+  PetscFunctionBeginUser;
+  PetscCall(rd.open(comm_, path));
+  PetscCall(rd.read_attribute("run_step", &step));
+  PetscCall(rd.read_attribute("run_n_settle", &n_settle));
+  PetscCall(rd.read_attribute("run_dem_dt", &dt));
+  TUMBLER_CHECK_INPUT(dt == p_.dt, "-restart: the checkpoint was written with -dem_dt %g s, this run has %g s", dt, p_.dt);
+  PetscCall(dem_.read_state(rd));
+  PetscCall(rd.close());
+  step_     = step;
+  // the settling phase of the original run fixes t = 0; the end time is counted from it
+  n_total_  = n_settle + (n_total_ - n_settle_);
+  n_settle_ = n_settle;
+  TUMBLER_CHECK_INPUT(step_ <= n_total_, "-restart: the checkpoint is at t = %g s, past the end of this run (-t_end %g s)", time_of(step_), r_.t_end);
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode Simulation::destroy()
 {

@@ -337,6 +337,7 @@ PetscErrorCode DemSolver::pack_history()
 {
   SwarmView s;
   PetscFunctionBeginUser;
+  if (history_in_slots_) PetscFunctionReturn(0); // restored from a checkpoint: the slots are the record
   PetscCall(swarm_get_view(sw_, &s));
   const PetscInt K = p_.history_slots;
   for (PetscInt i = 0; i < n_local_; ++i) s.history_count[i] = 0;
@@ -515,6 +516,7 @@ PetscErrorCode DemSolver::rebuild()
   PetscCall(swarm_get_view(sw_, &s));
   build_pairs(s.x, s.radius, s.id, n_local_, s.n, p_.skin, p_.max_radius(), grid_, &pairs_);
   PetscCall(unpack_history(s));
+  history_in_slots_ = false;
   std::memcpy(s.x_ref, s.x, 3 * sizeof(double) * n_local_);
   PetscCall(swarm_restore_view(sw_, &s));
   PetscCall(PetscLogEventEnd(log.neighbor, 0, 0, 0, 0));

@@ -15,6 +15,7 @@
 #include "tumbler/dem/neighbor_list.hpp"
 #include "tumbler/dem/slab_ghosts.hpp"
 #include "tumbler/dem/swarm_fields.hpp"
+#include "tumbler/io/checkpoint.hpp"
 #include "tumbler/io/particle_table.hpp"
 
 #include <petscdmda.h>
@@ -79,6 +80,13 @@ public:
   /// x-slab ownership in cells of the cell DMDA (restored from a checkpoint to continue exactly).
   const std::vector<PetscInt> &slab_cells() const { return lx_; }
   PetscErrorCode set_slab_cells(const std::vector<PetscInt> &lx);
+  /// Adds the whole state (every swarm field of the local grains, history packed, the slab
+  /// layout) to a checkpoint and marks the list stale, so that the run that continues and
+  /// the run restarted from the file take the same path.
+  PetscErrorCode write_state(io::CheckpointWriter *w);
+  /// Restores what write_state wrote (on the same rank count: exactly). Call instead of
+  /// add() + initialize(): forces and history come from the file.
+  PetscErrorCode read_state(const io::CheckpointReader &r);
   DemLog log{};
 
 private:
@@ -104,6 +112,7 @@ private:
   CellGrid              grid_;
   SlabGhosts            ghosts_;
   bool                  force_rebuild_ = true;
+  bool                  history_in_slots_ = false; ///< slots hold the history (after add/read_state), not pairs_
   PetscInt64            rebuilds_ = 0;
   double                omega_now_ = 0;
 };

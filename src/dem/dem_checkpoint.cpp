@@ -1,0 +1,101 @@
+// The DEM's part of a checkpoint: every swarm field of the local grains, bit for bit.
+#include "tumbler/config/error.hpp"
+#include "tumbler/config/options.hpp"
+#include "tumbler/dem/dem_solver.hpp"
+
+#include <cstring>
+
+namespace tumbler::dem {
+
+static_assert(sizeof(PetscInt) == sizeof(std::int32_t), "checkpoints store PetscInt fields as int32");
+
+PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(pack_history());
+  PetscCall(swarm_get_view(sw_, &s));
+  const PetscInt n = n_local_, K = p_.history_slots;
+  PetscCall(w->add_array("dem_id", s.id, n, 1));
+  PetscCall(w->add_array("dem_species", (const std::int32_t *)s.species, n, 1));
+  PetscCall(w->add_array("dem_radius", s.radius, n, 1));
+  PetscCall(w->add_array("dem_mass", s.mass, n, 1));
+  PetscCall(w->add_array("dem_position", s.x, n, 3));
+  PetscCall(w->add_array("dem_velocity", s.v, n, 3));
+  PetscCall(w->add_array("dem_omega", s.w, n, 3));
+  PetscCall(w->add_array("dem_force", s.f, n, 3));
+  PetscCall(w->add_array("dem_torque", s.t, n, 3));
+  PetscCall(w->add_array("dem_wall_history", s.wall_history, n, 9));
+  PetscCall(w->add_array("dem_history_count", (const std::int32_t *)s.history_count, n, 1));
+  PetscCall(w->add_array("dem_history_partner", s.history_partner, n, K));
+  PetscCall(w->add_array("dem_history_stretch", s.history_stretch, n, 3 * K));
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCall(w->add_attribute("dem_history_slots", (std::int64_t)K));
+  PetscCall(w->add_attribute("dem_slab_cells", options::format_list(lx_)));
+  PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
+  request_rebuild();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
+{
+  std::vector<std::int64_t> id, partner;
+  std::vector<std::int32_t> species, count;
+  std::vector<double>       radius, mass, x, v, w, f, t, wh, stretch;
+  std::int64_t              K = 0, rebuilds = 0;
+  std::string               slabs;
+  PetscFunctionBeginUser;
+  PetscCall(r.read_attribute("dem_history_slots", &K));
+  TUMBLER_CHECK_INPUT(K == p_.history_slots, "-restart: the checkpoint has %lld history slots per grain but -dem_history_slots is %" PetscInt_FMT, (long long)K,
+                      p_.history_slots);
+  PetscCall(r.read_array("dem_id", &id));
+  PetscCall(r.read_array("dem_species", &species));
+  PetscCall(r.read_array("dem_radius", &radius));
+  PetscCall(r.read_array("dem_mass", &mass));
+  PetscCall(r.read_array("dem_position", &x));
+  PetscCall(r.read_array("dem_velocity", &v));
+  PetscCall(r.read_array("dem_omega", &w));
+  PetscCall(r.read_array("dem_force", &f));
+  PetscCall(r.read_array("dem_torque", &t));
+  PetscCall(r.read_array("dem_wall_history", &wh));
+  PetscCall(r.read_array("dem_history_count", &count));
+  PetscCall(r.read_array("dem_history_partner", &partner));
+  PetscCall(r.read_array("dem_history_stretch", &stretch));
+  PetscCall(r.read_attribute("dem_rebuilds", &rebuilds));
+  PetscCall(r.read_attribute("dem_slab_cells", &slabs));
+  const PetscInt n = (PetscInt)id.size();
+  for (auto sp : species)
+    TUMBLER_CHECK_INPUT(sp >= 0 && sp < (int)p_.species.size(), "-restart: the checkpoint has grains of species %d but only %zu species are defined", sp, p_.species.size());
+  if (r.same_layout()) {
+    std::vector<PetscInt> lx;
+    PetscCall(options::parse_int_list("dem_slab_cells", slabs, &lx));
+    PetscCall(set_slab_cells(lx));
+  }
+  PetscCall(DMSwarmSetLocalSizes(sw_, n, 1024));
+  SwarmView s;
+  PetscCall(swarm_get_view(sw_, &s));
+  auto copy = [n](void *dst, const void *src, size_t rec) { std::memcpy(dst, src, rec * n); };
+  copy(s.id, id.data(), sizeof(std::int64_t));
+  copy(s.species, species.data(), sizeof(PetscInt));
+  copy(s.radius, radius.data(), sizeof(double));
+  copy(s.mass, mass.data(), sizeof(double));
+  copy(s.x, x.data(), 3 * sizeof(double));
+  copy(s.x_ref, x.data(), 3 * sizeof(double));
+  copy(s.v, v.data(), 3 * sizeof(double));
+  copy(s.w, w.data(), 3 * sizeof(double));
+  copy(s.f, f.data(), 3 * sizeof(double));
+  copy(s.t, t.data(), 3 * sizeof(double));
+  copy(s.wall_history, wh.data(), 9 * sizeof(double));
+  copy(s.history_count, count.data(), sizeof(PetscInt));
+  copy(s.history_partner, partner.data(), K * sizeof(std::int64_t));
+  copy(s.history_stretch, stretch.data(), 3 * K * sizeof(double));
+  PetscCall(swarm_restore_view(sw_, &s));
+  n_local_  = n;
+  rebuilds_ = rebuilds;
+  pairs_    = PairList{};
+  history_in_slots_ = true;
+  request_rebuild();
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::dem
