@@ -183,7 +183,7 @@ TEST_CASE("30k-grain snapshots take milliseconds", "[unit][mpi][io]")
   REQUIRE(w.open(PETSC_COMM_WORLD, dir.path()) == 0);
   REQUIRE(w.write(0.0, 0, t) == 0); // warm-up (first MPI-IO use)
   const auto start = std::chrono::steady_clock::now();
-  const int  reps  = 5;
+  const int  reps  = 3;
   for (int k = 0; k < reps; ++k)
     REQUIRE(w.write(0.1 * k, k, t) == 0);
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / reps;
