@@ -16,7 +16,7 @@ PetscErrorCode drum_set_from_options(DrumGeometry *drum)
   char      centre[256];
   PetscBool set = PETSC_FALSE;
   std::snprintf(centre, sizeof centre, "%s", options::format_list(std::vector<double>{drum->cx, drum->cy}).c_str());
-  PetscOptionsBegin(PETSC_COMM_WORLD, "drum_", "Drum geometry (axis along z, end caps at z = 0 and W)", "drum");
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Drum geometry (axis along z, end caps at z = 0 and W)", "drum");
   PetscCall(PetscOptionsReal("-drum_radius", help("inner radius R", "m").c_str(), "", drum->radius, &drum->radius, nullptr));
   PetscCall(PetscOptionsReal("-drum_length", help("axial length W", "m").c_str(), "", drum->length, &drum->length, nullptr));
   PetscCall(PetscOptionsReal("-drum_rpm", help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", drum->rpm, &drum->rpm, nullptr));
@@ -63,7 +63,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscFunctionBeginUser;
   PetscCall(drum_set_from_options(&p->drum));
 
-  PetscOptionsBegin(PETSC_COMM_WORLD, "lacey_", "Lacey mixing index (tracer = species 0)", "analysis");
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
   PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->lacey.cell, &p->lacey.cell, nullptr));
   PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->lacey.min_count, &p->lacey.min_count, nullptr));
   PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "", p->lacey.layer, &p->lacey.layer, nullptr));
@@ -72,7 +72,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(check_range("-lacey_layer", p->lacey.layer, Range::non_negative(), "m"));
   PetscCall(options::check_int_range("-lacey_min_count", p->lacey.min_count, 1, PETSC_MAX_INT));
 
-  PetscOptionsBegin(PETSC_COMM_WORLD, "vortex_", "Averaged velocity fields and Gamma1/Gamma2 vortex cores (Graftieaux et al. 2001)", "analysis");
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Averaged velocity fields and Gamma1/Gamma2 vortex cores (Graftieaux et al. 2001)", "analysis");
   PetscCall(PetscOptionsReal("-vortex_grid", help("spacing of the x-y grid of the averaged velocity; 0 = 1 d", "m").c_str(), "", p->vortex.grid, &p->vortex.grid, nullptr));
   PetscCall(PetscOptionsInt("-vortex_halfwidth", help("half-width k of the Gamma neighbourhood", "grid cells").c_str(), "", p->vortex.halfwidth, &p->vortex.halfwidth, nullptr));
   PetscCall(choose(PetscOptionsObject, "-vortex_neighbourhood", "shape of the Gamma neighbourhood", neighbourhood_registry(), &p->vortex.shape));
@@ -90,7 +90,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
 
   char      out[PETSC_MAX_PATH_LEN] = "", png[PETSC_MAX_PATH_LEN] = "", vf[PETSC_MAX_PATH_LEN] = "", tmap[1024] = "", fit[PETSC_MAX_PATH_LEN] = "";
   PetscBool tmap_set = PETSC_FALSE;
-  PetscOptionsBegin(PETSC_COMM_WORLD, "analysis_", "tumbler-analyze: inputs, contacts and outputs", "analysis");
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "tumbler-analyze: inputs, contacts and outputs", "analysis");
   PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based)", "", p->heavy_species, &p->heavy_species, nullptr));
   PetscCall(PetscOptionsReal("-analysis_contact_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "", p->contact_factor, &p->contact_factor, nullptr));
   PetscCall(PetscOptionsReal("-analysis_grain_diameter", help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean of the first snapshot", "m").c_str(), "", p->grain_diameter, &p->grain_diameter, nullptr));
@@ -118,7 +118,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   p->velocity_field = vf;
   p->fit.table      = fit;
 
-  PetscOptionsBegin(PETSC_COMM_WORLD, "fit_", "Fluid for Re_g = rho_f omega R d / mu_f when the run table gives omega", "analysis");
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid for Re_g = rho_f omega R d / mu_f when the run table gives omega", "analysis");
   PetscCall(PetscOptionsReal("-fit_fluid_density", help("fluid density rho_f", "kg/m^3").c_str(), "", p->fit.fluid_density, &p->fit.fluid_density, nullptr));
   PetscCall(PetscOptionsReal("-fit_fluid_viscosity", help("fluid viscosity mu_f", "Pa s").c_str(), "", p->fit.fluid_viscosity, &p->fit.fluid_viscosity, nullptr));
   PetscOptionsEnd();

@@ -5,3 +5,22 @@ tumbler_test(NAME analysis_fit SOURCES test_fit.cpp LABELS unit MODULES config i
 tumbler_test(NAME analysis_pipeline SOURCES test_pipeline.cpp LABELS unit MODULES config io analysis)
 tumbler_test(NAME analysis_parallel SOURCES test_parallel.cpp LABELS unit MODULES config io analysis)
 tumbler_test(NAME analysis_parallel SOURCES test_parallel.cpp RANKS 2 LABELS mpi MODULES config io analysis)
+tumbler_test(NAME analysis_options SOURCES test_options.cpp LABELS unit MODULES config io analysis)
+# End-to-end check of the executable (it links libtumbler, i.e. every module).
+# The check and tools/analysis_plots.py need numpy and matplotlib (Debian's python3-numpy,
+# python3-matplotlib): take the first python3 that imports both, the system one first.
+if(NOT TUMBLER_PYTHON3)
+  find_program(_py_system NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(_py_path NAMES python3)
+  foreach(py ${_py_system} ${_py_path})
+    execute_process(COMMAND ${py} -c "import numpy, matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(TUMBLER_PYTHON3 ${py} CACHE FILEPATH "python3 with numpy and matplotlib")
+      break()
+    endif()
+  endforeach()
+endif()
+if(TARGET tumbler-analyze AND TUMBLER_PYTHON3)
+  add_test(NAME analysis_cli COMMAND ${TUMBLER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.py $<TARGET_FILE:tumbler-analyze> ${CMAKE_SOURCE_DIR} ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+  set_tests_properties(analysis_cli PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 120)
+endif()

@@ -1,0 +1,52 @@
+#include <catch2/catch.hpp>
+#include "analysis_test_util.hpp"
+#include "tumbler/analysis/analysis_options.hpp"
+
+using namespace tumbler::analysis;
+
+static void set(const char *k, const char *v) { PetscOptionsSetValue(nullptr, k, v); }
+
+TEST_CASE("analysis options are read under their documented names and checked", "[unit][analysis][options]")
+{
+  set("-drum_radius", "0.05");
+  set("-drum_center", "0.001,-0.002");
+  set("-lacey_cell", "0.004");
+  set("-lacey_min_count", "7");
+  set("-vortex_frame", "drum");
+  set("-vortex_neighbourhood", "disc");
+  set("-vortex_halfwidth", "3");
+  set("-analysis_heavy_species", "1");
+  set("-analyze_type_map", "1,0");
+  set("-o", "out.json");
+  AnalysisParams p;
+  REQUIRE(analysis_set_from_options(&p) == 0);
+  CHECK(p.drum.radius == 0.05);
+  CHECK(p.drum.cx == 0.001);
+  CHECK(p.drum.cy == -0.002);
+  CHECK(p.lacey.cell == 0.004);
+  CHECK(p.lacey.min_count == 7);
+  CHECK(p.vortex.frame == Frame::drum);
+  CHECK(p.vortex.shape == Neighbourhood::disc);
+  CHECK(p.vortex.halfwidth == 3);
+  CHECK(p.heavy_species == 1);
+  CHECK(p.type_to_species == std::vector<int>{1, 0});
+  CHECK(p.output == "out.json");
+
+  tumbler::analysis::testing::ErrorCapture cap;
+  set("-vortex_frame", "rotating");
+  CHECK(analysis_set_from_options(&p) == PETSC_ERR_USER_INPUT);
+  CHECK(cap.message().find("valid choices: lab, drum") != std::string::npos);
+  set("-vortex_frame", "lab");
+  cap.clear();
+  set("-lacey_cell", "-1");
+  CHECK(analysis_set_from_options(&p) == PETSC_ERR_USER_INPUT);
+  INFO(cap.message());
+  CHECK(cap.message().find("-lacey_cell = -1") != std::string::npos);
+  set("-lacey_cell", "0");
+  cap.clear();
+  set("-drum_center", "1");
+  CHECK(analysis_set_from_options(&p) == PETSC_ERR_USER_INPUT);
+  CHECK(cap.message().find("-drum_center") != std::string::npos);
+  for (const char *k : {"-drum_radius", "-drum_center", "-lacey_cell", "-lacey_min_count", "-vortex_frame", "-vortex_neighbourhood", "-vortex_halfwidth", "-analysis_heavy_species", "-analyze_type_map", "-o"})
+    PetscOptionsClearValue(nullptr, k);
+}
