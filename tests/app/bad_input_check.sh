@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Every bad input stops before any work with a message that names the option (and the range).
+# Args: tumbler-executable
+set -uo pipefail
+exe=$1
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+pass=0 fail=0
+expect() { # expected-text option...
+  local want=$1; shift
+  if "$exe" -output_dir "$d/out" "$@" > "$d/log" 2>&1; then
+    echo "FAIL: '$*' was accepted"; fail=$((fail+1)); return
+  fi
+  if grep -q -- "$want" "$d/log"; then pass=$((pass+1)); else echo "FAIL: '$*' did not say '$want':"; grep -m3 "ERROR" "$d/log"; fail=$((fail+1)); fi
+  if [ -e "$d/out/timeseries.csv" ]; then echo "FAIL: '$*' wrote outputs before failing"; fail=$((fail+1)); fi
+}
+expect "-drum_radius = -1. m is out of range: allowed (0, inf]" -drum_radius -1
+expect "-dem_dt = 0.001 s is too large" -dem_dt 1e-3
+expect "must lie in (0, 5.967e-05] s" -dem_dt 1e-3
+expect "-species_density: species 1 has density -5" -species_density 7803,-5
+expect "-species_diameter: species 0 has diameter 0" -species_diameter 0,0.002
+expect "-species_count: species 1 has count -3" -species_count 10,-3
+expect "more than random close packing" -species_count 100000,100000
+expect "valid choices: hertz" -contact_normal_type hooke
+expect "valid choices: cdt, none" -contact_rolling_type epsd
+expect "-contact_restitution = 1.5" -contact_restitution 1.5
+expect "either -t_end or -revolutions" -t_end 1 -revolutions 2
+expect "-gravity needs 3 components" -gravity 0,-9.81
+expect "-fluid: unknown value" -fluid water
+expect "same number of species" -species_density 7803,1382,2363
+expect "cannot open" -particles_init "$d/missing.csv"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
