@@ -83,7 +83,8 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(check_range("-dem_max_overlap", r->max_overlap, Range::open_closed(0.0, 1.0), "-"));
   TUMBLER_CHECK_INPUT(r->particles == "dem" || r->particles == "none", "-particles: unknown value '%s'; valid choices: dem, none", r->particles.c_str());
   TUMBLER_CHECK_INPUT(r->fluid == "none" || r->fluid == "navier_stokes", "-fluid: unknown value '%s'; valid choices: none, navier_stokes", r->fluid.c_str());
-  TUMBLER_CHECK_INPUT(!(r->particles == "none" && r->fluid == "none"), "-particles none with -fluid none leaves nothing to simulate");
+  if (r->particles == "none" && r->fluid == "none") r->fluid = "navier_stokes"; // the fluid alone
+
   if (!r->particles_init.empty() && !r->settle_set) r->settle_time = 0.0;
   PetscFunctionReturn(0);
 }

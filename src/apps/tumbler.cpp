@@ -2,7 +2,11 @@
 // With no options it runs a small dry binary drum (see README.md) into ./tumbler-output.
 #include "tumbler/app/run_params.hpp"
 #include "tumbler/app/simulation.hpp"
+#include "tumbler/app/run_fluid_only.hpp"
+#include "tumbler/config/error.hpp"
 #include "tumbler/dem/dem_params.hpp"
+#include "tumbler/fluid/fluid_params.hpp"
+#include "tumbler/io/atomic_file.hpp"
 
 static const char help[] = "tumbler: CFD-DEM of granular mixtures in rotating drums, dry or submerged.\n"
                            "Every option is listed below with its unit and default; -options_file F reads a case file.\n";
@@ -17,7 +21,18 @@ int main(int argc, char **argv)
   PetscCall(tumbler::dem::dem_params_from_options(&p));
   PetscBool help_only = PETSC_FALSE;
   PetscCall(PetscOptionsHasHelp(nullptr, &help_only));
-  if (!help_only) {
+  // Skip what a scene doesn't need: a dry run builds no fluid objects, a fluid-only run no swarm.
+  tumbler::fluid::FluidParams fp;
+  if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius()));
+  if (help_only) {
+  } else if (r.particles == "none") {
+    int rank;
+    PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+    if (rank == 0) PetscCall(tumbler::io::ensure_directory(r.output_dir));
+    PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
+    PetscCall(tumbler::run_fluid_only(PETSC_COMM_WORLD, r.drum, fp, r.gravity, r.t_end, r.spinup_time, r.output_dir));
+  } else {
+    TUMBLER_CHECK_INPUT(r.fluid == "none", "-fluid %s with -particles dem: the coupled CFD-DEM step is not built yet (coupling module); run dry (-fluid none) or the fluid alone (-particles none)", r.fluid.c_str());
     tumbler::app::Simulation sim;
     PetscCall(sim.setup(PETSC_COMM_WORLD, r, p));
     PetscCall(sim.run());
