@@ -41,7 +41,10 @@ PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const flu
       double l2, li, ke;
       PetscCall(s.velocity_error(solid, t1, om, &l2, &li, nullptr));
       PetscCall(s.kinetic_energy(&ke));
-      if (csv) std::fprintf(csv, "%.6f,%.6g,%.6e,%.6e,%d,%d,%.3e,%.3f\n", t1, om, l2 / std::max(uw, 1e-300), ke, (int)s.stats().pressure_its, (int)s.stats().momentum_its, s.stats().div_max, MPI_Wtime() - w0);
+      if (csv) {
+        std::fprintf(csv, "%.6f,%.6g,%.6e,%.6e,%d,%d,%.3e,%.3f\n", t1, om, l2 / std::max(uw, 1e-300), ke, (int)s.stats().pressure_its, (int)s.stats().momentum_its, s.stats().div_max, MPI_Wtime() - w0);
+        std::fflush(csv);
+      }
     }
     if (write && snap_every && ((n + 1) % snap_every == 0 || last)) PetscCall(s.write_hdf5(output_dir, snap++, t1));
   }

@@ -9,7 +9,7 @@ using namespace tumbler::fluid;
 
 namespace {
 struct Result {
-  double umax, perr;
+  double umax, perr, gperr;
 };
 
 PetscErrorCode run(MPI_Comm comm, Result *r)
@@ -74,6 +74,23 @@ PetscErrorCode run(MPI_Comm comm, Result *r)
   PetscCall(VecMin(q, nullptr, &qmin));
   r->perr = (qmax - qmin) / (p.density * gy * drum.radius);
   PetscCall(VecDestroy(&q));
+  // the gradient handed to the coupling (buoyancy) is grad p = rho g
+  Vec gp;
+  PetscCall(s.pressure_gradient(&gp));
+  {
+    const PetscScalar ****a;
+    PetscInt             xs, ys, zs, xm, ym, zm;
+    PetscCall(DMDAGetCorners(s.dm_vector(), &xs, &ys, &zs, &xm, &ym, &zm));
+    PetscCall(DMDAVecGetArrayDOFRead(s.dm_vector(), gp, &a));
+    double e = 0;
+    for (PetscInt k = zs; k < zs + zm; ++k)
+      for (PetscInt j = ys; j < ys + ym; ++j)
+        for (PetscInt i = xs; i < xs + xm; ++i)
+          for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(a[k][j][i][c] - p.density * g[c]));
+    PetscCall(DMDAVecRestoreArrayDOFRead(s.dm_vector(), gp, &a));
+    PetscCall(MPIU_Allreduce(&e, &r->gperr, 1, MPI_DOUBLE, MPI_MAX, comm));
+    r->gperr /= p.density * gy;
+  }
   PetscCall(VecDestroy(&eps));
   PetscCall(VecDestroy(&beta));
   PetscCall(s.destroy());
@@ -85,9 +102,10 @@ TEST_CASE("fluid at rest under gravity stays at rest with a hydrostatic pressure
 {
   Result r;
   REQUIRE(run(PETSC_COMM_WORLD, &r) == 0);
-  PetscPrintf(PETSC_COMM_WORLD, "hydrostatics: max |u| = %.3e m/s, spread of p + rho g y = %.3e rho g R\n", r.umax, r.perr);
+  PetscPrintf(PETSC_COMM_WORLD, "hydrostatics: max |u| = %.3e m/s, spread of p + rho g y = %.3e rho g R, max |grad p - rho g| = %.3e rho g\n", r.umax, r.perr, r.gperr);
   CHECK(r.umax < 1e-10);  // the issue's bound on the spurious velocity
   CHECK(r.perr < 1e-12);  // gravity is carried by the pressure: p0 - rho g y to round-off
+  CHECK(r.gperr < 1e-10); // pressure_gradient() returns rho g
   if (fluid_test::comm_size(PETSC_COMM_WORLD) > 1) {
     Result rs;
     REQUIRE(run(PETSC_COMM_SELF, &rs) == 0);

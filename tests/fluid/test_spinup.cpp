@@ -13,7 +13,7 @@ using namespace tumbler::fluid;
 
 namespace {
 struct Result {
-  double e_early, e_final, div, ke, ke_exact;
+  double e_early, e_final, div, ke, ke_exact, grad_err;
 };
 
 PetscErrorCode run(MPI_Comm comm, double t_end, Result *r)
@@ -58,6 +58,31 @@ PetscErrorCode run(MPI_Comm comm, double t_end, Result *r)
           if (s.in_fluid(x[0], x[1])) r->ke_exact += 0.5 * p.density * om * om * (x[0] * x[0] + x[1] * x[1]) * h[0] * h[1] * h[2];
         }
   }
+  // velocity gradient of solid-body rotation: du/dy = -omega, dv/dx = omega, the rest 0 (cells away from the wall)
+  Vec grad;
+  PetscCall(s.velocity_gradient(&grad));
+  {
+    const PetscScalar *a;
+    PetscInt           xs, ys, zs, xm, ym, zm;
+    double             h[3], e = 0;
+    s.spacing(h);
+    PetscCall(DMDAGetCorners(s.dm(), &xs, &ys, &zs, &xm, &ym, &zm));
+    PetscCall(VecGetArrayRead(grad, &a));
+    size_t q = 0;
+    for (PetscInt k = zs; k < zs + zm; ++k)
+      for (PetscInt j = ys; j < ys + ym; ++j)
+        for (PetscInt i = xs; i < xs + xm; ++i, q += 9) {
+          double x[3];
+          s.cell_centre(i, j, k, x);
+          if (std::hypot(x[0], x[1]) > drum.radius - 3 * h[0]) continue;
+          const double ex[9] = {0, -om, 0, om, 0, 0, 0, 0, 0};
+          for (int c = 0; c < 9; ++c) e = std::max(e, std::fabs(a[q + c] - ex[c]));
+        }
+    PetscCall(VecRestoreArrayRead(grad, &a));
+    PetscCall(MPIU_Allreduce(&e, &r->grad_err, 1, MPI_DOUBLE, MPI_MAX, comm));
+    r->grad_err /= om;
+  }
+  PetscCall(VecDestroy(&grad));
   PetscCall(s.destroy());
   PetscFunctionReturn(0);
 }
@@ -77,9 +102,10 @@ TEST_CASE("the fluid-filled paper drum spins up to solid-body rotation", "[verif
   }
   Result r;
   REQUIRE(run(PETSC_COMM_WORLD, 1.0, &r) == 0);
-  PetscPrintf(PETSC_COMM_WORLD, "spin-up: L2 error / (omega R) after 0.05 s = %.4e, after 1 s = %.4e; max div %.2e; KE %.6e J vs solid body %.6e J\n", r.e_early, r.e_final, r.div, r.ke, r.ke_exact);
+  PetscPrintf(PETSC_COMM_WORLD, "spin-up: L2 error / (omega R) after 0.05 s = %.4e, after 1 s = %.4e; max div %.2e; KE %.6e J vs solid body %.6e J; velocity gradient error %.2e omega\n", r.e_early, r.e_final, r.div, r.ke, r.ke_exact, r.grad_err);
   CHECK(r.e_early > 0.05);  // it did start from rest
   CHECK(r.e_final < 0.01);  // the issue's bound: 1 % of the wall speed
   CHECK(r.e_final < 1e-4);  // measured ~1e-6: solid-body rotation is linear, the IB interpolation is exact for it
   CHECK(fluid_test::rel_diff(r.ke, r.ke_exact) < 1e-4);
+  CHECK(r.grad_err < 1e-3); // velocity_gradient() on the rotating fluid (error ~ the spin-up residual)
 }
