@@ -6,3 +6,5 @@ tumbler_test(NAME dem_friction SOURCES test_friction.cpp LABELS verification MOD
 tumbler_test(NAME dem_energy_order SOURCES test_energy_order.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_walls SOURCES test_walls.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_inputs SOURCES test_inputs.cpp LABELS unit MODULES config io dem)
+tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 2 LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES config io dem)
