@@ -650,6 +650,12 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             }
           }
           r += -rho * ef * A + T;
+          // known wall values enter only next to the box walls and the caps
+          const bool near_wall = I[0] == 0 || I[1] == 0 || I[2] == 0 || I[0] >= n_[0] - 2 || I[1] >= n_[1] - 2 || I[2] >= n_[2] - 2;
+          if (!near_wall) {
+            rhs[k][j][i][c] = r;
+            continue;
+          }
           Nb nbs[6];
           VISCOUS_NEIGHBOURS(c, I[0], I[1], I[2], eps, nbs);
           for (auto &nb : nbs) {

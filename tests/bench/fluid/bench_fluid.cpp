@@ -64,7 +64,7 @@ int main(int argc, char **argv)
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=spinup cell=%g dt=%g nx=%d nz=%d steps=%d err=%.6e wall=%.4f\n", p.cell, p.dt, (int)n[0], (int)n[2], nst, l2 / (drum.omega() * drum.radius), wall));
     } else {
       // from rest, impulsive 5 rpm: the first steps carry the largest pressure increments
-      const int warm = m == "cost" ? 5 : 1, timed = m == "cost" ? 40 : 10;
+      const int warm = m == "cost" ? 5 : 1, timed = m == "cost" ? 40 : 3;
       double    tp = 0, tm = 0, its = 0;
       for (int k = 0; k < warm + timed; ++k) {
         PetscCall(s.step(k * p.dt, drum.omega()));

@@ -57,7 +57,7 @@ def solvers(exe):
         w.writeheader()
         w.writerows(rows)
     with open(os.path.join(OUT, "solvers.md"), "w") as fh:
-        fh.write("# Pressure solve per recipe (paper drum, water, 5 rpm from rest, mean of steps 2-11, 1 rank)\n\n")
+        fh.write("# Pressure solve per recipe (paper drum, water, 5 rpm from rest, mean of steps 2-4, 1 rank)\n\n")
         fh.write("t_solve includes the divergence, the solve and the projection.\n\n")
         fh.write(md_table(rows, ["recipe", "grid", "cells", "its", "t_solve_ms"]))
 
