@@ -5,7 +5,8 @@
 
 Reads DIR/analysis.json and, when present, DIR/section.csv, DIR/velocity_*.csv and
 DIR/fit_runs.csv; writes DIR/section.png (drum section seen through the front end cap,
-grains coloured by species), DIR/velocity_<field>.png (averaged velocity with the
+grains coloured by species), DIR/lacey_series.png (M against time over a series),
+DIR/velocity_<field>.png (averaged velocity with the
 |Gamma2| > 2/pi cores outlined and their centres marked) and DIR/fit.png (M against D with
 the fitted M = (1 - c) exp(b (D - 1)) + c per Re_g). Needs numpy and matplotlib (Debian's
 python3-numpy, python3-matplotlib); no network, no other files.
@@ -139,6 +140,25 @@ def fit(d, report):
     return out
 
 
+def series(d, report):
+    rows = report.get("series", [])
+    if len(rows) < 2:
+        return None
+    t = [r["time"] for r in rows]
+    use_time = all(v is not None for v in t)
+    x = t if use_time else list(range(len(rows)))
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for key, lab in (("lacey_3d", "M (3-D)"), ("lacey_visible", "M (visible layer)")):
+        ax.plot(x, [np.nan if r[key] is None else r[key] for r in rows], "o-", ms=3, label=lab)
+    ax.set_xlabel("t [s]" if use_time else "snapshot")
+    ax.set_ylabel("Lacey mixing index M")
+    ax.legend(fontsize=8)
+    out = os.path.join(d, "lacey_series.png")
+    fig.savefig(out, dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
 def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -146,7 +166,7 @@ def main(argv):
     d = argv[1]
     with open(os.path.join(d, "analysis.json")) as fh:
         report = json.load(fh)
-    made = [section(d, report), fit(d, report)]
+    made = [section(d, report), series(d, report), fit(d, report)]
     made += [velocity(d, report, p) for p in sorted(glob.glob(os.path.join(d, "velocity_*.csv")))]
     for m in made:
         if m:

@@ -156,6 +156,12 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
              r->snapshots[0].path.c_str());
 
   const AnalysisParams &p = r->params;
+  {
+    // dense bins: refuse sizes that would exhaust memory, naming the option
+    const double nxy = std::ceil(2 * p.drum.radius / p.lacey.cell), nz = std::ceil(p.drum.length / p.lacey.cell), ng = std::ceil(2 * p.drum.radius / p.vortex.grid);
+    PetscCheck(nxy * nxy * nz <= 2e8, comm, PETSC_ERR_USER_INPUT, "-lacey_cell = %g m gives %.3g cells in the drum (at most 2e8 allowed)", p.lacey.cell, nxy * nxy * nz);
+    PetscCheck(ng * ng * (r->nspecies + 1) <= 2e8, comm, PETSC_ERR_USER_INPUT, "-vortex_grid = %g m gives %.3g grid cells (at most 2e8 allowed)", p.vortex.grid, ng * ng * (r->nspecies + 1));
+  }
   VelocityAverager      avg(Grid2D::covering_drum(p.drum, p.vortex.grid), r->nspecies);
   std::vector<double>   rows(n * kRow, 0.0);
   for (std::size_t k = (std::size_t)rank; k < n && !ierr; k += (std::size_t)size) {

@@ -36,6 +36,8 @@ PetscErrorCode detect_kind(const std::string &path, FileKind *kind)
   }
   std::streamsize a = 0;
   while (a < n && std::isspace((unsigned char)buf[a])) ++a;
+  PetscCheck(!(n - a >= 1 && buf[a] == '<'), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
+             "%s: an XML file (an XDMF index?); give the HDF5 snapshots it lists instead, e.g. DIR/particles_*.h5", path.c_str());
   *kind = (n - a >= 5 && std::strncmp(buf + a, "ITEM:", 5) == 0) ? FileKind::lammps_dump : FileKind::csv;
   PetscFunctionReturn(0);
 }
