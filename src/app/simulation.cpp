@@ -22,6 +22,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   for (int d = 0; d < 3; ++d) p_.gravity[d] = r.gravity[d];
   PetscCallMPI(MPI_Comm_rank(comm, &rank_));
   PetscCall(monitor_.setup(r_, p_));
+  PetscCall(log_monitor_.registered("Analysis monitors", "Monitor"));
+  PetscCall(log_output_.registered("Output", "Output"));
   PetscCall(dem_.setup(comm, p_, r_.drum));
   if (rank_ == 0) PetscCall(io::ensure_directory(r_.output_dir));
   PetscCallMPI(MPI_Barrier(comm));
@@ -64,6 +66,7 @@ PetscErrorCode Simulation::monitor_row()
 {
   PetscFunctionBeginUser;
   const double t0 = now();
+  PetscCall(log_monitor_.begin());
   PetscCall(dem_.check_state(step_));
   PetscCall(monitor_.measure(dem_, &last_));
   TUMBLER_CHECK_INPUT(last_.max_overlap_ratio <= r_.max_overlap,
@@ -73,6 +76,7 @@ PetscErrorCode Simulation::monitor_row()
   const double rev = t > 0 ? t * r_.drum.rpm / 60.0 : 0.0; // ramp-free count; exact for no spin-up
   PetscCall(series_.append({t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
                             omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_}));
+  PetscCall(log_monitor_.end());
   times_.monitor += now() - t0;
   PetscFunctionReturn(0);
 }
@@ -181,8 +185,10 @@ PetscErrorCode Simulation::write_snapshot()
   io::ParticleTable t;
   PetscFunctionBeginUser;
   const double t0 = now();
+  PetscCall(log_output_.begin());
   PetscCall(dem_.local_table(&t));
   PetscCall(snapshots_.write(time_of(step_), (PetscInt)step_, t));
+  PetscCall(log_output_.end());
   times_.output += now() - t0;
   PetscFunctionReturn(0);
 }
@@ -193,12 +199,14 @@ PetscErrorCode Simulation::write_checkpoint()
   io::CheckpointWriter w;
   PetscFunctionBeginUser;
   const double t0 = now();
+  PetscCall(log_output_.begin());
   PetscCall(w.add_attribute("run_step", (std::int64_t)step_));
   PetscCall(w.add_attribute("run_n_settle", (std::int64_t)n_settle_));
   PetscCall(w.add_attribute("run_dem_dt", p_.dt));
   PetscCall(w.add_attribute("run_time", time_of(step_)));
   PetscCall(dem_.write_state(&w));
   PetscCall(w.write(comm_, r_.output_dir + "/checkpoint.h5"));
+  PetscCall(log_output_.end());
   times_.output += now() - t0;
   PetscFunctionReturn(0);
 }

@@ -71,11 +71,11 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
                         drum.radius, drum.length);
 
   // --- PETSc objects ---------------------------------------------------------------------
-  PetscCall(PetscLogEventRegister("DEMNeighbor", DM_CLASSID, &log.neighbor));
-  PetscCall(PetscLogEventRegister("DEMContacts", DM_CLASSID, &log.contacts));
-  PetscCall(PetscLogEventRegister("DEMMigrate", DM_CLASSID, &log.migrate));
-  PetscCall(PetscLogEventRegister("DEMGhosts", DM_CLASSID, &log.ghosts));
-  PetscCall(PetscLogEventRegister("DEMIntegrate", DM_CLASSID, &log.integrate));
+  PetscCall(log.neighbor.registered("DEM neighbour search", "DEMNeighbor"));
+  PetscCall(log.contacts.registered("DEM contacts", "DEMContacts"));
+  PetscCall(log.migrate.registered("DEM migration", "DEMMigrate"));
+  PetscCall(log.ghosts.registered("DEM ghosts", "DEMGhosts"));
+  PetscCall(log.integrate.registered("DEM integration", "DEMIntegrate"));
   cut_ = 2.0 * p.max_radius() + p.skin;
   xlo_ = drum.cx - drum.radius;
   mx_  = std::max<PetscInt>(size_, (PetscInt)std::floor(2.0 * drum.radius / cut_));
@@ -275,10 +275,10 @@ PetscErrorCode DemSolver::initialize()
   PetscFunctionBeginUser;
   PetscCall(rebuild());
   PetscCall(swarm_get_view(sw_, &s));
-  PetscCall(PetscLogEventBegin(log.contacts, 0, 0, 0, 0));
+  PetscCall(log.contacts.begin());
   if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega_now_);
   else forces<RollingNone>(s, omega_now_);
-  PetscCall(PetscLogEventEnd(log.contacts, 0, 0, 0, 0));
+  PetscCall(log.contacts.end());
   PetscCall(swarm_restore_view(sw_, &s));
   PetscFunctionReturn(0);
 }
@@ -290,7 +290,7 @@ PetscErrorCode DemSolver::step(double omega)
   omega_now_ = omega;
   const double   dt = p_.dt, hdt = 0.5 * dt;
   const PetscInt n  = n_local_;
-  PetscCall(PetscLogEventBegin(log.integrate, 0, 0, 0, 0));
+  PetscCall(log.integrate.begin());
   PetscCall(swarm_get_view(sw_, &s));
   double       moved2 = 0.0;
   for (PetscInt i = 0; i < n; ++i) {
@@ -304,21 +304,21 @@ PetscErrorCode DemSolver::step(double omega)
     moved2 = std::max(moved2, ex * ex + ey * ey + ez * ez);
   }
   PetscCall(swarm_restore_view(sw_, &s));
-  PetscCall(PetscLogEventEnd(log.integrate, 0, 0, 0, 0));
+  PetscCall(log.integrate.end());
   int need = force_rebuild_ || moved2 > 0.25 * p_.skin * p_.skin;
   if (size_ > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_LOR, comm_));
   if (need) PetscCall(rebuild());
   PetscCall(swarm_get_view(sw_, &s));
   if (!need && size_ > 1) {
-    PetscCall(PetscLogEventBegin(log.ghosts, 0, 0, 0, 0));
+    PetscCall(log.ghosts.begin());
     PetscCall(ghosts_.update(comm_, n, s.x, s.v, s.w));
-    PetscCall(PetscLogEventEnd(log.ghosts, 0, 0, 0, 0));
+    PetscCall(log.ghosts.end());
   }
-  PetscCall(PetscLogEventBegin(log.contacts, 0, 0, 0, 0));
+  PetscCall(log.contacts.begin());
   if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega);
   else forces<RollingNone>(s, omega);
-  PetscCall(PetscLogEventEnd(log.contacts, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(log.integrate, 0, 0, 0, 0));
+  PetscCall(log.contacts.end());
+  PetscCall(log.integrate.begin());
   for (PetscInt i = 0; i < n_local_; ++i) {
     const double im = hdt / s.mass[i], ii = hdt / (0.4 * s.mass[i] * s.radius[i] * s.radius[i]);
     for (int d = 0; d < 3; ++d) {
@@ -327,7 +327,7 @@ PetscErrorCode DemSolver::step(double omega)
     }
   }
   PetscCall(swarm_restore_view(sw_, &s));
-  PetscCall(PetscLogEventEnd(log.integrate, 0, 0, 0, 0));
+  PetscCall(log.integrate.end());
   PetscFunctionReturn(0);
 }
 
@@ -461,7 +461,7 @@ PetscErrorCode DemSolver::rebuild()
 {
   SwarmView s;
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(log.migrate, 0, 0, 0, 0));
+  PetscCall(log.migrate.begin());
   PetscCall(pack_history()); // reads the ghosts' ids: before they are dropped
   PetscCall(DMSwarmSetLocalSizes(sw_, n_local_, 1024)); // drop the ghosts
   if (size_ > 1) {
@@ -487,9 +487,9 @@ PetscErrorCode DemSolver::rebuild()
     PetscCall(DMSwarmGetLocalSize(sw_, &n_local_));
   }
   PetscCall(sort_local());
-  PetscCall(PetscLogEventEnd(log.migrate, 0, 0, 0, 0));
+  PetscCall(log.migrate.end());
 
-  PetscCall(PetscLogEventBegin(log.ghosts, 0, 0, 0, 0));
+  PetscCall(log.ghosts.begin());
   if (size_ > 1) {
     std::vector<GhostRecord> recv;
     PetscCall(swarm_get_view(sw_, &s));
@@ -510,16 +510,16 @@ PetscErrorCode DemSolver::rebuild()
     }
     PetscCall(swarm_restore_view(sw_, &s));
   }
-  PetscCall(PetscLogEventEnd(log.ghosts, 0, 0, 0, 0));
+  PetscCall(log.ghosts.end());
 
-  PetscCall(PetscLogEventBegin(log.neighbor, 0, 0, 0, 0));
+  PetscCall(log.neighbor.begin());
   PetscCall(swarm_get_view(sw_, &s));
   build_pairs(s.x, s.radius, s.id, n_local_, s.n, p_.skin, p_.max_radius(), grid_, &pairs_);
   PetscCall(unpack_history(s));
   history_in_slots_ = false;
   std::memcpy(s.x_ref, s.x, 3 * sizeof(double) * n_local_);
   PetscCall(swarm_restore_view(sw_, &s));
-  PetscCall(PetscLogEventEnd(log.neighbor, 0, 0, 0, 0));
+  PetscCall(log.neighbor.end());
   force_rebuild_ = false;
   ++rebuilds_;
   PetscFunctionReturn(0);

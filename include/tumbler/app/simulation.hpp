@@ -7,6 +7,7 @@
 #pragma once
 #include "tumbler/app/monitor.hpp"
 #include "tumbler/app/run_params.hpp"
+#include "tumbler/config/log_phase.hpp"
 #include "tumbler/dem/dem_solver.hpp"
 #include "tumbler/io/particle_snapshot.hpp"
 #include "tumbler/io/timeseries_csv.hpp"
@@ -46,6 +47,7 @@ private:
   io::ParticleSnapshotWriter snapshots_;
   PetscInt64         step_ = 0, n_settle_ = 0, n_total_ = 0, monitor_every_ = 1, snapshot_every_ = 0, checkpoint_every_ = 0;
   StageTimes         times_;
+  LogPhase           log_monitor_, log_output_;
   double             wall0_ = 0;
   PetscInt64         steps_timed_ = 0;
 };

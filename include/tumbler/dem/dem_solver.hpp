@@ -10,6 +10,7 @@
 /// contact history over. The fluid coupling slots in as an extra per-grain force field.
 #pragma once
 #include "tumbler/config/drum.hpp"
+#include "tumbler/config/log_phase.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/dem_params.hpp"
 #include "tumbler/dem/neighbor_list.hpp"
@@ -33,9 +34,9 @@ struct DemDerived {
   std::vector<double> grain_mass; ///< per species [kg]
 };
 
-/// Per-stage log events (one -log_view line each).
+/// One -log_view stage and event per DEM phase.
 struct DemLog {
-  PetscLogEvent neighbor, contacts, migrate, ghosts, integrate;
+  LogPhase neighbor, contacts, migrate, ghosts, integrate;
 };
 
 class DemSolver {
