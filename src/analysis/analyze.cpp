@@ -113,12 +113,13 @@ static PetscErrorCode load(const SnapshotRef &ref, const AnalysisParams &p, int 
   PetscFunctionBeginUser;
   PetscCall(read_snapshot(ref, p.type_to_species, s));
   RowLabels label;
-  label.path  = ref.kind == FileKind::lammps_dump ? ref.path + " (frame " + std::to_string((long long)ref.frame) + ")" : ref.path;
+  label.path  = ref.path;
+  label.note  = ref.kind == FileKind::lammps_dump ? " (frame " + std::to_string((long long)ref.frame) + ")" : "";
   label.lines = s->lines;
   PetscCall(check_particles(s->particles, p.drum, label));
   if (nspecies > 0) {
     const int ns = 1 + *std::max_element(s->particles.species.begin(), s->particles.species.end());
-    PetscCheck(ns == nspecies, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s: %d species, the first snapshot has %d", label.path.c_str(), ns, nspecies);
+    PetscCheck(ns == nspecies, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s: %d species, the first snapshot has %d", label.where().c_str(), ns, nspecies);
   }
   PetscFunctionReturn(0);
 }

@@ -8,8 +8,8 @@ namespace tumbler::analysis {
 
 std::string RowLabels::operator()(const io::ParticleTable &t, std::size_t p) const
 {
-  if (p < lines.size()) return path + ":" + std::to_string(lines[p]);
-  return path + ": grain id " + std::to_string((long long)t.id[p]) + " (row " + std::to_string(p) + ")";
+  if (p < lines.size()) return path + ":" + std::to_string(lines[p]) + note;
+  return path + note + ": grain id " + std::to_string((long long)t.id[p]) + " (row " + std::to_string(p) + ")";
 }
 
 #define CHECK_ROW(cond, ...) PetscCheck((cond), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, __VA_ARGS__)
@@ -17,7 +17,7 @@ std::string RowLabels::operator()(const io::ParticleTable &t, std::size_t p) con
 PetscErrorCode check_particles(const io::ParticleTable &t, const DrumGeometry &drum, const RowLabels &label)
 {
   PetscFunctionBeginUser;
-  CHECK_ROW(t.size() > 0, "%s: no grains", label.path.c_str());
+  CHECK_ROW(t.size() > 0, "%s: no grains", label.where().c_str());
   const double     slack = 1e-9 * drum.radius;
   std::vector<long long> per;
   for (std::size_t p = 0; p < t.size(); ++p) {
@@ -35,8 +35,8 @@ PetscErrorCode check_particles(const io::ParticleTable &t, const DrumGeometry &d
     ++per[t.species[p]];
   }
   for (std::size_t s = 0; s < per.size(); ++s)
-    CHECK_ROW(per[s] > 0, "%s: species %zu has no grains (species present up to %zu; a mixture needs every species 0..%zu)", label.path.c_str(), s, per.size() - 1, per.size() - 1);
-  CHECK_ROW(per.size() >= 2, "%s: only species 0 is present; the mixing measures need two species", label.path.c_str());
+    CHECK_ROW(per[s] > 0, "%s: species %zu has no grains (species present up to %zu; a mixture needs every species 0..%zu)", label.where().c_str(), s, per.size() - 1, per.size() - 1);
+  CHECK_ROW(per.size() >= 2, "%s: only species 0 is present; the mixing measures need two species", label.where().c_str());
   PetscFunctionReturn(0);
 }
 
@@ -59,6 +59,26 @@ PetscErrorCode csv_data_lines(const std::string &path, std::vector<long> *lines)
       continue;
     }
     lines->push_back(no);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode dump_data_lines(const std::string &path, PetscInt frame, std::size_t n, std::vector<long> *lines)
+{
+  PetscFunctionBeginUser;
+  lines->clear();
+  std::ifstream f(path);
+  PetscCheck(f.good(), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "%s: cannot open", path.c_str());
+  std::string line;
+  long        no = 0;
+  PetscInt    k  = -1;
+  while (std::getline(f, line)) {
+    ++no;
+    if (line.compare(0, 14, "ITEM: TIMESTEP") == 0) ++k;
+    else if (k == frame && line.compare(0, 11, "ITEM: ATOMS") == 0) {
+      for (std::size_t p = 0; p < n; ++p) lines->push_back(no + 1 + (long)p);
+      break;
+    }
   }
   PetscFunctionReturn(0);
 }

@@ -80,6 +80,7 @@ PetscErrorCode read_snapshot(const SnapshotRef &ref, const std::vector<int> &typ
     PetscCall(io::read_lammps_dump_frame(ref.path, ref.frame, type_to_species, &fr));
     out->particles = std::move(fr.particles);
     out->step      = fr.timestep;
+    PetscCall(dump_data_lines(ref.path, ref.frame, out->particles.size(), &out->lines));
     if (fr.has_time) out->time = fr.time;
   } break;
   case FileKind::hdf5: {

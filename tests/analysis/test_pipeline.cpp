@@ -209,7 +209,7 @@ TEST_CASE("pipeline: LAMMPS dump fixture, frames and type map", "[unit][analysis
   ErrorCapture cap;
   CHECK(analyze_particle_files(PETSC_COMM_SELF, {data_file("two_frames.dump")}, &bad) != 0);
   INFO(cap.message());
-  CHECK(cap.message().find("two_frames.dump (frame 0): grain id 6") != std::string::npos);
+  CHECK(cap.message().find("two_frames.dump:15 (frame 0): grain centre (-0.004, -0.006, 0.001) m lies outside the drum") != std::string::npos);
 }
 
 TEST_CASE("pipeline: gridded velocity field CSV and run table", "[unit][analysis][pipeline]")
