@@ -44,7 +44,8 @@ template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsOb
   for (std::size_t i = 0; i < names.size(); ++i) {
     const E *e = nullptr;
     PetscCall(reg.find(opt, names[i], &e));
-    if (*e == *value) cur = (PetscInt)i;
+    if (*e == *value)
+      cur = (PetscInt)i;
   }
   char      buf[64];
   PetscBool set = PETSC_FALSE;
@@ -64,23 +65,31 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(drum_set_from_options(&p->drum));
 
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
-  PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->lacey.cell, &p->lacey.cell, nullptr));
-  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->lacey.min_count, &p->lacey.min_count, nullptr));
-  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "", p->lacey.layer, &p->lacey.layer, nullptr));
+  PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->lacey.cell,
+                             &p->lacey.cell, nullptr));
+  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->lacey.min_count, &p->lacey.min_count,
+                            nullptr));
+  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "",
+                             p->lacey.layer, &p->lacey.layer, nullptr));
   PetscOptionsEnd();
   PetscCall(check_range("-lacey_cell", p->lacey.cell, Range::non_negative(), "m"));
   PetscCall(check_range("-lacey_layer", p->lacey.layer, Range::non_negative(), "m"));
   PetscCall(options::check_int_range("-lacey_min_count", p->lacey.min_count, 1, PETSC_MAX_INT));
 
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Averaged velocity fields and Gamma1/Gamma2 vortex cores (Graftieaux et al. 2001)", "analysis");
-  PetscCall(PetscOptionsReal("-vortex_grid", help("spacing of the x-y grid of the averaged velocity; 0 = 1 d", "m").c_str(), "", p->vortex.grid, &p->vortex.grid, nullptr));
-  PetscCall(PetscOptionsInt("-vortex_halfwidth", help("half-width k of the Gamma neighbourhood", "grid cells").c_str(), "", p->vortex.halfwidth, &p->vortex.halfwidth, nullptr));
+  PetscCall(PetscOptionsReal("-vortex_grid", help("spacing of the x-y grid of the averaged velocity; 0 = 1 d", "m").c_str(), "", p->vortex.grid,
+                             &p->vortex.grid, nullptr));
+  PetscCall(PetscOptionsInt("-vortex_halfwidth", help("half-width k of the Gamma neighbourhood", "grid cells").c_str(), "", p->vortex.halfwidth,
+                            &p->vortex.halfwidth, nullptr));
   PetscCall(choose(PetscOptionsObject, "-vortex_neighbourhood", "shape of the Gamma neighbourhood", neighbourhood_registry(), &p->vortex.shape));
   PetscCall(choose(PetscOptionsObject, "-vortex_frame", "frame of the averaged velocities", frame_registry(), &p->vortex.frame));
   PetscCall(choose(PetscOptionsObject, "-vortex_depth", "grains that enter the velocity average", depth_registry(), &p->vortex.depth));
-  PetscCall(PetscOptionsReal("-vortex_layer", help("layer for -vortex_depth visible; 0 = -lacey_layer", "m").c_str(), "", p->vortex.layer, &p->vortex.layer, nullptr));
-  PetscCall(PetscOptionsReal("-vortex_min_area", help("cores smaller than this are dropped; 0 = 4 grid cells", "m^2").c_str(), "", p->vortex.min_area, &p->vortex.min_area, nullptr));
-  PetscCall(PetscOptionsInt("-vortex_min_samples", help("grid cells with fewer grain samples (over all snapshots) have no velocity", "grains").c_str(), "", p->vortex.min_samples, &p->vortex.min_samples, nullptr));
+  PetscCall(PetscOptionsReal("-vortex_layer", help("layer for -vortex_depth visible; 0 = -lacey_layer", "m").c_str(), "", p->vortex.layer, &p->vortex.layer,
+                             nullptr));
+  PetscCall(PetscOptionsReal("-vortex_min_area", help("cores smaller than this are dropped; 0 = 4 grid cells", "m^2").c_str(), "", p->vortex.min_area,
+                             &p->vortex.min_area, nullptr));
+  PetscCall(PetscOptionsInt("-vortex_min_samples", help("grid cells with fewer grain samples (over all snapshots) have no velocity", "grains").c_str(), "",
+                            p->vortex.min_samples, &p->vortex.min_samples, nullptr));
   PetscOptionsEnd();
   PetscCall(check_range("-vortex_grid", p->vortex.grid, Range::non_negative(), "m"));
   PetscCall(options::check_int_range("-vortex_halfwidth", p->vortex.halfwidth, 1, 50));
@@ -92,14 +101,23 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscBool tmap_set = PETSC_FALSE;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "tumbler-analyze: inputs, contacts and outputs", "analysis");
   PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based)", "", p->heavy_species, &p->heavy_species, nullptr));
-  PetscCall(PetscOptionsReal("-analysis_contact_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "", p->contact_factor, &p->contact_factor, nullptr));
-  PetscCall(PetscOptionsReal("-analysis_grain_diameter", help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean of the first snapshot", "m").c_str(), "", p->grain_diameter, &p->grain_diameter, nullptr));
-  PetscCall(PetscOptionsReal("-analysis_average_from", help("average M, z and velocities over snapshots at or after this time (snapshots without a time always count)", "s").c_str(), "", p->average_from, &p->average_from, nullptr));
-  PetscCall(PetscOptionsString("-analyze_type_map", "species of LAMMPS types 1,2,...: e.g. 1,0 maps type 1 to species 1 and type 2 to species 0 (default: type - 1)", "", tmap, tmap, sizeof tmap, &tmap_set));
+  PetscCall(PetscOptionsReal("-analysis_contact_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "",
+                             p->contact_factor, &p->contact_factor, nullptr));
+  PetscCall(PetscOptionsReal("-analysis_grain_diameter",
+                             help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean of the first snapshot", "m").c_str(), "",
+                             p->grain_diameter, &p->grain_diameter, nullptr));
+  PetscCall(PetscOptionsReal("-analysis_average_from",
+                             help("average M, z and velocities over snapshots at or after this time (snapshots without a time always count)", "s").c_str(), "",
+                             p->average_from, &p->average_from, nullptr));
+  PetscCall(PetscOptionsString("-analyze_type_map",
+                               "species of LAMMPS types 1,2,...: e.g. 1,0 maps type 1 to species 1 and type 2 to species 0 (default: type - 1)", "", tmap, tmap,
+                               sizeof tmap, &tmap_set));
   PetscCall(PetscOptionsString("-o", "write the JSON report to this file instead of stdout", "", out, out, sizeof out, nullptr));
-  PetscCall(PetscOptionsString("-analyze_png_dir", "write CSV/JSON for tools/analysis_plots.py (section, velocity field, fit) into this folder", "", png, png, sizeof png, nullptr));
+  PetscCall(PetscOptionsString("-analyze_png_dir", "write CSV/JSON for tools/analysis_plots.py (section, velocity field, fit) into this folder", "", png, png,
+                               sizeof png, nullptr));
   PetscCall(PetscOptionsString("-velocity_field", "analyse a velocity field x,y,u,v [m, m/s] on a regular 2-D grid (CSV)", "", vf, vf, sizeof vf, nullptr));
-  PetscCall(PetscOptionsString("-analyze_fit", "fit M = (1-c) exp(b (D-1)) + c to a CSV of runs (columns D, M and Re_g, omega [rad/s] or rpm)", "", fit, fit, sizeof fit, nullptr));
+  PetscCall(PetscOptionsString("-analyze_fit", "fit M = (1-c) exp(b (D-1)) + c to a CSV of runs (columns D, M and Re_g, omega [rad/s] or rpm)", "", fit, fit,
+                               sizeof fit, nullptr));
   PetscOptionsEnd();
   PetscCall(options::check_int_range("-analysis_heavy_species", p->heavy_species, 0, 1000));
   PetscCall(check_range("-analysis_contact_factor", p->contact_factor, Range::closed(1.0, 2.0), "-"));
@@ -120,7 +138,8 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
 
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid for Re_g = rho_f omega R d / mu_f when the run table gives omega", "analysis");
   PetscCall(PetscOptionsReal("-fit_fluid_density", help("fluid density rho_f", "kg/m^3").c_str(), "", p->fit.fluid_density, &p->fit.fluid_density, nullptr));
-  PetscCall(PetscOptionsReal("-fit_fluid_viscosity", help("fluid viscosity mu_f", "Pa s").c_str(), "", p->fit.fluid_viscosity, &p->fit.fluid_viscosity, nullptr));
+  PetscCall(
+      PetscOptionsReal("-fit_fluid_viscosity", help("fluid viscosity mu_f", "Pa s").c_str(), "", p->fit.fluid_viscosity, &p->fit.fluid_viscosity, nullptr));
   PetscOptionsEnd();
   PetscCall(check_range("-fit_fluid_density", p->fit.fluid_density, Range::positive(), "kg/m^3"));
   PetscCall(check_range("-fit_fluid_viscosity", p->fit.fluid_viscosity, Range::positive(), "Pa s"));

@@ -15,23 +15,30 @@ static const double kNaN = std::numeric_limits<double>::quiet_NaN();
 double mean_diameter(const io::ParticleTable &t)
 {
   double s = 0;
-  for (double r : t.radius) s += 2 * r;
+  for (double r : t.radius)
+    s += 2 * r;
   return t.size() ? s / (double)t.size() : kNaN;
 }
 
 void resolve_defaults(double d, AnalysisParams *p)
 {
-  if (p->lacey.cell <= 0) p->lacey.cell = 2 * d;
-  if (p->lacey.layer <= 0) p->lacey.layer = d;
-  if (p->vortex.grid <= 0) p->vortex.grid = d;
-  if (p->vortex.layer <= 0) p->vortex.layer = p->lacey.layer;
-  if (p->vortex.min_area <= 0) p->vortex.min_area = 4 * p->vortex.grid * p->vortex.grid * (1 - 1e-12);
-  if (p->grain_diameter <= 0) p->grain_diameter = d;
+  if (p->lacey.cell <= 0)
+    p->lacey.cell = 2 * d;
+  if (p->lacey.layer <= 0)
+    p->lacey.layer = d;
+  if (p->vortex.grid <= 0)
+    p->vortex.grid = d;
+  if (p->vortex.layer <= 0)
+    p->vortex.layer = p->lacey.layer;
+  if (p->vortex.min_area <= 0)
+    p->vortex.min_area = 4 * p->vortex.grid * p->vortex.grid * (1 - 1e-12);
+  if (p->grain_diameter <= 0)
+    p->grain_diameter = d;
 }
 
 void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m)
 {
-  const DrumGeometry &dr  = p.drum;
+  const DrumGeometry &dr    = p.drum;
   const double        lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
   LaceyBins           b3(lo, hi, p.lacey.cell, false), front(lo, hi, p.lacey.cell, true), back(lo, hi, p.lacey.cell, true);
   const double        layer = p.lacey.layer;
@@ -39,8 +46,10 @@ void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, Snaps
     const double *x      = &t.x[3 * i];
     const bool    tracer = t.species[i] == 0;
     b3.add(x, tracer);
-    if (x[2] <= layer) front.add(x, tracer);
-    if (x[2] >= dr.length - layer) back.add(x, tracer);
+    if (x[2] <= layer)
+      front.add(x, tracer);
+    if (x[2] >= dr.length - layer)
+      back.add(x, tracer);
   }
   m->grains        = (long long)t.size();
   m->lacey_3d      = b3.compute(p.lacey.min_count);
@@ -64,7 +73,8 @@ int AnalysisReport::n_vortices() const
 {
   int n = 0;
   for (const FieldResult &f : fields)
-    if (f.field >= 0) n += (int)f.vortices.size();
+    if (f.field >= 0)
+      n += (int)f.vortices.size();
   return n;
 }
 
@@ -131,7 +141,8 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   r->ranks = size;
-  if (files.empty()) PetscFunctionReturn(0);
+  if (files.empty())
+    PetscFunctionReturn(0);
   // Every rank lists the snapshots (cheap: dumps are scanned for frame headers only).
   PetscCall(list_snapshots(files, &r->snapshots));
   const std::size_t n = r->snapshots.size();
@@ -153,24 +164,29 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   r->nspecies = (int)info[2];
   resolve_defaults(r->params.grain_diameter > 0 ? r->params.grain_diameter : info[1], &r->params);
   r->grain_diameter = r->params.grain_diameter;
-  PetscCheck(r->params.heavy_species < r->nspecies, comm, PETSC_ERR_USER_INPUT, "-analysis_heavy_species = %" PetscInt_FMT " is out of range: allowed [0, %d] (species in %s)", r->params.heavy_species, r->nspecies - 1,
+  PetscCheck(r->params.heavy_species < r->nspecies, comm, PETSC_ERR_USER_INPUT,
+             "-analysis_heavy_species = %" PetscInt_FMT " is out of range: allowed [0, %d] (species in %s)", r->params.heavy_species, r->nspecies - 1,
              r->snapshots[0].path.c_str());
 
   const AnalysisParams &p = r->params;
   {
     // dense bins: refuse sizes that would exhaust memory, naming the option
-    const double nxy = std::ceil(2 * p.drum.radius / p.lacey.cell), nz = std::ceil(p.drum.length / p.lacey.cell), ng = std::ceil(2 * p.drum.radius / p.vortex.grid);
-    PetscCheck(nxy * nxy * nz <= 2e8, comm, PETSC_ERR_USER_INPUT, "-lacey_cell = %g m gives %.3g cells in the drum (at most 2e8 allowed)", p.lacey.cell, nxy * nxy * nz);
-    PetscCheck(ng * ng * (r->nspecies + 1) <= 2e8, comm, PETSC_ERR_USER_INPUT, "-vortex_grid = %g m gives %.3g grid cells (at most 2e8 allowed)", p.vortex.grid, ng * ng * (r->nspecies + 1));
+    const double nxy = std::ceil(2 * p.drum.radius / p.lacey.cell), nz = std::ceil(p.drum.length / p.lacey.cell),
+                 ng = std::ceil(2 * p.drum.radius / p.vortex.grid);
+    PetscCheck(nxy * nxy * nz <= 2e8, comm, PETSC_ERR_USER_INPUT, "-lacey_cell = %g m gives %.3g cells in the drum (at most 2e8 allowed)", p.lacey.cell,
+               nxy * nxy * nz);
+    PetscCheck(ng * ng * (r->nspecies + 1) <= 2e8, comm, PETSC_ERR_USER_INPUT, "-vortex_grid = %g m gives %.3g grid cells (at most 2e8 allowed)", p.vortex.grid,
+               ng * ng * (r->nspecies + 1));
   }
-  VelocityAverager      avg(Grid2D::covering_drum(p.drum, p.vortex.grid), r->nspecies);
-  std::vector<double>   rows(n * kRow, 0.0);
+  VelocityAverager    avg(Grid2D::covering_drum(p.drum, p.vortex.grid), r->nspecies);
+  std::vector<double> rows(n * kRow, 0.0);
   for (std::size_t k = (std::size_t)rank; k < n && !ierr; k += (std::size_t)size) {
     Snapshot  other;
     Snapshot *s = &first;
     if (k != 0) {
       ierr = load(r->snapshots[k], p, r->nspecies, &other);
-      if (ierr) break;
+      if (ierr)
+        break;
       s = &other;
     }
     SnapshotMeasures m;
@@ -178,7 +194,8 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
     m.time     = s->time;
     m.step     = s->step;
     m.averaged = !(s->time < p.average_from); // NaN time: averaged
-    if (m.averaged) avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
+    if (m.averaged)
+      avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
     pack(m, &rows[k * kRow]);
   }
   PetscErrorCode gerr = 0;
@@ -192,18 +209,22 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   int    cnt[5]  = {0, 0, 0, 0, 0};
   r->averaged    = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    r->series[k] = unpack(&rows[k * kRow]);
+    r->series[k]              = unpack(&rows[k * kRow]);
     const SnapshotMeasures &m = r->series[k];
-    if (!m.averaged) continue;
+    if (!m.averaged)
+      continue;
     ++r->averaged;
     const double v[5] = {m.lacey_3d.M, m.lacey_visible.M, m.contacts.z_hh, m.contacts.z_ll, m.contacts.z_hl};
     for (int j = 0; j < 5; ++j)
-      if (std::isfinite(v[j])) sums[j] += v[j], ++cnt[j];
+      if (std::isfinite(v[j]))
+        sums[j] += v[j], ++cnt[j];
   }
   double *out[5] = {&r->lacey_3d, &r->lacey_visible, &r->z_hh, &r->z_ll, &r->z_hl};
-  for (int j = 0; j < 5; ++j) *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
+  for (int j = 0; j < 5; ++j)
+    *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
 
-  for (int f = 0; f <= r->nspecies; ++f) r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
+  for (int f = 0; f <= r->nspecies; ++f)
+    r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
   PetscFunctionReturn(0);
 }
 
@@ -213,10 +234,12 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
   NumericTable t;
   PetscCall(read_numeric_csv(path, &t));
   const int cx = t.column({"x"}), cy = t.column({"y"}), cu = t.column({"u", "vx"}), cv = t.column({"v", "vy"});
-  TUMBLER_CHECK_INPUT(cx >= 0 && cy >= 0 && cu >= 0 && cv >= 0, "%s: a velocity field needs the columns x, y, u, v (or vx, vy); the header has %zu columns", path.c_str(), t.names.size());
+  TUMBLER_CHECK_INPUT(cx >= 0 && cy >= 0 && cu >= 0 && cv >= 0, "%s: a velocity field needs the columns x, y, u, v (or vx, vy); the header has %zu columns",
+                      path.c_str(), t.names.size());
   TUMBLER_CHECK_INPUT(t.rows.size() >= 4, "%s: %zu points; a 2-D grid needs at least 2 x 2", path.c_str(), t.rows.size());
   std::vector<double> xs, ys;
-  for (const auto &row : t.rows) xs.push_back(row[cx]), ys.push_back(row[cy]);
+  for (const auto &row : t.rows)
+    xs.push_back(row[cx]), ys.push_back(row[cy]);
   auto axis = [&](std::vector<double> v, const char *name, double *o, double *h, int *nn) -> PetscErrorCode {
     PetscFunctionBeginUser;
     std::sort(v.begin(), v.end());
@@ -224,9 +247,11 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
     v.erase(std::unique(v.begin(), v.end(), [&](double a, double b) { return std::fabs(a - b) <= 1e-9 * (span + 1e-300); }), v.end());
     TUMBLER_CHECK_INPUT(v.size() >= 2, "%s: all points share one %s; a 2-D grid needs two or more", path.c_str(), name);
     double hmin = 1e300;
-    for (std::size_t i = 1; i < v.size(); ++i) hmin = std::min(hmin, v[i] - v[i - 1]);
+    for (std::size_t i = 1; i < v.size(); ++i)
+      hmin = std::min(hmin, v[i] - v[i - 1]);
     const double steps = span / hmin;
-    TUMBLER_CHECK_INPUT(std::fabs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps), "%s: the %s values are not on a regular grid (smallest spacing %g m does not divide the span %g m)", path.c_str(), name, hmin, span);
+    TUMBLER_CHECK_INPUT(std::fabs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps),
+                        "%s: the %s values are not on a regular grid (smallest spacing %g m does not divide the span %g m)", path.c_str(), name, hmin, span);
     *o  = v.front();
     *nn = (int)std::lround(steps) + 1;
     *h  = span / (*nn - 1);
@@ -236,14 +261,16 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
   int    nx, ny;
   PetscCall(axis(xs, "x", &ox, &hx, &nx));
   PetscCall(axis(ys, "y", &oy, &hy, &ny));
-  TUMBLER_CHECK_INPUT(std::fabs(hx - hy) <= 1e-6 * hx, "%s: grid spacings differ (x: %g m, y: %g m); the Gamma criteria need square cells", path.c_str(), hx, hy);
+  TUMBLER_CHECK_INPUT(std::fabs(hx - hy) <= 1e-6 * hx, "%s: grid spacings differ (x: %g m, y: %g m); the Gamma criteria need square cells", path.c_str(), hx,
+                      hy);
   Grid2D g;
   g.h = hx, g.nx = nx, g.ny = ny, g.x0 = ox - 0.5 * hx, g.y0 = oy - 0.5 * hx;
   f->resize(g);
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const double si = (t.rows[k][cx] - ox) / hx, sj = (t.rows[k][cy] - oy) / hx;
     const long   i = std::lround(si), j = std::lround(sj);
-    TUMBLER_CHECK_INPUT(std::fabs(si - i) < 1e-6 && std::fabs(sj - j) < 1e-6, "%s:%ld: point (%g, %g) is off the grid (spacing %g m)", path.c_str(), t.lines[k], t.rows[k][cx], t.rows[k][cy], hx);
+    TUMBLER_CHECK_INPUT(std::fabs(si - i) < 1e-6 && std::fabs(sj - j) < 1e-6, "%s:%ld: point (%g, %g) is off the grid (spacing %g m)", path.c_str(), t.lines[k],
+                        t.rows[k][cx], t.rows[k][cy], hx);
     const long long c = (long long)j * nx + i;
     TUMBLER_CHECK_INPUT(!f->valid[c], "%s:%ld: point (%g, %g) appears twice", path.c_str(), t.lines[k], t.rows[k][cx], t.rows[k][cy]);
     f->u[c] = t.rows[k][cu], f->v[c] = t.rows[k][cv], f->valid[c] = 1;
@@ -263,7 +290,8 @@ PetscErrorCode read_run_table(const std::string &path, const AnalysisParams &p, 
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto &row = t.rows[k];
     double      re;
-    if (cRe >= 0) re = row[cRe];
+    if (cRe >= 0)
+      re = row[cRe];
     else {
       const double om = cOm >= 0 ? row[cOm] : row[cRpm] * 2 * M_PI / 60;
       re              = p.fit.fluid_density * om * p.drum.radius * d / p.fit.fluid_viscosity;

@@ -35,7 +35,8 @@ PetscErrorCode LaceyBins::allreduce(MPI_Comm comm)
   PetscFunctionBeginUser;
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  if (size == 1) PetscFunctionReturn(0);
+  if (size == 1)
+    PetscFunctionReturn(0);
   // Counts are integers: the sum is exact and independent of the rank count.
   const long long n     = (long long)total_.size();
   const long long chunk = 1 << 28; // MPI counts are int
@@ -75,7 +76,7 @@ double squares(const long long *total, const long long *tracer, long long ncells
 
 LaceyResult finish(const Sums &s, double sum_sq)
 {
-  LaceyResult r;
+  LaceyResult  r;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.cells          = s.cells;
   r.n_mean         = s.cells > 0 ? (double)s.grains / (double)s.cells : nan;
@@ -102,13 +103,18 @@ LaceyResult lacey_pooled(const std::vector<const LaceyBins *> &bins, long long m
 {
   min_count = std::max(1LL, min_count);
   Sums s;
-  for (const LaceyBins *b : bins) accumulate(b->total().data(), b->tracer().data(), b->cell_count(), min_count, &s);
+  for (const LaceyBins *b : bins)
+    accumulate(b->total().data(), b->tracer().data(), b->cell_count(), min_count, &s);
   const double phi_m = s.grains > 0 ? (double)s.tracers / (double)s.grains : 0.0;
   double       sq    = 0.0;
-  for (const LaceyBins *b : bins) sq += squares(b->total().data(), b->tracer().data(), b->cell_count(), min_count, phi_m);
+  for (const LaceyBins *b : bins)
+    sq += squares(b->total().data(), b->tracer().data(), b->cell_count(), min_count, phi_m);
   return finish(s, sq);
 }
 
-LaceyResult LaceyBins::compute(long long min_count) const { return lacey_from_counts(total_.data(), tracer_.data(), cell_count(), min_count); }
+LaceyResult LaceyBins::compute(long long min_count) const
+{
+  return lacey_from_counts(total_.data(), tracer_.data(), cell_count(), min_count);
+}
 
 } // namespace tumbler::analysis

@@ -7,7 +7,10 @@
 
 namespace tumbler::analysis {
 
-double mixing_law(double D, double b, double c) { return (1.0 - c) * std::exp(b * (D - 1.0)) + c; }
+double mixing_law(double D, double b, double c)
+{
+  return (1.0 - c) * std::exp(b * (D - 1.0)) + c;
+}
 
 namespace {
 
@@ -23,12 +26,13 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
   double lambda = 1e-3;
   int    it     = 0;
   for (; it < max_iter; ++it) {
-    Eigen::MatrixXd A = J.transpose() * J;
-    Eigen::VectorXd g = J.transpose() * r;
+    Eigen::MatrixXd A        = J.transpose() * J;
+    Eigen::VectorXd g        = J.transpose() * r;
     bool            improved = false;
     for (int tries = 0; tries < 30; ++tries) {
       Eigen::MatrixXd Al = A;
-      for (int k = 0; k < np; ++k) Al(k, k) += lambda * std::max(A(k, k), 1e-300);
+      for (int k = 0; k < np; ++k)
+        Al(k, k) += lambda * std::max(A(k, k), 1e-300);
       Eigen::VectorXd step = Al.ldlt().solve(g);
       if (!step.allFinite()) {
         lambda *= 10;
@@ -48,7 +52,8 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
       }
       lambda *= 10;
     }
-    if (!improved) break;
+    if (!improved)
+      break;
   }
   return it;
 }
@@ -57,10 +62,12 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
 bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorXd *se)
 {
   const int p = (int)J.cols();
-  if (n <= p) return false;
-  Eigen::MatrixXd A = J.transpose() * J;
+  if (n <= p)
+    return false;
+  Eigen::MatrixXd                   A = J.transpose() * J;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-  if (lu.rank() < p) return false;
+  if (lu.rank() < p)
+    return false;
   Eigen::MatrixXd cov = lu.inverse() * (ssr / (n - p));
   *se                 = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
   return true;
@@ -73,25 +80,28 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
   ExpFit    out;
   const int n = (int)std::min(D.size(), M.size());
   out.n       = n;
-  if (n < 3) return out;
+  if (n < 3)
+    return out;
   // Profile scan over b: for fixed b the model is e + c (1 - e) with e = exp(b (D - 1)), linear in c.
   double best = std::numeric_limits<double>::infinity(), b0 = -0.1, c0 = 0.0;
   for (int k = 0; k <= 400; ++k) {
-    const double b = -std::pow(10.0, -4.0 + 6.0 * k / 400.0); // -1e-4 .. -1e2
+    const double b   = -std::pow(10.0, -4.0 + 6.0 * k / 400.0); // -1e-4 .. -1e2
     double       sxx = 0, sxy = 0;
     for (int i = 0; i < n; ++i) {
       const double e = std::exp(b * (D[i] - 1.0));
       sxx += (1 - e) * (1 - e);
       sxy += (1 - e) * (M[i] - e);
     }
-    if (sxx <= 0) continue;
+    if (sxx <= 0)
+      continue;
     const double c = sxy / sxx;
     double       s = 0;
     for (int i = 0; i < n; ++i) {
       const double e = M[i] - mixing_law(D[i], b, c);
       s += e * e;
     }
-    if (s < best) best = s, b0 = b, c0 = c;
+    if (s < best)
+      best = s, b0 = b, c0 = c;
   }
   auto model = [&](const Eigen::VectorXd &p, Eigen::VectorXd &r, Eigen::MatrixXd &J) {
     r.resize(n);
@@ -113,7 +123,8 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
   out.c     = p[1];
   out.rms   = std::sqrt(r.squaredNorm() / n);
   out.valid = standard_errors(J, r.squaredNorm(), n, &se) && p.allFinite();
-  if (out.valid) out.se_b = se[0], out.se_c = se[1];
+  if (out.valid)
+    out.se_b = se[0], out.se_c = se[1];
   return out;
 }
 
@@ -122,16 +133,19 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
   LineFit   out;
   const int n = (int)std::min(x.size(), y.size());
   out.n       = n;
-  if (n < 3) return out;
+  if (n < 3)
+    return out;
   Eigen::MatrixXd A(n, 2);
   Eigen::VectorXd b(n);
-  for (int i = 0; i < n; ++i) A(i, 0) = 1.0, A(i, 1) = x[i], b[i] = y[i];
+  for (int i = 0; i < n; ++i)
+    A(i, 0) = 1.0, A(i, 1) = x[i], b[i] = y[i];
   Eigen::VectorXd p = A.colPivHouseholderQr().solve(b);
   Eigen::VectorXd se;
   const double    ssr = (b - A * p).squaredNorm();
   out.valid           = standard_errors(A, ssr, n, &se);
   out.a0 = p[0], out.a1 = p[1], out.rms = std::sqrt(ssr / n);
-  if (out.valid) out.se_a0 = se[0], out.se_a1 = se[1];
+  if (out.valid)
+    out.se_a0 = se[0], out.se_a1 = se[1];
   return out;
 }
 
@@ -140,15 +154,18 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
   BilinearFit out;
   const int   n = (int)std::min(x.size(), y.size());
   out.n         = n;
-  if (n < 5) return out;
+  if (n < 5)
+    return out;
   std::vector<double> xs(x.begin(), x.begin() + n);
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   const int nd = (int)xs.size();
-  if (nd < 4) return out;
+  if (nd < 4)
+    return out;
   // break strictly between the 2nd and the (nd-1)th distinct x: two distinct points per side
   const double lo = xs[1], hi = xs[nd - 2];
-  if (!(hi > lo)) return out;
+  if (!(hi > lo))
+    return out;
   auto design = [&](double xb, Eigen::MatrixXd &A) {
     A.resize(n, 3);
     for (int i = 0; i < n; ++i) {
@@ -157,7 +174,8 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     }
   };
   Eigen::VectorXd yv(n);
-  for (int i = 0; i < n; ++i) yv[i] = y[i];
+  for (int i = 0; i < n; ++i)
+    yv[i] = y[i];
   double          best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd p(4);
   for (int k = 0; k <= 400; ++k) {
@@ -166,13 +184,14 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     design(xb, A);
     Eigen::VectorXd q   = A.colPivHouseholderQr().solve(yv);
     const double    ssr = (yv - A * q).squaredNorm();
-    if (ssr < best) best = ssr, p << xb, q[0], q[1], q[2];
+    if (ssr < best)
+      best = ssr, p << xb, q[0], q[1], q[2];
   }
   auto model = [&](const Eigen::VectorXd &q, Eigen::VectorXd &r, Eigen::MatrixXd &J) {
     r.resize(n);
     J.resize(n, 4);
     for (int i = 0; i < n; ++i) {
-      const double t = x[i] - q[0];
+      const double t    = x[i] - q[0];
       const bool   left = t < 0.0;
       r[i]              = y[i] - (q[1] + (left ? q[2] : q[3]) * t);
       J(i, 0)           = -(left ? q[2] : q[3]);
@@ -191,7 +210,8 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
   out.xb = p[0], out.yb = p[1], out.s1 = p[2], out.s2 = p[3];
   out.rms   = std::sqrt(r.squaredNorm() / n);
   out.valid = standard_errors(J, r.squaredNorm(), n, &se) && p.allFinite();
-  if (out.valid) out.se_xb = se[0], out.se_yb = se[1], out.se_s1 = se[2], out.se_s2 = se[3];
+  if (out.valid)
+    out.se_xb = se[0], out.se_yb = se[1], out.se_s1 = se[2], out.se_s2 = se[3];
   return out;
 }
 

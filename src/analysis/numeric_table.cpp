@@ -13,8 +13,10 @@ namespace tumbler::analysis {
 static std::string trimmed(const std::string &s)
 {
   std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace((unsigned char)s[a])) ++a;
-  while (b > a && std::isspace((unsigned char)s[b - 1])) --b;
+  while (a < b && std::isspace((unsigned char)s[a]))
+    ++a;
+  while (b > a && std::isspace((unsigned char)s[b - 1]))
+    --b;
   return s.substr(a, b - a);
 }
 
@@ -23,8 +25,10 @@ static std::vector<std::string> fields(const std::string &line)
   std::vector<std::string> out;
   std::stringstream        ss(line);
   std::string              f;
-  while (std::getline(ss, f, ',')) out.push_back(trimmed(f));
-  if (!line.empty() && line.back() == ',') out.push_back("");
+  while (std::getline(ss, f, ','))
+    out.push_back(trimmed(f));
+  if (!line.empty() && line.back() == ',')
+    out.push_back("");
   return out;
 }
 
@@ -32,7 +36,8 @@ int NumericTable::column(std::initializer_list<const char *> candidates) const
 {
   for (const char *c : candidates)
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == c) return (int)i;
+      if (names[i] == c)
+        return (int)i;
   return -1;
 }
 
@@ -49,11 +54,13 @@ PetscErrorCode parse_numeric_csv(const std::string &path, const std::string &tex
   while (std::getline(in, line)) {
     ++no;
     const std::string s = trimmed(line);
-    if (s.empty() || s[0] == '#') continue;
+    if (s.empty() || s[0] == '#')
+      continue;
     std::vector<std::string> f = fields(s);
     if (t->names.empty()) {
       for (std::string &n : f) {
-        for (char &ch : n) ch = (char)std::tolower((unsigned char)ch);
+        for (char &ch : n)
+          ch = (char)std::tolower((unsigned char)ch);
         TUMBLER_CHECK_INPUT(!n.empty(), "%s:%ld: empty column name in the header", path.c_str(), no);
       }
       t->names = f;
@@ -65,7 +72,8 @@ PetscErrorCode parse_numeric_csv(const std::string &path, const std::string &tex
       char *end = nullptr;
       errno     = 0;
       row[i]    = std::strtod(f[i].c_str(), &end);
-      TUMBLER_CHECK_INPUT(!f[i].empty() && end && *end == '\0' && errno == 0, "%s:%ld: column '%s': '%s' is not a number", path.c_str(), no, t->names[i].c_str(), f[i].c_str());
+      TUMBLER_CHECK_INPUT(!f[i].empty() && end && *end == '\0' && errno == 0, "%s:%ld: column '%s': '%s' is not a number", path.c_str(), no,
+                          t->names[i].c_str(), f[i].c_str());
       TUMBLER_CHECK_INPUT(std::isfinite(row[i]), "%s:%ld: column '%s': %s is not finite", path.c_str(), no, t->names[i].c_str(), f[i].c_str());
     }
     t->rows.push_back(row);

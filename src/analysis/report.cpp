@@ -19,8 +19,10 @@ static void lacey_json(JsonWriter &j, const char *key, const LaceyResult &l)
 
 static void field_name(JsonWriter &j, int field)
 {
-  if (field >= 0) j.value(field);
-  else j.value(field == -1 ? "all" : "given");
+  if (field >= 0)
+    j.value(field);
+  else
+    j.value(field == -1 ? "all" : "given");
 }
 
 static void vortex_json(JsonWriter &j, const Vortex &v)
@@ -33,7 +35,15 @@ static void vortex_json(JsonWriter &j, const Vortex &v)
 
 static void exp_fit_json(JsonWriter &j, const ExpFit &f)
 {
-  j.begin_object().field("b", f.b).field("c", f.c).field("se_b", f.se_b).field("se_c", f.se_c).field("rms", f.rms).field("n", f.n).field("valid", f.valid).end_object();
+  j.begin_object()
+      .field("b", f.b)
+      .field("c", f.c)
+      .field("se_b", f.se_b)
+      .field("se_c", f.se_c)
+      .field("rms", f.rms)
+      .field("n", f.n)
+      .field("valid", f.valid)
+      .end_object();
 }
 
 PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
@@ -46,10 +56,18 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.key("inputs").begin_object();
   j.key("files").begin_array();
   for (const SnapshotRef &s : r.snapshots)
-    if (s.frame == 0) j.value(s.path);
+    if (s.frame == 0)
+      j.value(s.path);
   j.end_array();
   j.field("snapshots", (std::int64_t)r.snapshots.size()).field("snapshots_averaged", r.averaged).field("ranks", (int)r.ranks);
-  j.key("drum").begin_object().field("radius", p.drum.radius).field("length", p.drum.length).field("rpm", p.drum.rpm).key("center").value(std::vector<double>{p.drum.cx, p.drum.cy}).end_object();
+  j.key("drum")
+      .begin_object()
+      .field("radius", p.drum.radius)
+      .field("length", p.drum.length)
+      .field("rpm", p.drum.rpm)
+      .key("center")
+      .value(std::vector<double>{p.drum.cx, p.drum.cy})
+      .end_object();
   j.field("grain_diameter", r.grain_diameter).field("species", r.nspecies).field("tracer_species", 0);
   j.field("lacey_cell", p.lacey.cell).field("lacey_min_count", (std::int64_t)p.lacey.min_count).field("lacey_layer", p.lacey.layer);
   j.field("heavy_species", (std::int64_t)p.heavy_species).field("contact_factor", p.contact_factor);
@@ -62,8 +80,10 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
     std::vector<std::int64_t> m(p.type_to_species.begin(), p.type_to_species.end());
     j.key("type_map").value(m);
   }
-  if (!p.velocity_field.empty()) j.field("velocity_field", p.velocity_field);
-  if (!p.fit.table.empty()) j.field("fit_table", p.fit.table).field("fit_fluid_density", p.fit.fluid_density).field("fit_fluid_viscosity", p.fit.fluid_viscosity);
+  if (!p.velocity_field.empty())
+    j.field("velocity_field", p.velocity_field);
+  if (!p.fit.table.empty())
+    j.field("fit_table", p.fit.table).field("fit_fluid_density", p.fit.fluid_density).field("fit_fluid_viscosity", p.fit.fluid_viscosity);
   j.end_object();
 
   j.field("lacey_3d", r.lacey_3d).field("lacey_visible", r.lacey_visible);
@@ -72,25 +92,36 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.key("vortices").begin_array();
   for (const FieldResult &f : r.fields)
     if (f.field >= 0)
-      for (const Vortex &v : f.vortices) vortex_json(j, v);
+      for (const Vortex &v : f.vortices)
+        vortex_json(j, v);
   j.end_array();
   j.key("vortices_other_fields").begin_array();
   for (const FieldResult &f : r.fields)
     if (f.field < 0)
-      for (const Vortex &v : f.vortices) vortex_json(j, v);
+      for (const Vortex &v : f.vortices)
+        vortex_json(j, v);
   j.end_array();
 
   j.key("series").begin_array();
   for (std::size_t k = 0; k < r.series.size(); ++k) {
     const SnapshotMeasures &m = r.series[k];
     j.begin_object().field("file", r.snapshots[k].path);
-    if (r.snapshots[k].kind == FileKind::lammps_dump) j.field("frame", (std::int64_t)r.snapshots[k].frame).field("step", (std::int64_t)m.step);
+    if (r.snapshots[k].kind == FileKind::lammps_dump)
+      j.field("frame", (std::int64_t)r.snapshots[k].frame).field("step", (std::int64_t)m.step);
     j.field("time", m.time).field("grains", (std::int64_t)m.grains).field("averaged", m.averaged);
-    j.field("lacey_3d", m.lacey_3d.M).field("lacey_visible", m.lacey_visible.M).field("lacey_visible_front", m.lacey_front.M).field("lacey_visible_back", m.lacey_back.M);
+    j.field("lacey_3d", m.lacey_3d.M)
+        .field("lacey_visible", m.lacey_visible.M)
+        .field("lacey_visible_front", m.lacey_front.M)
+        .field("lacey_visible_back", m.lacey_back.M);
     lacey_json(j, "lacey_3d_detail", m.lacey_3d);
     lacey_json(j, "lacey_visible_detail", m.lacey_visible);
     j.field("z_hh", m.contacts.z_hh).field("z_ll", m.contacts.z_ll).field("z_hl", m.contacts.z_hl);
-    j.key("contacts").begin_object().field("hh", (std::int64_t)m.contacts.counts.hh).field("ll", (std::int64_t)m.contacts.counts.ll).field("hl", (std::int64_t)m.contacts.counts.hl).end_object();
+    j.key("contacts")
+        .begin_object()
+        .field("hh", (std::int64_t)m.contacts.counts.hh)
+        .field("ll", (std::int64_t)m.contacts.counts.ll)
+        .field("hl", (std::int64_t)m.contacts.counts.hl)
+        .end_object();
     j.end_object();
   }
   j.end_array();
@@ -106,10 +137,26 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
     }
     j.end_array();
     const LineFit &l = r.fit.c_vs_log_re;
-    j.key("c_vs_log10_re").begin_object().field("c0", l.a0).field("c1", l.a1).field("se_c0", l.se_a0).field("se_c1", l.se_a1).field("rms", l.rms).field("n", l.n).field("valid", l.valid).end_object();
+    j.key("c_vs_log10_re")
+        .begin_object()
+        .field("c0", l.a0)
+        .field("c1", l.a1)
+        .field("se_c0", l.se_a0)
+        .field("se_c1", l.se_a1)
+        .field("rms", l.rms)
+        .field("n", l.n)
+        .field("valid", l.valid)
+        .end_object();
     const BilinearFit &b = r.fit.b_vs_log_re;
     j.key("b_vs_log10_re").begin_object().field("log10_re_break", b.xb).field("b_break", b.yb).field("slope_below", b.s1).field("slope_above", b.s2);
-    j.field("se_log10_re_break", b.se_xb).field("se_b_break", b.se_yb).field("se_slope_below", b.se_s1).field("se_slope_above", b.se_s2).field("rms", b.rms).field("n", b.n).field("valid", b.valid).end_object();
+    j.field("se_log10_re_break", b.se_xb)
+        .field("se_b_break", b.se_yb)
+        .field("se_slope_below", b.se_s1)
+        .field("se_slope_above", b.se_s2)
+        .field("rms", b.rms)
+        .field("n", b.n)
+        .field("valid", b.valid)
+        .end_object();
     j.end_object();
   }
   j.end_object();
@@ -127,7 +174,8 @@ PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable 
   if (last) {
     std::string s = "x,y,z,species,radius\n";
     for (std::size_t p = 0; p < last->size(); ++p) {
-      for (int d = 0; d < 3; ++d) io::append_double(&s, last->x[3 * p + d]), s += ',';
+      for (int d = 0; d < 3; ++d)
+        io::append_double(&s, last->x[3 * p + d]), s += ',';
       s += std::to_string(last->species[p]) + ',';
       io::append_double(&s, last->radius[p]);
       s += '\n';
@@ -135,12 +183,13 @@ PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable 
     PetscCall(io::write_text_atomically(dir + "/section.csv", s));
   }
   for (const FieldResult &f : r.fields) {
-    std::string s = "x,y,u,v,samples,gamma1,gamma2\n";
+    std::string   s = "x,y,u,v,samples,gamma1,gamma2\n";
     const Grid2D &g = f.velocity.grid;
     for (int jj = 0; jj < g.ny; ++jj)
       for (int i = 0; i < g.nx; ++i) {
         const long long c = (long long)jj * g.nx + i;
-        if (!f.velocity.valid[c]) continue;
+        if (!f.velocity.valid[c])
+          continue;
         io::append_double(&s, g.xc(i)), s += ',';
         io::append_double(&s, g.yc(jj)), s += ',';
         io::append_double(&s, f.velocity.u[c]), s += ',';

@@ -5,9 +5,9 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/io/atomic_file.hpp"
 
-#include <petscsys.h>
 #include <cstdlib>
 #include <cstring>
+#include <petscsys.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,14 +33,17 @@ int main(int argc, char **argv)
   using namespace tumbler::analysis;
   // Separate FILE arguments from options the way PETSc pairs options with values, so that
   // PETSc never sees the files (flags known to take no value do not swallow a file).
-  static const std::set<std::string> flags = {"-help", "-h", "-options_left", "-log_view", "-version", "-options_view", "-malloc_debug", "-malloc_dump", "-info"};
+  static const std::set<std::string> flags = {"-help",         "-h",           "-options_left", "-log_view", "-version", "-options_view",
+                                              "-malloc_debug", "-malloc_dump", "-info"};
   std::vector<std::string>           files;
   std::vector<char *>                pargv{argv[0]};
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-' && argv[i][1] != '\0' && !looks_numeric(argv[i])) {
       pargv.push_back(argv[i]);
-      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !looks_numeric(argv[i + 1]))) pargv.push_back(argv[++i]);
-    } else files.push_back(argv[i]);
+      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !looks_numeric(argv[i + 1])))
+        pargv.push_back(argv[++i]);
+    } else
+      files.push_back(argv[i]);
   }
   int pargc = (int)pargv.size();
   pargv.push_back(nullptr);
@@ -58,24 +61,30 @@ int main(int argc, char **argv)
     return 0;
   }
   const bool min_area_given = r.params.vortex.min_area > 0;
-  TUMBLER_CHECK_INPUT(!files.empty() || !r.params.velocity_field.empty() || !r.params.fit.table.empty(), "nothing to analyse: give particle FILEs, -velocity_field FILE.csv or -analyze_fit RUNS.csv (see -help)");
+  TUMBLER_CHECK_INPUT(!files.empty() || !r.params.velocity_field.empty() || !r.params.fit.table.empty(),
+                      "nothing to analyse: give particle FILEs, -velocity_field FILE.csv or -analyze_fit RUNS.csv (see -help)");
 
   PetscCall(PetscLogStagePush(stage));
   PetscCall(analyze_particle_files(PETSC_COMM_WORLD, files, &r));
-  if (files.empty() && r.params.grain_diameter > 0) resolve_defaults(r.params.grain_diameter, &r.params), r.grain_diameter = r.params.grain_diameter;
-  if (files.empty() && r.params.grain_diameter <= 0) r.grain_diameter = r.params.grain_diameter = std::nan("");
+  if (files.empty() && r.params.grain_diameter > 0)
+    resolve_defaults(r.params.grain_diameter, &r.params), r.grain_diameter = r.params.grain_diameter;
+  if (files.empty() && r.params.grain_diameter <= 0)
+    r.grain_diameter = r.params.grain_diameter = std::nan("");
 
   if (!r.params.velocity_field.empty()) {
     VectorField2D f;
     PetscCall(read_velocity_field_csv(r.params.velocity_field, &f));
     AnalysisParams q = r.params;
-    if (!min_area_given) q.vortex.min_area = 4 * f.grid.h * f.grid.h * (1 - 1e-12);
+    if (!min_area_given)
+      q.vortex.min_area = 4 * f.grid.h * f.grid.h * (1 - 1e-12);
     r.fields.push_back(analyse_field(f, -2, q));
   }
   if (!r.params.fit.table.empty()) {
     const double d = r.params.grain_diameter;
     PetscCall(read_run_table(r.params.fit.table, r.params, d, &r.runs));
-    for (const RunPoint &q : r.runs) TUMBLER_CHECK_INPUT(std::isfinite(q.Re_g), "%s gives omega: Re_g needs the grain diameter, give -analysis_grain_diameter [m]", r.params.fit.table.c_str());
+    for (const RunPoint &q : r.runs)
+      TUMBLER_CHECK_INPUT(std::isfinite(q.Re_g), "%s gives omega: Re_g needs the grain diameter, give -analysis_grain_diameter [m]",
+                          r.params.fit.table.c_str());
     r.fit     = fit_sweep(r.runs);
     r.has_fit = true;
   }
@@ -86,13 +95,17 @@ int main(int argc, char **argv)
   if (rank == 0) {
     std::string json;
     PetscCall(report_json(r, &json));
-    if (r.params.output.empty()) PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", json.c_str()));
-    else PetscCall(io::write_text_atomically(r.params.output, json + "\n"));
+    if (r.params.output.empty())
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", json.c_str()));
+    else
+      PetscCall(io::write_text_atomically(r.params.output, json + "\n"));
     if (!r.params.png_dir.empty()) {
       Snapshot last;
-      if (!r.snapshots.empty()) PetscCall(read_snapshot(r.snapshots.back(), r.params.type_to_species, &last));
+      if (!r.snapshots.empty())
+        PetscCall(read_snapshot(r.snapshots.back(), r.params.type_to_species, &last));
       PetscCall(write_plot_data(r, r.snapshots.empty() ? nullptr : &last.particles, r.params.png_dir));
-      PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "plot data in %s: run  python3 tools/analysis_plots.py %s\n", r.params.png_dir.c_str(), r.params.png_dir.c_str()));
+      PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "plot data in %s: run  python3 tools/analysis_plots.py %s\n", r.params.png_dir.c_str(),
+                             r.params.png_dir.c_str()));
     }
   }
   PetscCall(PetscFinalize());

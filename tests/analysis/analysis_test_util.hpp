@@ -4,11 +4,11 @@
 #include "tumbler/config/drum.hpp"
 #include "tumbler/io/particle_table.hpp"
 
-#include <petscsys.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <petscsys.h>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,7 +31,8 @@ public:
       std::string       tmpl = (base / "analysis-XXXXXX").string();
       std::vector<char> t(tmpl.begin(), tmpl.end());
       t.push_back('\0');
-      if (mkdtemp(t.data())) std::snprintf(buf, sizeof buf, "%s", t.data());
+      if (mkdtemp(t.data()))
+        std::snprintf(buf, sizeof buf, "%s", t.data());
     }
     MPI_Bcast(buf, sizeof buf, MPI_CHAR, 0, comm_);
     path_ = buf;
@@ -42,7 +43,8 @@ public:
     MPI_Barrier(comm_);
     MPI_Comm_rank(comm_, &rank);
     std::error_code ec;
-    if (rank == 0 && !path_.empty()) std::filesystem::remove_all(path_, ec);
+    if (rank == 0 && !path_.empty())
+      std::filesystem::remove_all(path_, ec);
   }
   std::string file(const std::string &name) const { return path_ + "/" + name; }
 
@@ -63,7 +65,8 @@ private:
   static PetscErrorCode handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
   {
     auto *self = static_cast<ErrorCapture *>(ctx);
-    if (p == PETSC_ERROR_INITIAL && self->msg_.empty() && mess) self->msg_ = mess;
+    if (p == PETSC_ERROR_INITIAL && self->msg_.empty() && mess)
+      self->msg_ = mess;
     return n;
   }
   std::string msg_;
@@ -72,8 +75,9 @@ private:
 /// A drum bed: grains on a jittered cubic lattice of spacing d inside the circle of radius
 /// R - d/2 below y = cy + level, centres in [d/2, W - d/2]. species(x, y, z, rng) picks the
 /// species; velocity(x, y, s, u) sets u[2] (uz = 0).
-inline io::ParticleTable drum_bed(const DrumGeometry &drum, double d, double level, std::uint64_t seed, const std::function<int(const double *, std::mt19937_64 &)> &species,
-                                  const std::function<void(const double *, int, double *)> &velocity)
+inline io::ParticleTable drum_bed(const DrumGeometry &drum, double d, double level, std::uint64_t seed,
+                                  const std::function<int(const double *, std::mt19937_64 &)> &species,
+                                  const std::function<void(const double *, int, double *)>    &velocity)
 {
   io::ParticleTable                      t;
   std::mt19937_64                        rng(seed);
@@ -84,14 +88,16 @@ inline io::ParticleTable drum_bed(const DrumGeometry &drum, double d, double lev
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         double x[3] = {drum.cx - drum.radius + (i + 0.5) * d + jit(rng), drum.cy - drum.radius + (j + 0.5) * d + jit(rng), (k + 0.5) * d + 0.5 * jit(rng)};
-        if (std::hypot(x[0] - drum.cx, x[1] - drum.cy) > drum.radius - 0.5 * d || x[1] > drum.cy + level) continue;
+        if (std::hypot(x[0] - drum.cx, x[1] - drum.cy) > drum.radius - 0.5 * d || x[1] > drum.cy + level)
+          continue;
         const std::size_t p = t.size();
         t.resize(p + 1);
         t.id[p]      = (std::int64_t)p + 1;
         t.radius[p]  = 0.5 * d * 0.98;
         t.species[p] = species(x, rng);
-        for (int c = 0; c < 3; ++c) t.x[3 * p + c] = x[c];
-        double u[2]      = {0, 0};
+        for (int c = 0; c < 3; ++c)
+          t.x[3 * p + c] = x[c];
+        double u[2] = {0, 0};
         velocity(x, t.species[p], u);
         t.v[3 * p] = u[0], t.v[3 * p + 1] = u[1], t.v[3 * p + 2] = 0.0;
       }

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include "tumbler/analysis/mixing_fit.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
@@ -28,7 +28,8 @@ TEST_CASE("mixing law fit recovers b and c from noisy synthetic runs", "[unit][a
   CHECK(f.rms == Approx(0.01).margin(0.004));
 
   // exact data: recovered to round-off
-  for (std::size_t i = 0; i < D.size(); ++i) M[i] = mixing_law(D[i], b, c);
+  for (std::size_t i = 0; i < D.size(); ++i)
+    M[i] = mixing_law(D[i], b, c);
   const ExpFit e = fit_mixing_law(D, M);
   CHECK(e.b == Approx(b).epsilon(1e-8));
   CHECK(e.c == Approx(c).epsilon(1e-8));
@@ -69,11 +70,13 @@ TEST_CASE("sweep fit groups runs by Re_g and fits c and b against log10 Re_g", "
   std::vector<double>              res = {150, 300, 600, 1200, 2400, 4800, 9600};
   for (double re : res) {
     const double lx = std::log10(re), c = 0.05 + 0.06 * lx, b = lx < 3.0 ? -0.3 - 0.15 * (lx - 3.0) : -0.3 + 0.1 * (lx - 3.0);
-    for (double d : {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0, 9.0, 12.0, 17.0}) runs.push_back({d, mixing_law(d, b, c) + noise(rng), re});
+    for (double d : {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0, 9.0, 12.0, 17.0})
+      runs.push_back({d, mixing_law(d, b, c) + noise(rng), re});
   }
   const SweepFit s = fit_sweep(runs);
   REQUIRE(s.groups.size() == res.size());
-  for (std::size_t g = 0; g < res.size(); ++g) CHECK(s.groups[g].Re_g == Approx(res[g]));
+  for (std::size_t g = 0; g < res.size(); ++g)
+    CHECK(s.groups[g].Re_g == Approx(res[g]));
   REQUIRE(s.c_vs_log_re.valid);
   INFO("c = " << s.c_vs_log_re.a0 << " + " << s.c_vs_log_re.a1 << " log10 Re (+- " << s.c_vs_log_re.se_a0 << ", " << s.c_vs_log_re.se_a1 << ")");
   CHECK(std::fabs(s.c_vs_log_re.a1 - 0.06) < 3 * s.c_vs_log_re.se_a1 + 1e-3);

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include "tumbler/analysis/gamma_vortex.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <functional>
@@ -49,7 +49,8 @@ TEST_CASE("Gamma2: solid-body rotation gives 1, pure shear the lattice value (->
     int    n = 0;
     for (int dj = -k; dj <= k; ++dj)
       for (int di = -k; di <= k; ++di)
-        if (di || dj) s += std::abs(dj) / std::hypot(di, dj), ++n;
+        if (di || dj)
+          s += std::abs(dj) / std::hypot(di, dj), ++n;
     GammaFields g = gamma_criteria(shear, k, Neighbourhood::square);
     INFO("square k = " << k << ": Gamma2 = " << at_centre(shear, g.gamma2));
     CHECK(at_centre(shear, g.gamma2) == Approx(-s / n).epsilon(1e-12));
@@ -63,8 +64,8 @@ TEST_CASE("Gamma2: solid-body rotation gives 1, pure shear the lattice value (->
 // Equivalent radius sqrt(A / pi) of the detected core against the analytic core radius.
 static void check_core(const char *name, double a_exact, const std::function<double(double)> &utheta, int k)
 {
-  const double  h = 1e-3;
-  VectorField2D f = sample(101, h, [&](double x, double y, double *u, double *v) {
+  const double        h  = 1e-3;
+  VectorField2D       f  = sample(101, h, [&](double x, double y, double *u, double *v) {
     const double r = std::hypot(x, y), ut = r > 0 ? utheta(r) : 0.0;
     *u = r > 0 ? -ut * y / r : 0.0, *v = r > 0 ? ut * x / r : 0.0;
   });
@@ -72,7 +73,8 @@ static void check_core(const char *name, double a_exact, const std::function<dou
   std::vector<Vortex> vs = find_vortices(f.grid, g, 4 * h * h, 2e-3, 1);
   REQUIRE(vs.size() == 1);
   const double req = std::sqrt(vs[0].area / M_PI);
-  INFO(name << " k = " << k << ": core area " << vs[0].area << " m^2 (analytic " << M_PI * a_exact * a_exact << "), radius " << req << " vs " << a_exact << ", centre (" << vs[0].x << ", " << vs[0].y << ")");
+  INFO(name << " k = " << k << ": core area " << vs[0].area << " m^2 (analytic " << M_PI * a_exact * a_exact << "), radius " << req << " vs " << a_exact
+            << ", centre (" << vs[0].x << ", " << vs[0].y << ")");
   CHECK(std::fabs(req - a_exact) < h);
   CHECK(vs[0].sense == 1);
   CHECK(std::fabs(vs[0].x) <= 0.5 * h + 1e-15);
@@ -88,10 +90,12 @@ TEST_CASE("Gamma2 cores of Rankine and Lamb-Oseen vortices match the analytic ra
   // inside the radius of peak velocity: a for Rankine, 1.12091 r_c for Lamb-Oseen.
   const double a = 12.3e-3;
   for (int k : {1, 2})
-    check_core("Rankine", a, [&](double r) { return r < a ? 2.0 * r / a : 2.0 * a / r; }, k);
+    check_core(
+        "Rankine", a, [&](double r) { return r < a ? 2.0 * r / a : 2.0 * a / r; }, k);
   const double rc = 10.7e-3, rmax = 1.1209064 * rc;
   for (int k : {1, 2})
-    check_core("Lamb-Oseen", rmax, [&](double r) { return 0.05 / (2 * M_PI * r) * (1 - std::exp(-r * r / (rc * rc))); }, k);
+    check_core(
+        "Lamb-Oseen", rmax, [&](double r) { return 0.05 / (2 * M_PI * r) * (1 - std::exp(-r * r / (rc * rc))); }, k);
 }
 
 TEST_CASE("Gamma2: two separated vortices of opposite sense", "[unit][analysis][gamma]")
@@ -99,11 +103,12 @@ TEST_CASE("Gamma2: two separated vortices of opposite sense", "[unit][analysis][
   const double rc = 6e-3, x1 = -20e-3, x2 = 22e-3;
   auto         lo = [&](double x, double y, double G, double *u, double *v) {
     const double r2 = x * x + y * y;
-    if (r2 == 0) return;
+    if (r2 == 0)
+      return;
     const double f = G / (2 * M_PI * r2) * (1 - std::exp(-r2 / (rc * rc)));
     *u += -f * y, *v += f * x;
   };
-  VectorField2D f = sample(101, 1e-3, [&](double x, double y, double *u, double *v) {
+  VectorField2D       f  = sample(101, 1e-3, [&](double x, double y, double *u, double *v) {
     *u = *v = 0;
     lo(x - x1, y, 0.02, u, v);
     lo(x - x2, y - 3e-3, -0.03, u, v);
@@ -127,10 +132,11 @@ TEST_CASE("Gamma: cells without data are skipped, sparse neighbourhoods undefine
   VectorField2D f = sample(11, 1e-3, [&](double x, double y, double *u, double *v) { *u = -y, *v = x; });
   for (int j = 0; j < 11; ++j)
     for (int i = 0; i < 11; ++i)
-      if (i > 5) f.valid[j * 11 + i] = 0, f.u[j * 11 + i] = NAN;
+      if (i > 5)
+        f.valid[j * 11 + i] = 0, f.u[j * 11 + i] = NAN;
   GammaFields g = gamma_criteria(f, 1, Neighbourhood::square);
-  CHECK(std::isnan(g.gamma2[5 * 11 + 7]));       // no data
-  CHECK(std::isfinite(g.gamma2[5 * 11 + 5]));    // 5 of 8 neighbours
-  CHECK(g.gamma2[5 * 11 + 4] == Approx(1.0));    // full neighbourhood
-  CHECK(std::isnan(g.gamma2[0 * 11 + 5]));       // corner of the data: 3 of 8
+  CHECK(std::isnan(g.gamma2[5 * 11 + 7]));    // no data
+  CHECK(std::isfinite(g.gamma2[5 * 11 + 5])); // 5 of 8 neighbours
+  CHECK(g.gamma2[5 * 11 + 4] == Approx(1.0)); // full neighbourhood
+  CHECK(std::isnan(g.gamma2[0 * 11 + 5]));    // corner of the data: 3 of 8
 }

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include "tumbler/analysis/lacey.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
@@ -44,11 +44,13 @@ TEST_CASE("Lacey: invalid when one species or one cell", "[unit][analysis][lacey
   const double lo[3] = {0, 0, 0}, hi[3] = {2e-3, 1e-3, 1e-3};
   LaceyBins    bins(lo, hi, 1e-3, false);
   const double p[3] = {0.5e-3, 0.5e-3, 0.5e-3}, q[3] = {1.5e-3, 0.5e-3, 0.5e-3};
-  for (int k = 0; k < 3; ++k) bins.add(p, true), bins.add(q, true);
+  for (int k = 0; k < 3; ++k)
+    bins.add(p, true), bins.add(q, true);
   CHECK_FALSE(bins.compute(1).valid);
   CHECK(std::isnan(bins.compute(1).M));
   bins.clear();
-  for (int k = 0; k < 3; ++k) bins.add(p, k == 0);
+  for (int k = 0; k < 3; ++k)
+    bins.add(p, k == 0);
   CHECK_FALSE(bins.compute(1).valid); // one counted cell
 }
 
@@ -66,11 +68,11 @@ template <class F> static void lattice(int nx, int ny, int nz, double a, std::mt
 
 TEST_CASE("Lacey: segregated gives ~0, random mixture gives ~1", "[unit][analysis][lacey]")
 {
-  const double a = 1e-3, d = a; // grain spacing = diameter
-  const int    nx = 60, ny = 40, nz = 16;
-  const double lo[3] = {0, 0, 0}, hi[3] = {nx * a, ny * a, nz * a};
-  std::mt19937_64 rng(42);
-  LaceyBins       seg(lo, hi, 2 * d, false), mix(lo, hi, 2 * d, false), cut(lo, hi, 2 * d, false);
+  const double                a = 1e-3, d = a; // grain spacing = diameter
+  const int                   nx = 60, ny = 40, nz = 16;
+  const double                lo[3] = {0, 0, 0}, hi[3] = {nx * a, ny * a, nz * a};
+  std::mt19937_64             rng(42);
+  LaceyBins                   seg(lo, hi, 2 * d, false), mix(lo, hi, 2 * d, false), cut(lo, hi, 2 * d, false);
   std::bernoulli_distribution coin(0.5);
   // segregated: tracer in the left half (interface on a cell face); also a tilted interface
   lattice(nx, ny, nz, a, rng, [&](const double *x) {

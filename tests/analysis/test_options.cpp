@@ -1,10 +1,13 @@
-#include <catch2/catch.hpp>
 #include "analysis_test_util.hpp"
 #include "tumbler/analysis/analysis_options.hpp"
+#include <catch2/catch.hpp>
 
 using namespace tumbler::analysis;
 
-static void set(const char *k, const char *v) { PetscOptionsSetValue(nullptr, k, v); }
+static void set(const char *k, const char *v)
+{
+  PetscOptionsSetValue(nullptr, k, v);
+}
 
 TEST_CASE("analysis options are read under their documented names and checked", "[unit][analysis][options]")
 {
@@ -47,6 +50,7 @@ TEST_CASE("analysis options are read under their documented names and checked", 
   set("-drum_center", "1");
   CHECK(analysis_set_from_options(&p) == PETSC_ERR_USER_INPUT);
   CHECK(cap.message().find("-drum_center") != std::string::npos);
-  for (const char *k : {"-drum_radius", "-drum_center", "-lacey_cell", "-lacey_min_count", "-vortex_frame", "-vortex_neighbourhood", "-vortex_halfwidth", "-analysis_heavy_species", "-analyze_type_map", "-o"})
+  for (const char *k : {"-drum_radius", "-drum_center", "-lacey_cell", "-lacey_min_count", "-vortex_frame", "-vortex_neighbourhood", "-vortex_halfwidth",
+                        "-analysis_heavy_species", "-analyze_type_map", "-o"})
     PetscOptionsClearValue(nullptr, k);
 }

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
 #include "analysis_test_util.hpp"
 #include "tumbler/analysis/analyze.hpp"
 #include "tumbler/analysis/numeric_table.hpp"
 #include "tumbler/io/particle_csv.hpp"
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -48,8 +48,9 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
   AnalysisParams p = small_drum();
   const double   d = 1e-3;
   // species 0 (left) turns counter-clockwise about (-12, -12) mm, species 1 (right) clockwise about (12, -12) mm
-  io::ParticleTable t = testing::drum_bed(p.drum, d, 0.004, 1, [](const double *x, std::mt19937_64 &) { return x[0] < 0 ? 0 : 1; },
-                                          [](const double *x, int s, double *u) { swirl(x, s == 0 ? -0.012 : 0.012, -0.012, 0.005, s == 0 ? 2.0 : -3.0, u); });
+  io::ParticleTable t = testing::drum_bed(
+      p.drum, d, 0.004, 1, [](const double *x, std::mt19937_64 &) { return x[0] < 0 ? 0 : 1; },
+      [](const double *x, int s, double *u) { swirl(x, s == 0 ? -0.012 : 0.012, -0.012, 0.005, s == 0 ? 2.0 : -3.0, u); });
   REQUIRE(io::write_particle_csv(PETSC_COMM_SELF, tmp.file("seg.csv"), t) == 0);
   AnalysisReport r;
   r.params = p;
@@ -69,8 +70,10 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
   const Vortex *v0 = nullptr, *v1 = nullptr;
   for (const FieldResult &f : r.fields)
     for (const Vortex &v : f.vortices) {
-      if (v.field == 0) v0 = &v;
-      if (v.field == 1) v1 = &v;
+      if (v.field == 0)
+        v0 = &v;
+      if (v.field == 1)
+        v1 = &v;
     }
   REQUIRE(v0);
   REQUIRE(v1);
@@ -86,7 +89,8 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
 
   std::string json;
   REQUIRE(report_json(r, &json) == 0);
-  for (const char *key : {"\"lacey_3d\"", "\"lacey_visible\"", "\"z_hh\"", "\"z_ll\"", "\"z_hl\"", "\"n_vortices\": 2", "\"vortices\"", "\"area_over_grain\"", "\"sense\"", "\"inputs\"", "\"lacey_cell\""}) {
+  for (const char *key : {"\"lacey_3d\"", "\"lacey_visible\"", "\"z_hh\"", "\"z_ll\"", "\"z_hl\"", "\"n_vortices\": 2", "\"vortices\"", "\"area_over_grain\"",
+                          "\"sense\"", "\"inputs\"", "\"lacey_cell\""}) {
     INFO(key);
     CHECK(json.find(key) != std::string::npos);
   }
@@ -96,9 +100,10 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
   rd.params.vortex.frame = Frame::drum;
   REQUIRE(analyze_particle_files(PETSC_COMM_SELF, {tmp.file("seg.csv")}, &rd) == 0);
   const VectorField2D &lab = r.fields[0].velocity, &drm = rd.fields[0].velocity;
-  long long            c   = -1;
+  long long            c = -1;
   for (long long k = 0; k < lab.grid.size() && c < 0; ++k)
-    if (lab.valid[k]) c = k;
+    if (lab.valid[k])
+      c = k;
   REQUIRE(c >= 0);
   const double om = p.drum.omega(), y = lab.grid.yc((int)(c / lab.grid.nx));
   // the bin average of -omega (y - cy) equals -omega times the mean y of its grains, close to the centre
@@ -107,11 +112,13 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
 
 TEST_CASE("pipeline: a series of snapshots gives M(t) and averages", "[unit][analysis][pipeline]")
 {
-  TempDir        tmp(PETSC_COMM_SELF);
-  AnalysisParams p = small_drum();
-  auto           still = [](const double *, int, double *u) { u[0] = u[1] = 0; };
-  io::ParticleTable seg = testing::drum_bed(p.drum, 1e-3, 0.0, 3, [](const double *x, std::mt19937_64 &) { return x[0] < 0 ? 0 : 1; }, still);
-  io::ParticleTable mix = testing::drum_bed(p.drum, 1e-3, 0.0, 4, [](const double *, std::mt19937_64 &g) { return (int)(g() & 1); }, still);
+  TempDir           tmp(PETSC_COMM_SELF);
+  AnalysisParams    p     = small_drum();
+  auto              still = [](const double *, int, double *u) { u[0] = u[1] = 0; };
+  io::ParticleTable seg   = testing::drum_bed(
+        p.drum, 1e-3, 0.0, 3, [](const double *x, std::mt19937_64 &) { return x[0] < 0 ? 0 : 1; }, still);
+  io::ParticleTable mix = testing::drum_bed(
+      p.drum, 1e-3, 0.0, 4, [](const double *, std::mt19937_64 &g) { return (int)(g() & 1); }, still);
   REQUIRE(io::write_particle_csv(PETSC_COMM_SELF, tmp.file("a.csv"), seg) == 0);
   REQUIRE(io::write_particle_csv(PETSC_COMM_SELF, tmp.file("b.csv"), mix) == 0);
   AnalysisReport r;
@@ -119,7 +126,8 @@ TEST_CASE("pipeline: a series of snapshots gives M(t) and averages", "[unit][ana
   r.params.lacey.cell = 2e-3; // cell faces on x = 0, the interface of the segregated bed
   REQUIRE(analyze_particle_files(PETSC_COMM_SELF, {tmp.file("a.csv"), tmp.file("b.csv")}, &r) == 0);
   REQUIRE(r.series.size() == 2);
-  INFO("M(a) = " << r.series[0].lacey_3d.M << ", M(b) = " << r.series[1].lacey_3d.M << ", visible " << r.series[0].lacey_visible.M << " " << r.series[1].lacey_visible.M);
+  INFO("M(a) = " << r.series[0].lacey_3d.M << ", M(b) = " << r.series[1].lacey_3d.M << ", visible " << r.series[0].lacey_visible.M << " "
+                 << r.series[1].lacey_visible.M);
   CHECK(std::fabs(r.series[0].lacey_3d.M) < 0.02);
   CHECK(std::fabs(r.series[0].lacey_visible.M) < 0.02);
   CHECK(std::fabs(r.series[1].lacey_3d.M - 1) < 0.08);
@@ -132,17 +140,17 @@ TEST_CASE("pipeline: a series of snapshots gives M(t) and averages", "[unit][ana
 
 TEST_CASE("pipeline: bad particle input names file, line and problem", "[unit][analysis][pipeline]")
 {
-  TempDir        tmp(PETSC_COMM_SELF);
-  AnalysisParams p = small_drum();
+  TempDir           tmp(PETSC_COMM_SELF);
+  AnalysisParams    p    = small_drum();
   const std::string head = "id,species,radius,x,y,z,vx,vy,vz\n";
   struct Case {
     const char *name, *body, *expect;
   } cases[] = {
-    {"outside.csv", "1,0,5e-4,0,0,0.005,0,0,0\n# comment\n2,1,5e-4,0.031,0,0.005,0,0,0\n", "outside.csv:4: grain centre"},
-    {"zout.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,1,5e-4,0,0,0.0101,0,0,0\n", "zout.csv:3: grain centre z"},
-    {"empty_species.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,2,5e-4,0.001,0,0.005,0,0,0\n", "species 1 has no grains"},
-    {"one_species.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,0,5e-4,0.001,0,0.005,0,0,0\n", "two species"},
-    {"nan.csv", "1,0,5e-4,nan,0,0.005,0,0,0\n2,1,5e-4,0.001,0,0.005,0,0,0\n", "nan.csv:2"},
+      {"outside.csv", "1,0,5e-4,0,0,0.005,0,0,0\n# comment\n2,1,5e-4,0.031,0,0.005,0,0,0\n", "outside.csv:4: grain centre"},
+      {"zout.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,1,5e-4,0,0,0.0101,0,0,0\n", "zout.csv:3: grain centre z"},
+      {"empty_species.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,2,5e-4,0.001,0,0.005,0,0,0\n", "species 1 has no grains"},
+      {"one_species.csv", "1,0,5e-4,0,0,0.005,0,0,0\n2,0,5e-4,0.001,0,0.005,0,0,0\n", "two species"},
+      {"nan.csv", "1,0,5e-4,nan,0,0.005,0,0,0\n2,1,5e-4,0.001,0,0.005,0,0,0\n", "nan.csv:2"},
   };
   for (const Case &c : cases) {
     write_text(tmp.file(c.name), head + c.body);
@@ -177,7 +185,7 @@ TEST_CASE("pipeline: LAMMPS dump fixture, frames and type map", "[unit][analysis
   REQUIRE(s.particles.size() == 6);
   CHECK(s.step == 1000);
   CHECK(s.particles.radius[0] == Approx(1e-3)); // diameter column halved
-  CHECK(s.particles.species[2] == 1);            // type 2 -> species 1
+  CHECK(s.particles.species[2] == 1);           // type 2 -> species 1
   CHECK(s.particles.x[3 * 1] == Approx(0.00205));
   CHECK(s.particles.v[3 * 1 + 1] == Approx(0.1));
 
@@ -214,14 +222,15 @@ TEST_CASE("pipeline: LAMMPS dump fixture, frames and type map", "[unit][analysis
 
 TEST_CASE("pipeline: gridded velocity field CSV and run table", "[unit][analysis][pipeline]")
 {
-  TempDir     tmp(PETSC_COMM_SELF);
+  TempDir      tmp(PETSC_COMM_SELF);
   const double h = 0.5e-3, rc = 4e-3;
   std::string  s = "x,y,u,v\n";
   char         buf[200];
   // points in reverse order, one corner missing
   for (int j = 40; j >= 0; --j)
     for (int i = 40; i >= 0; --i) {
-      if (i == 0 && j == 0) continue;
+      if (i == 0 && j == 0)
+        continue;
       const double x = -0.01 + i * h, y = -0.01 + j * h, r2 = x * x + y * y;
       const double f = r2 > 0 ? 0.01 / (2 * M_PI * r2) * (1 - std::exp(-r2 / (rc * rc))) : 0.0;
       std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g\n", x, y, -f * y, f * x);
@@ -234,9 +243,9 @@ TEST_CASE("pipeline: gridded velocity field CSV and run table", "[unit][analysis
   CHECK(f.grid.h == Approx(h));
   CHECK_FALSE(f.valid[0]);
   AnalysisParams p;
-  p.grain_diameter   = 2e-3;
-  p.vortex.min_area  = 4 * h * h;
-  FieldResult fr     = analyse_field(f, -2, p);
+  p.grain_diameter  = 2e-3;
+  p.vortex.min_area = 4 * h * h;
+  FieldResult fr    = analyse_field(f, -2, p);
   REQUIRE(fr.vortices.size() == 1);
   const double req = std::sqrt(fr.vortices[0].area / M_PI);
   INFO("Lamb-Oseen from CSV: radius " << req << " vs " << 1.1209064 * rc);

@@ -21,18 +21,18 @@ struct LaceyParams {
 };
 
 struct VortexParams {
-  double        grid        = 0.0;  ///< -vortex_grid [m]; 0: 1 d
-  PetscInt      halfwidth   = 2;    ///< -vortex_halfwidth [cells]
+  double        grid        = 0.0;                   ///< -vortex_grid [m]; 0: 1 d
+  PetscInt      halfwidth   = 2;                     ///< -vortex_halfwidth [cells]
   Neighbourhood shape       = Neighbourhood::square; ///< -vortex_neighbourhood
   Frame         frame       = Frame::lab;            ///< -vortex_frame
   Depth         depth       = Depth::all;            ///< -vortex_depth
-  double        layer       = 0.0;  ///< -vortex_layer [m]; 0: the Lacey layer
-  double        min_area    = 0.0;  ///< -vortex_min_area [m^2]; 0: 4 grid cells
-  PetscInt      min_samples = 5;    ///< -vortex_min_samples [grains per cell]
+  double        layer       = 0.0;                   ///< -vortex_layer [m]; 0: the Lacey layer
+  double        min_area    = 0.0;                   ///< -vortex_min_area [m^2]; 0: 4 grid cells
+  PetscInt      min_samples = 5;                     ///< -vortex_min_samples [grains per cell]
 };
 
 struct FitParams {
-  std::string table;                 ///< -analyze_fit FILE.csv (columns D, M and Re_g, omega [rad/s] or rpm)
+  std::string table;                  ///< -analyze_fit FILE.csv (columns D, M and Re_g, omega [rad/s] or rpm)
   double      fluid_density   = 1000; ///< -fit_fluid_density [kg/m^3], for Re_g from omega
   double      fluid_viscosity = 1e-3; ///< -fit_fluid_viscosity [Pa s]
 };
@@ -42,9 +42,9 @@ struct AnalysisParams {
   LaceyParams      lacey;
   VortexParams     vortex;
   FitParams        fit;
-  PetscInt         heavy_species  = 0;    ///< -analysis_heavy_species
-  double           contact_factor = 1.05; ///< -analysis_contact_factor
-  double           grain_diameter = 0.0;  ///< -analysis_grain_diameter [m]; 0: from the data
+  PetscInt         heavy_species  = 0;      ///< -analysis_heavy_species
+  double           contact_factor = 1.05;   ///< -analysis_contact_factor
+  double           grain_diameter = 0.0;    ///< -analysis_grain_diameter [m]; 0: from the data
   double           average_from   = -1e300; ///< -analysis_average_from [s]
   std::vector<int> type_to_species;         ///< -analyze_type_map
   std::string      output;                  ///< -o FILE ("" = stdout)

@@ -21,8 +21,8 @@ namespace tumbler::analysis {
 
 /// @brief Measures of one snapshot.
 struct SnapshotMeasures {
-  double        time = 0;  ///< [s], NaN when unknown
-  long long     step = -1; ///< dump timestep, -1 when none
+  double        time   = 0;  ///< [s], NaN when unknown
+  long long     step   = -1; ///< dump timestep, -1 when none
   long long     grains = 0;
   LaceyResult   lacey_3d{}, lacey_visible{}, lacey_front{}, lacey_back{};
   ContactRatios contacts{};
@@ -52,14 +52,14 @@ FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParam
 /// @brief Everything tumbler-analyze reports.
 struct AnalysisReport {
   AnalysisParams                params; ///< with defaults resolved
-  PetscMPIInt                   ranks = 1;
+  PetscMPIInt                   ranks          = 1;
   double                        grain_diameter = 0;
-  int                           nspecies = 0;
+  int                           nspecies       = 0;
   std::vector<SnapshotRef>      snapshots;
   std::vector<SnapshotMeasures> series;
   int                           averaged = 0;
   double                        lacey_3d = 0, lacey_visible = 0, z_hh = 0, z_ll = 0, z_hl = 0; ///< means over averaged snapshots
-  std::vector<FieldResult>      fields;      ///< species 0..n-1, then all grains (-1), then a given field (-2)
+  std::vector<FieldResult>      fields; ///< species 0..n-1, then all grains (-1), then a given field (-2)
   std::vector<RunPoint>         runs;
   bool                          has_fit = false;
   SweepFit                      fit;

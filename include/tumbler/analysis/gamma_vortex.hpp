@@ -39,13 +39,13 @@ GammaFields gamma_criteria(const VectorField2D &f, int halfwidth, Neighbourhood 
 
 /// @brief One vortex core: a 4-connected region where |Gamma2| > 2/pi with one sign.
 struct Vortex {
-  int       field = -1;          ///< species, or -1 for the all-grains field
-  double    x = 0.0, y = 0.0;    ///< centre: cell with the largest |Gamma1| in the region [m]
-  double    area = 0.0;          ///< cells x h^2 [m^2]
-  double    area_over_grain = 0; ///< area / (pi d^2 / 4)
-  int       sense = 0;           ///< +1 counter-clockwise seen from +z (the drum's sense), -1 clockwise
-  long long cells = 0;           ///< grid cells in the region
-  double    gamma1_peak = 0.0;   ///< Gamma1 at the centre
+  int       field = -1;            ///< species, or -1 for the all-grains field
+  double    x = 0.0, y = 0.0;      ///< centre: cell with the largest |Gamma1| in the region [m]
+  double    area            = 0.0; ///< cells x h^2 [m^2]
+  double    area_over_grain = 0;   ///< area / (pi d^2 / 4)
+  int       sense           = 0;   ///< +1 counter-clockwise seen from +z (the drum's sense), -1 clockwise
+  long long cells           = 0;   ///< grid cells in the region
+  double    gamma1_peak     = 0.0; ///< Gamma1 at the centre
 };
 
 /// @brief Labels the cores of @p g on @p grid; regions with area < @p min_area [m^2] are

@@ -24,9 +24,9 @@ namespace tumbler::analysis {
 /// phi_m is 0 or 1 (one species only), or n = 1 (sigma_r = sigma_0); M is then NaN.
 struct LaceyResult {
   double    M;
-  long long cells;           ///< N, counted cells
-  double    n_mean;          ///< mean grains per counted cell
-  double    phi_m;           ///< tracer fraction over the counted cells
+  long long cells;  ///< N, counted cells
+  double    n_mean; ///< mean grains per counted cell
+  double    phi_m;  ///< tracer fraction over the counted cells
   double    sigma2, sigma0_2, sigmar_2;
   bool      valid;
 };
@@ -48,16 +48,17 @@ public:
   {
     const long long c = index(x);
     ++total_[c];
-    if (tracer) ++tracer_[c];
+    if (tracer)
+      ++tracer_[c];
   }
   /// Sums the counts over the ranks of @p comm (MPI_Allreduce on the dense arrays; collective).
   PetscErrorCode allreduce(MPI_Comm comm);
   /// Lacey M over the cells with at least @p min_count grains (min_count < 1 acts as 1).
   LaceyResult compute(long long min_count) const;
 
-  long long cell_count() const { return (long long)total_.size(); }
-  int       dim(int d) const { return n_[d]; }
-  double    cell() const { return cell_; }
+  long long                     cell_count() const { return (long long)total_.size(); }
+  int                           dim(int d) const { return n_[d]; }
+  double                        cell() const { return cell_; }
   const std::vector<long long> &total() const { return total_; }
   const std::vector<long long> &tracer() const { return tracer_; }
   /// Cell index of a point (clamped into the box).
@@ -68,7 +69,8 @@ public:
       int i = 0;
       if (d < dims_) {
         const double s = (x[d] - lo_[d]) * inv_cell_;
-        if (s > 0.0) i = s >= n_[d] ? n_[d] - 1 : (int)s; // NaN and s <= 0 land in cell 0
+        if (s > 0.0)
+          i = s >= n_[d] ? n_[d] - 1 : (int)s; // NaN and s <= 0 land in cell 0
       }
       c = c * n_[d] + i;
     }

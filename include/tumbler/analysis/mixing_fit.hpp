@@ -17,9 +17,9 @@ namespace tumbler::analysis {
 
 struct ExpFit {
   double b = 0, c = 0, se_b = 0, se_c = 0;
-  double rms = 0;        ///< sqrt(SSR / n)
+  double rms = 0; ///< sqrt(SSR / n)
   int    n = 0, iterations = 0;
-  bool   valid = false;  ///< n >= 3 and the normal matrix was regular
+  bool   valid = false; ///< n >= 3 and the normal matrix was regular
 };
 
 /// Fits M = (1 - c) exp(b (D - 1)) + c to the points (D_i, M_i).
@@ -30,7 +30,7 @@ double mixing_law(double D, double b, double c);
 
 struct LineFit {
   double a0 = 0, a1 = 0, se_a0 = 0, se_a1 = 0, rms = 0; ///< y = a0 + a1 x
-  int    n = 0;
+  int    n     = 0;
   bool   valid = false; ///< n >= 3 with two distinct x
 };
 LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y);
@@ -39,7 +39,7 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y);
 struct BilinearFit {
   double xb = 0, yb = 0, s1 = 0, s2 = 0;
   double se_xb = 0, se_yb = 0, se_s1 = 0, se_s2 = 0, rms = 0;
-  int    n = 0;
+  int    n     = 0;
   bool   valid = false; ///< n >= 5, at least 2 distinct x on each side of the break
 };
 BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double> &y);

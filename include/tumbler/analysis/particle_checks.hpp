@@ -14,7 +14,7 @@ namespace tumbler::analysis {
 /// line of each row), else "path: grain id N (row p)".
 struct RowLabels {
   std::string       path;
-  std::string       note;  ///< appended to the location, e.g. " (frame 3)"
+  std::string       note; ///< appended to the location, e.g. " (frame 3)"
   std::vector<long> lines;
   std::string       operator()(const io::ParticleTable &t, std::size_t p) const;
   std::string       where() const { return path + note; }

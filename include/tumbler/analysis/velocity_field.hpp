@@ -15,8 +15,8 @@
 #include "tumbler/config/registry.hpp"
 #include "tumbler/io/particle_table.hpp"
 
-#include <petscsys.h>
 #include <cstdint>
+#include <petscsys.h>
 #include <vector>
 
 namespace tumbler::analysis {
@@ -24,10 +24,10 @@ namespace tumbler::analysis {
 /// @brief Regular grid of nx x ny square cells of side h [m]; cell (i, j) is centred at
 /// (x0 + (i + 1/2) h, y0 + (j + 1/2) h); arrays are indexed j * nx + i.
 struct Grid2D {
-  double x0 = 0.0, y0 = 0.0, h = 1.0;
-  int    nx = 0, ny = 0;
-  double xc(int i) const { return x0 + (i + 0.5) * h; }
-  double yc(int j) const { return y0 + (j + 0.5) * h; }
+  double    x0 = 0.0, y0 = 0.0, h = 1.0;
+  int       nx = 0, ny = 0;
+  double    xc(int i) const { return x0 + (i + 0.5) * h; }
+  double    yc(int j) const { return y0 + (j + 0.5) * h; }
   long long size() const { return (long long)nx * ny; }
   /// The square [cx - R, cx + R]^2 covering the drum section, cells of side h.
   static Grid2D covering_drum(const DrumGeometry &drum, double h);
@@ -39,7 +39,7 @@ struct VectorField2D {
   std::vector<double>        u, v;
   std::vector<unsigned char> valid;
   std::vector<long long>     samples; ///< grains averaged per cell (empty for given fields)
-  void resize(const Grid2D &g);
+  void                       resize(const Grid2D &g);
 };
 
 /// @brief Reference frame of the averaged velocities.
@@ -56,8 +56,8 @@ const Registry<Depth> &depth_registry();
 class VelocityAverager {
 public:
   VelocityAverager(const Grid2D &g, int nspecies);
-  int  fields() const { return nfields_; }
-  int  nspecies() const { return nfields_ - 1; }
+  int           fields() const { return nfields_; }
+  int           nspecies() const { return nfields_ - 1; }
   const Grid2D &grid() const { return grid_; }
   /// Adds one grain (species outside [0, nspecies) counts in "all" only). O(1).
   void add(double x, double y, int species, double u, double v);
