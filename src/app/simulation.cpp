@@ -50,6 +50,13 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
                                       "neighbor_rebuilds", "wall_seconds"};
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
   if (snapshot_every_) PetscCall(snapshots_.open(comm, r_.output_dir, "particles", resume, time_of(step_)));
+  {
+    const auto &d = dem_.derived();
+    PetscCall(PetscPrintf(comm, "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
+                          "e = %g returns %.3f at this step for the stiffest pair at %.3g m/s and %.3f at the wall speed\n",
+                          (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, p_.material.restitution,
+                          d.restitution_at_impact_speed, d.impact_speed, d.restitution_at_wall_speed));
+  }
   times_.setup = now() - t0;
   PetscFunctionReturn(0);
 }
@@ -161,6 +168,7 @@ PetscErrorCode Simulation::write_summary()
     j.field("density_ratio_D", rho_h / rho_l);
     j.field("impact_speed", d.impact_speed).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
+    j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
     j.field("omega", r_.drum.omega()).field("wall_speed", r_.drum.omega() * r_.drum.radius);
     j.end_object();
     j.key("final").begin_object();

@@ -45,4 +45,27 @@ double hertz_alpha_of_restitution(double e)
   return 0.5 * (lo + hi);
 }
 
+
+
+double hertz_restitution_discrete(double alpha, double k, double m_star, double v, double dt)
+{
+  const int phases = 8;
+  double    sum    = 0;
+  const double eta = alpha * std::sqrt(m_star * k);
+  for (int ph = 0; ph < phases; ++ph) {
+    // delta = overlap, u = d(delta)/dt (> 0 approaching); contact starts (ph + 0.5)/phases of a step in
+    double delta = (ph + 0.5) / phases * v * dt, u = v;
+    auto   acc   = [&](double d, double ud) { return d > 0 ? -HertzNormal::force(d, -ud, k, eta) / m_star : 0.0; };
+    double a     = acc(delta, u);
+    for (int n = 0; n < 1000000 && delta > 0; ++n) {
+      const double uh = u + 0.5 * dt * a;
+      delta += dt * uh;
+      a = acc(delta, uh);
+      u = uh + 0.5 * dt * a;
+    }
+    sum += -u / v;
+  }
+  return sum / phases;
+}
+
 } // namespace tumbler::dem

@@ -35,6 +35,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   derived_.rayleigh_time  = 1e300;
   derived_.grain_mass.clear();
   const char *worst = "";
+  double      worst_m = 0, worst_r = 0;
   char        pair_name[64];
   double      v_grains = 0;
   for (size_t a = 0; a < p.species.size(); ++a) {
@@ -45,6 +46,8 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
     const double tw = hertz_collision_time(ma, ra, m.e_star(), derived_.impact_speed);
     if (tw < derived_.collision_time) {
       derived_.collision_time = tw;
+      worst_m = ma;
+      worst_r = ra;
       std::snprintf(pair_name, sizeof pair_name, "species %zu against a wall", a);
       worst = pair_name;
     }
@@ -53,6 +56,8 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
       const double tc = hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), m.e_star(), derived_.impact_speed);
       if (tc < derived_.collision_time) {
         derived_.collision_time = tc;
+        worst_m = ma * mb / (ma + mb);
+        worst_r = ra * rb / (ra + rb);
         std::snprintf(pair_name, sizeof pair_name, "species %zu - species %zu", a, b);
         worst = pair_name;
       }
@@ -63,6 +68,11 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
                       "-dem_dt = %g s is too large: the Hertz collision time of the stiffest pair (%s) at the largest expected impact speed %.3g m/s is %.4g s, "
                       "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or -contact_young",
                       p.dt, worst, derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
+  {
+    const double k = HertzNormal::stiffness(m.e_star(), worst_r);
+    derived_.restitution_at_impact_speed = hertz_restitution_discrete(derived_.alpha, k, worst_m, derived_.impact_speed, p.dt);
+    derived_.restitution_at_wall_speed   = hertz_restitution_discrete(derived_.alpha, k, worst_m, std::max(drum.omega() * drum.radius, 1e-3), p.dt);
+  }
   const double rcp = 0.64;
   TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
                       rcp, drum.volume());

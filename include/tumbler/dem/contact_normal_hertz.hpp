@@ -33,4 +33,10 @@ double hertz_restitution_of_alpha(double alpha);
 /// Damping ratio alpha that makes Hertz + Tsuji damping return @p e (0 < e <= 1), to 1e-10.
 double hertz_alpha_of_restitution(double e);
 
+/// Restitution coefficient that the solver's velocity Verlet returns for a head-on impact
+/// at speed @p v with step @p dt (pair constants k = 4/3 E* sqrt(R*), reduced mass m*),
+/// averaged over where within a step the contact begins. Coarse steps lose accuracy
+/// (the damping term is not smooth at contact onset): this says how much at a run's dt.
+double hertz_restitution_discrete(double alpha, double k, double m_star, double v, double dt);
+
 } // namespace tumbler::dem

@@ -31,6 +31,9 @@ struct DemDerived {
   double rayleigh_time;       ///< smallest Rayleigh time over the species [s]
   double steps_per_collision; ///< collision_time / dt
   double alpha;               ///< damping ratio alpha(e)
+  /// e that velocity Verlet returns at this dt for the stiffest pair, at the impact speed
+  /// of the step check and at the wall speed omega R (a typical speed in the turning bed)
+  double restitution_at_impact_speed, restitution_at_wall_speed;
   std::vector<double> grain_mass; ///< per species [kg]
 };
 
