@@ -101,7 +101,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscBool tmap_set = PETSC_FALSE;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "tumbler-analyze: inputs, contacts and outputs", "analysis");
   PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based)", "", p->heavy_species, &p->heavy_species, nullptr));
-  PetscCall(PetscOptionsReal("-analysis_contact_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "",
+  PetscCall(PetscOptionsReal("-contact_count_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "",
                              p->contact_factor, &p->contact_factor, nullptr));
   PetscCall(PetscOptionsReal("-analysis_grain_diameter",
                              help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean of the first snapshot", "m").c_str(), "",
@@ -120,7 +120,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
                                sizeof fit, nullptr));
   PetscOptionsEnd();
   PetscCall(options::check_int_range("-analysis_heavy_species", p->heavy_species, 0, 1000));
-  PetscCall(check_range("-analysis_contact_factor", p->contact_factor, Range::closed(1.0, 2.0), "-"));
+  PetscCall(check_range("-contact_count_factor", p->contact_factor, Range::closed(1.0, 2.0), "-"));
   PetscCall(check_range("-analysis_grain_diameter", p->grain_diameter, Range::non_negative(), "m"));
   if (tmap_set) {
     std::vector<PetscInt> m;

@@ -21,6 +21,7 @@ TEST_CASE("analysis options are read under their documented names and checked", 
   set("-analysis_heavy_species", "1");
   set("-analyze_type_map", "1,0");
   set("-o", "out.json");
+  set("-contact_count_factor", "1.1");
   AnalysisParams p;
   REQUIRE(analysis_set_from_options(&p) == 0);
   CHECK(p.drum.radius == 0.05);
@@ -34,6 +35,7 @@ TEST_CASE("analysis options are read under their documented names and checked", 
   CHECK(p.heavy_species == 1);
   CHECK(p.type_to_species == std::vector<int>{1, 0});
   CHECK(p.output == "out.json");
+  CHECK(p.contact_factor == 1.1);
 
   tumbler::analysis::testing::ErrorCapture cap;
   set("-vortex_frame", "rotating");
@@ -51,6 +53,6 @@ TEST_CASE("analysis options are read under their documented names and checked", 
   CHECK(analysis_set_from_options(&p) == PETSC_ERR_USER_INPUT);
   CHECK(cap.message().find("-drum_center") != std::string::npos);
   for (const char *k : {"-drum_radius", "-drum_center", "-lacey_cell", "-lacey_min_count", "-vortex_frame", "-vortex_neighbourhood", "-vortex_halfwidth",
-                        "-analysis_heavy_species", "-analyze_type_map", "-o"})
+                        "-analysis_heavy_species", "-analyze_type_map", "-o", "-contact_count_factor"})
     PetscOptionsClearValue(nullptr, k);
 }
