@@ -40,6 +40,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
   PetscCall(PetscOptionsInt("-dem_history_slots", "contact-history slots per grain [-]", "", p->history_slots, &p->history_slots, nullptr));
   PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "rebalance when the largest rank holds this times the mean grain count [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
+  PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
   PetscOptionsEnd();
 
   PetscCall(options::parse_real_list("-species_density", rho_s, &rho));
@@ -63,6 +64,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(check_range("-dem_skin", p->skin, Range::positive(), "m"));
   PetscCall(check_range("-dem_min_steps_per_collision", p->min_steps_per_collision, Range::positive(), "-"));
   PetscCall(check_range("-dem_rebalance_tolerance", p->rebalance_tolerance, {1.0, 1e300, false, false}, "-"));
+  PetscCall(options::check_int_range("-dem_sort_every", p->sort_every, 1, 1000000000));
   PetscCall(options::check_int_range("-dem_history_slots", p->history_slots, 4, 64));
   const NormalModel  *nm;
   const RollingModel *rm;

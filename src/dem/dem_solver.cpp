@@ -496,7 +496,7 @@ PetscErrorCode DemSolver::rebuild()
     PetscCall(DMSwarmMigrate(sw_, PETSC_TRUE));
     PetscCall(DMSwarmGetLocalSize(sw_, &n_local_));
   }
-  PetscCall(sort_local());
+  if (rebuilds_ % p_.sort_every == 0) PetscCall(sort_local()); // the counter is checkpointed: restarts sort alike
   PetscCall(log.migrate.end());
 
   PetscCall(log.ghosts.begin());

@@ -30,6 +30,7 @@ struct DemParams {
   /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
   double               min_steps_per_collision = 3.5;
   PetscInt             history_slots = 16; ///< contact-history slots per grain (partners remembered across rebuilds)
+  PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
   double               rebalance_tolerance = 1.05; ///< rebalance when max/mean local count exceeds this
 
   double max_radius() const

@@ -5,8 +5,8 @@
 /// forces at the new positions with the half-step velocities, half kick; second order,
 /// tested). The neighbour list is rebuilt only when some grain has moved more than half
 /// the skin; each rebuild migrates grains between the x-slabs of the ranks (DMSwarmMigrate,
-/// basic type on the rank field), sorts them by cell and id (so the state after a rebuild
-/// does not depend on the order grains arrived in), refreshes the ghosts and carries the
+/// basic type on the rank field), every few rebuilds sorts them by cell and id (memory
+/// locality), refreshes the ghosts and carries the
 /// contact history over. The fluid coupling slots in as an extra per-grain force field.
 #pragma once
 #include "tumbler/config/drum.hpp"
