@@ -69,11 +69,16 @@ FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParam
   return r;
 }
 
+bool AnalysisReport::counted(int f) const
+{
+  return f >= 0 || (f == -2 && nspecies == 0);
+}
+
 int AnalysisReport::n_vortices() const
 {
   int n = 0;
   for (const FieldResult &f : fields)
-    if (f.field >= 0)
+    if (counted(f.field))
       n += (int)f.vortices.size();
   return n;
 }

@@ -91,13 +91,13 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.field("n_vortices", r.n_vortices());
   j.key("vortices").begin_array();
   for (const FieldResult &f : r.fields)
-    if (f.field >= 0)
+    if (r.counted(f.field))
       for (const Vortex &v : f.vortices)
         vortex_json(j, v);
   j.end_array();
   j.key("vortices_other_fields").begin_array();
   for (const FieldResult &f : r.fields)
-    if (f.field < 0)
+    if (!r.counted(f.field))
       for (const Vortex &v : f.vortices)
         vortex_json(j, v);
   j.end_array();

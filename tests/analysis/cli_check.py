@@ -127,7 +127,8 @@ with tempfile.TemporaryDirectory() as tmp:
     check(p.returncode == 0, "velocity-field and fit modes")
     if p.returncode == 0:
         r = json.loads(p.stdout)
-        g = [v for v in r["vortices_other_fields"] if v["species"] == "given"]
+        check(r["n_vortices"] == 1, "a field without particles: its cores make N (%d)" % r["n_vortices"])
+        g = [v for v in r["vortices"] if v["species"] == "given"]
         check(len(g) == 1 and abs(math.sqrt(g[0]["area"] / math.pi) - 1.1209064 * 4e-3) < 0.5e-3, "Lamb-Oseen core from CSV")
         fit = r["fit"]["groups"][0]["fit"]
         b0 = -0.3 - 0.05 * math.log10(150)

@@ -63,7 +63,10 @@ struct AnalysisReport {
   std::vector<RunPoint>         runs;
   bool                          has_fit = false;
   SweepFit                      fit;
-  /// Cores in the species fields (the paper's N counts these).
+  /// Whether the cores of field @p f make N: the species fields (the paper's N counts the
+  /// cores of heavy and light grains), or a -velocity_field when no particles were given.
+  bool counted(int f) const;
+  /// N, the number of counted cores.
   int n_vortices() const;
 };
 
