@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Every solver case file in cases/ (paper_*, demo_*) is accepted: its options are all used and
+# valid, and its scene sets up (grains inserted, physics checks passed); no time is simulated.
+# Args: tumbler-executable source-dir
+set -uo pipefail
+exe=$1 src=$2
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+pass=0 fail=0
+for c in "$src"/cases/paper_*.opts "$src"/cases/demo_*.opts; do
+  [ -e "$c" ] || continue
+  if "$exe" -options_file "$c" -settle_time 0 -t_end 0 -output_dir "$d/out" -options_left > "$d/log" 2>&1 && ! grep -q "Option left" "$d/log"; then
+    pass=$((pass+1))
+  else
+    echo "FAIL: $(basename "$c")"; grep -m5 -E "ERROR|Option left" "$d/log"; fail=$((fail+1))
+  fi
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]
