@@ -27,6 +27,13 @@ static bool looks_numeric(const char *s)
   return end && end != s && *end == '\0';
 }
 
+// What a flag may take as its value: a number, a boolean word, or a viewer spec (":file", "ascii:f").
+static bool flag_value(const char *s)
+{
+  static const std::set<std::string> words = {"true", "false", "yes", "no", "on", "off", "TRUE", "FALSE"};
+  return looks_numeric(s) || words.count(s) || std::strchr(s, ':') != nullptr;
+}
+
 int main(int argc, char **argv)
 {
   using namespace tumbler;
@@ -40,7 +47,7 @@ int main(int argc, char **argv)
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-' && argv[i][1] != '\0' && !looks_numeric(argv[i])) {
       pargv.push_back(argv[i]);
-      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !looks_numeric(argv[i + 1])))
+      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !flag_value(argv[i + 1])))
         pargv.push_back(argv[++i]);
     } else
       files.push_back(argv[i]);
