@@ -17,6 +17,20 @@ const Registry<Neighbourhood> &neighbourhood_registry()
   return r;
 }
 
+double gamma2_pure_shear(int k, Neighbourhood shape)
+{
+  double s = 0.0;
+  int    n = 0;
+  for (int dj = -k; dj <= k; ++dj)
+    for (int di = -k; di <= k; ++di) {
+      if ((di == 0 && dj == 0) || (shape == Neighbourhood::disc && di * di + dj * dj > k * k))
+        continue;
+      s += std::abs(dj) / std::sqrt((double)(di * di + dj * dj));
+      ++n;
+    }
+  return n ? s / n : 0.0;
+}
+
 GammaFields gamma_criteria(const VectorField2D &f, int k, Neighbourhood shape)
 {
   const Grid2D &g = f.grid;

@@ -73,6 +73,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.field("heavy_species", (std::int64_t)p.heavy_species).field("contact_factor", p.contact_factor);
   j.field("vortex_grid", p.vortex.grid).field("vortex_halfwidth", (std::int64_t)p.vortex.halfwidth);
   j.field("vortex_neighbourhood", p.vortex.shape == Neighbourhood::square ? "square" : "disc");
+  j.field("gamma2_pure_shear", gamma2_pure_shear((int)p.vortex.halfwidth, p.vortex.shape));
   j.field("vortex_frame", p.vortex.frame == Frame::lab ? "lab" : "drum").field("vortex_depth", p.vortex.depth == Depth::all ? "all" : "visible");
   j.field("vortex_layer", p.vortex.layer).field("vortex_min_area", p.vortex.min_area).field("vortex_min_samples", (std::int64_t)p.vortex.min_samples);
   j.field("average_from", p.average_from > -1e299 ? p.average_from : std::nan(""));

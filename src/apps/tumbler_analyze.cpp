@@ -68,6 +68,14 @@ int main(int argc, char **argv)
     return 0;
   }
   const bool min_area_given = r.params.vortex.min_area > 0;
+  {
+    const double shear = gamma2_pure_shear((int)r.params.vortex.halfwidth, r.params.vortex.shape);
+    if (shear > 2 / PETSC_PI)
+      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, PETSC_STDERR,
+                             "warning: on this Gamma neighbourhood a pure shear gives |Gamma2| = %.4f > 2/pi: shear layers will count as cores (use "
+                             "-vortex_neighbourhood disc or a smaller -vortex_halfwidth)\n",
+                             shear));
+  }
   TUMBLER_CHECK_INPUT(!files.empty() || !r.params.velocity_field.empty() || !r.params.fit.table.empty(),
                       "nothing to analyse: give particle FILEs, -velocity_field FILE.csv or -analyze_fit RUNS.csv (see -help)");
 

@@ -54,11 +54,15 @@ TEST_CASE("Gamma2: solid-body rotation gives 1, pure shear the lattice value (->
     GammaFields g = gamma_criteria(shear, k, Neighbourhood::square);
     INFO("square k = " << k << ": Gamma2 = " << at_centre(shear, g.gamma2));
     CHECK(at_centre(shear, g.gamma2) == Approx(-s / n).epsilon(1e-12));
+    CHECK(gamma2_pure_shear(k, Neighbourhood::square) == Approx(s / n).epsilon(1e-12));
     CHECK(std::fabs(at_centre(shear, g.gamma2) + 2 / M_PI) < 0.035);
   }
   GammaFields gd = gamma_criteria(shear, 25, Neighbourhood::disc);
   INFO("disc k = 25: Gamma2 = " << at_centre(shear, gd.gamma2));
   CHECK(at_centre(shear, gd.gamma2) == Approx(-2.0 / M_PI).margin(0.005));
+  CHECK(-at_centre(shear, gd.gamma2) == Approx(gamma2_pure_shear(25, Neighbourhood::disc)).epsilon(1e-12));
+  CHECK(gamma2_pure_shear(2, Neighbourhood::square) < 2 / M_PI); // the default neighbourhood
+  CHECK(gamma2_pure_shear(4, Neighbourhood::square) > 2 / M_PI);
 }
 
 // Equivalent radius sqrt(A / pi) of the detected core against the analytic core radius.

@@ -37,6 +37,10 @@ struct GammaFields {
 /// Computes Gamma1 and Gamma2 of @p f with neighbourhood half-width @p halfwidth cells (>= 1).
 GammaFields gamma_criteria(const VectorField2D &f, int halfwidth, Neighbourhood shape);
 
+/// |Gamma2| of a pure shear on this neighbourhood: the mean |sin| of the offsets. Above 2/pi
+/// (square, k >= 4), shear layers would pass the core threshold.
+double gamma2_pure_shear(int halfwidth, Neighbourhood shape);
+
 /// @brief One vortex core: a 4-connected region where |Gamma2| > 2/pi with one sign.
 struct Vortex {
   int       field = -1;            ///< species, or -1 for the all-grains field
