@@ -98,11 +98,14 @@ int main(int argc, char **argv)
     p.dt          = cfl * p.cell / (om * Ro);
     p.core_radius = Ri;
     p.end_caps    = EndCaps::slip;
+    PetscCall(get_real("-fluid_ib_stiffness", &p.ib_stiffness));
     const double g0[3] = {0, 0, 0};
     FluidSolver  s;
     double       w0 = MPI_Wtime();
     PetscCall(s.setup(PETSC_COMM_WORLD, d, p, g0));
-    const int nst = (int)std::ceil(1.0 / p.dt);
+    double t_end = 1.0;
+    PetscCall(get_real("-bench_t_end", &t_end));
+    const int nst = (int)std::ceil(t_end / p.dt);
     for (int k = 0; k < nst; ++k) PetscCall(s.step(k * p.dt, om));
     const double wall  = MPI_Wtime() - w0;
     auto         exact = [&](double, double, const double x[3], double u[3]) {

@@ -83,6 +83,11 @@ def work(exe):
         fh.write("spinup: paper drum, mu = 1 Pa s, L2 error against solid-body rotation / (omega R) after 1 s.\n")
         fh.write("annulus: Taylor-Couette, Ro = 1, Ri = 0.5, nu = 1, steady state at t = 1, L2 error / (omega Ro).\n\n")
         fh.write(md_table(rows, ["case", "grid", "dt", "err", "wall_s"]))
+    plot_work()
+
+
+def plot_work(exe=None):
+    """work.png from work.csv (a rerun of the plot alone: --only plot_work)."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -90,24 +95,40 @@ def work(exe):
     except ImportError:
         print("matplotlib missing: no work.png")
         return
+    with open(os.path.join(OUT, "work.csv")) as fh:
+        rows = list(csv.DictReader(fh))
+    for r in rows:  # annulus: dt = CFL h / (omega Ro) with h = 2 Ro / N
+        n = int(r["grid"].split("x")[0])
+        r["series"] = "dt = %s s" % r["dt"] if r["case"] == "spinup" else "CFL %.1f" % (float(r["dt"]) * n / 2)
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     for i, case in enumerate(("spinup", "annulus")):
-        for dt in sorted({r["dt"] for r in rows if r["case"] == case}, key=float):
-            sel = [r for r in rows if r["case"] == case and r["dt"] == dt]
-            if case == "annulus":
-                label = "CFL %s" % ("0.4" if len(sel) and float(sel[0]["dt"]) * int(sel[0]["grid"].split("x")[0]) / 2 > 0.3 else "0.2")
-                sel = [r for r in rows if r["case"] == case and r["dt"] == dt]
-            else:
-                label = "dt = %s s" % dt
-            ax[i].loglog([float(r["wall_s"]) for r in sel], [float(r["err"]) for r in sel], "o-", label=label)
+        for series in sorted({r["series"] for r in rows if r["case"] == case}):
+            sel = [r for r in rows if r["case"] == case and r["series"] == series]
+            ax[i].loglog([float(r["wall_s"]) for r in sel], [float(r["err"]) for r in sel], "o-", label=series)
             for r in sel:
                 ax[i].annotate(r["grid"], (float(r["wall_s"]), float(r["err"])), fontsize=7)
-        ax[i].set_xlabel("run time [s]")
+        ax[i].set_xlabel("run time [s] (1 rank)")
         ax[i].set_ylabel("L2 error / wall speed")
-        ax[i].set_title(case)
+        ax[i].set_title({"spinup": "spin-up, paper drum, mu = 1 Pa s, t = 1 s", "annulus": "Taylor-Couette annulus, t = 1"}[case])
         ax[i].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(OUT, "work.png"), dpi=120)
+
+
+def annulus_steady(exe):
+    """The annulus run to t = 16 (640 viscous times): the converged steady state and its order."""
+    rows = []
+    for n in ("24", "48", "96"):
+        r = run(exe, ["-bench_mode", "annulus", "-bench_n", n, "-bench_t_end", "16"])
+        rows.append({"grid": "%sx%sx2" % (n, n), "steps": r["steps"], "err": r["err"]})
+        print(rows[-1], flush=True)
+    import math
+    with open(os.path.join(OUT, "annulus_steady.md"), "w") as fh:
+        fh.write("# Taylor-Couette annulus at its converged steady state (t = 16, CFL 0.4, 1 rank)\n\n")
+        fh.write(md_table(rows, ["grid", "steps", "err"]))
+        e = [float(r["err"]) for r in rows]
+        fh.write("\nobserved order log(e1/e2)/log 2: %.3f, %.3f; over the factor 4: %.3f\n" % (
+            math.log(e[0] / e[1]) / math.log(2), math.log(e[1] / e[2]) / math.log(2), math.log(e[0] / e[2]) / math.log(4)))
 
 
 def cost(exe):
@@ -153,7 +174,7 @@ def water(exe):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", required=True)
-    ap.add_argument("--only", default="solvers,work,cost,water")
+    ap.add_argument("--only", default="solvers,work,cost,water", help="any of solvers, work, plot_work, annulus_steady, cost, water")
     a = ap.parse_args()
     exe = os.path.abspath(os.path.join(a.build, "tests", "fluid", "bench_fluid"))
     os.makedirs(OUT, exist_ok=True)
