@@ -103,9 +103,10 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based)", "", p->heavy_species, &p->heavy_species, nullptr));
   PetscCall(PetscOptionsReal("-contact_count_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "",
                              p->contact_factor, &p->contact_factor, nullptr));
-  PetscCall(PetscOptionsReal("-analysis_grain_diameter",
-                             help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean of the first snapshot", "m").c_str(), "",
-                             p->grain_diameter, &p->grain_diameter, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-analysis_grain_diameter",
+      help("grain diameter d for the defaults and area / (pi d^2/4); 0 = mean diameter of the largest species in the first snapshot", "m").c_str(), "",
+      p->grain_diameter, &p->grain_diameter, nullptr));
   PetscCall(PetscOptionsReal("-analysis_average_from",
                              help("average M, z and velocities over snapshots at or after this time (snapshots without a time always count)", "s").c_str(), "",
                              p->average_from, &p->average_from, nullptr));

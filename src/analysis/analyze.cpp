@@ -20,6 +20,24 @@ double mean_diameter(const io::ParticleTable &t)
   return t.size() ? s / (double)t.size() : kNaN;
 }
 
+double reference_diameter(const io::ParticleTable &t)
+{
+  std::vector<double>    sum;
+  std::vector<long long> n;
+  for (std::size_t p = 0; p < t.size(); ++p) {
+    const std::size_t s = (std::size_t)std::max(0, t.species[p]);
+    if (s >= sum.size())
+      sum.resize(s + 1, 0.0), n.resize(s + 1, 0);
+    sum[s] += 2 * t.radius[p];
+    ++n[s];
+  }
+  double d = kNaN;
+  for (std::size_t s = 0; s < sum.size(); ++s)
+    if (n[s] > 0 && (std::isnan(d) || sum[s] / n[s] > d))
+      d = sum[s] / n[s];
+  return d;
+}
+
 void resolve_defaults(double d, AnalysisParams *p)
 {
   if (p->lacey.cell <= 0)
@@ -159,7 +177,7 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   if (rank == 0) {
     ierr = load(r->snapshots[0], r->params, 0, &first);
     if (!ierr) {
-      info[1] = mean_diameter(first.particles);
+      info[1] = reference_diameter(first.particles);
       info[2] = 1 + *std::max_element(first.particles.species.begin(), first.particles.species.end());
     }
     info[0] = ierr;

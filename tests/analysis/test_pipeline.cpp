@@ -278,3 +278,21 @@ TEST_CASE("pipeline: gridded velocity field CSV and run table", "[unit][analysis
   // Re_g = rho_f omega R d / mu_f = 1000 * (5 * 2 pi / 60) * 0.075 * 0.002 / 0.001
   CHECK(runs[0].Re_g == Approx(1000 * (5 * 2 * M_PI / 60) * 0.075 * 0.002 / 0.001));
 }
+
+TEST_CASE("pipeline: the default d is the mean diameter of the largest species", "[unit][analysis][pipeline]")
+{
+  io::ParticleTable t;
+  t.resize(4);
+  t.species = {0, 1, 1, 0};
+  t.radius  = {1e-3, 1.4e-3, 1.6e-3, 1e-3};
+  CHECK(reference_diameter(t) == Approx(3e-3));
+  CHECK(mean_diameter(t) == Approx(2.5e-3));
+  AnalysisParams p;
+  resolve_defaults(3e-3, &p);
+  CHECK(p.lacey.cell == Approx(6e-3));
+  CHECK(p.lacey.layer == Approx(3e-3));
+  CHECK(p.vortex.grid == Approx(3e-3));
+  CHECK(p.vortex.layer == Approx(3e-3));
+  CHECK(p.vortex.min_area == Approx(4 * 9e-6));
+  CHECK(p.grain_diameter == Approx(3e-3));
+}

@@ -1,8 +1,9 @@
 /// @file
 /// @brief Parameters of tumbler-analyze and the one place that reads them from options.
 ///
-/// Lengths given as 0 take their default from the data: d is the mean grain diameter of
-/// the first snapshot (or -analysis_grain_diameter when given).
+/// Lengths given as 0 take their default from the data: d is the mean diameter of the
+/// largest species in the first snapshot, as the solver's "d of the largest species" (or
+/// -analysis_grain_diameter when given).
 #pragma once
 #include "tumbler/analysis/gamma_vortex.hpp"
 #include "tumbler/analysis/velocity_field.hpp"

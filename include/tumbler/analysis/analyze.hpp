@@ -33,6 +33,8 @@ struct SnapshotMeasures {
 void resolve_defaults(double d, AnalysisParams *p);
 /// Mean grain diameter [m] of a table.
 double mean_diameter(const io::ParticleTable &t);
+/// The largest of the per-species mean diameters [m]: the d of the defaults.
+double reference_diameter(const io::ParticleTable &t);
 
 /// Lacey (3-D, visible layer pooled and per cap) and contact ratios of one table. Serial.
 void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m);
