@@ -10,30 +10,6 @@ using options::check_range;
 using options::help;
 using options::Range;
 
-PetscErrorCode drum_set_from_options(DrumGeometry *drum)
-{
-  PetscFunctionBeginUser;
-  char      centre[256];
-  PetscBool set = PETSC_FALSE;
-  std::snprintf(centre, sizeof centre, "%s", options::format_list(std::vector<double>{drum->cx, drum->cy}).c_str());
-  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Drum geometry (axis along z, end caps at z = 0 and W)", "drum");
-  PetscCall(PetscOptionsReal("-drum_radius", help("inner radius R", "m").c_str(), "", drum->radius, &drum->radius, nullptr));
-  PetscCall(PetscOptionsReal("-drum_length", help("axial length W", "m").c_str(), "", drum->length, &drum->length, nullptr));
-  PetscCall(PetscOptionsReal("-drum_rpm", help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", drum->rpm, &drum->rpm, nullptr));
-  PetscCall(PetscOptionsString("-drum_center", help("centre x,y of the circular section", "m").c_str(), "", centre, centre, sizeof centre, &set));
-  PetscOptionsEnd();
-  PetscCall(check_range("-drum_radius", drum->radius, Range::positive(), "m"));
-  PetscCall(check_range("-drum_length", drum->length, Range::positive(), "m"));
-  PetscCall(check_range("-drum_rpm", drum->rpm, Range::closed(-1e4, 1e4), "rev/min"));
-  if (set) {
-    std::vector<double> c;
-    PetscCall(options::parse_real_list("-drum_center", centre, &c));
-    TUMBLER_CHECK_INPUT(c.size() == 2, "-drum_center = %s: give two numbers x,y [m]", centre);
-    drum->cx = c[0];
-    drum->cy = c[1];
-  }
-  PetscFunctionReturn(0);
-}
 
 // Takes the block's PetscOptionsObject so that the PetscOptions* macros work inside.
 template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsObject, const char *opt, const char *text, const Registry<E> &reg, E *value)
@@ -62,7 +38,7 @@ template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsOb
 PetscErrorCode analysis_set_from_options(AnalysisParams *p)
 {
   PetscFunctionBeginUser;
-  PetscCall(drum_set_from_options(&p->drum));
+  PetscCall(tumbler::drum_set_from_options(&p->drum));
 
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
   PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->lacey.cell,

@@ -2,6 +2,7 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/config/options.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace tumbler::app {
@@ -17,10 +18,8 @@ PetscErrorCode run_params_from_options(RunParams *r)
   std::string g = options::format_list(std::vector<double>{r->gravity[0], r->gravity[1], r->gravity[2]});
   PetscReal seed = (PetscReal)r->seed;
   PetscFunctionBeginUser;
+  PetscCall(drum_set_from_options(&r->drum));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
-  PetscCall(PetscOptionsReal("-drum_radius", help("inner radius R of the drum", "m").c_str(), "", r->drum.radius, &r->drum.radius, nullptr));
-  PetscCall(PetscOptionsReal("-drum_length", help("axial length W of the drum (end caps at z = 0 and z = W)", "m").c_str(), "", r->drum.length, &r->drum.length, nullptr));
-  PetscCall(PetscOptionsReal("-drum_rpm", help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", r->drum.rpm, &r->drum.rpm, nullptr));
   PetscCall(PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
   PetscCall(PetscOptionsString("-gravity", help("gravity gx,gy,gz", "m/s2").c_str(), "", g.c_str(), buf, sizeof buf, &set));
   if (set) g = buf;
@@ -58,15 +57,12 @@ PetscErrorCode run_params_from_options(RunParams *r)
   TUMBLER_CHECK_INPUT(gv.size() == 3, "-gravity needs 3 components gx,gy,gz, got %zu", gv.size());
   for (int d = 0; d < 3; ++d) r->gravity[d] = gv[d];
   TUMBLER_CHECK_INPUT(!(t_set && rev_set), "give either -t_end or -revolutions, not both");
-  PetscCall(check_range("-drum_radius", r->drum.radius, Range::positive(), "m"));
-  PetscCall(check_range("-drum_length", r->drum.length, Range::positive(), "m"));
-  PetscCall(check_range("-drum_rpm", r->drum.rpm, Range::non_negative(), "rev/min"));
   PetscCall(check_range("-drum_spinup_time", r->spinup_time, Range::non_negative(), "s"));
   PetscCall(check_range("-t_end", r->t_end, Range::non_negative(), "s"));
   if (rev_set) {
     PetscCall(check_range("-revolutions", r->revolutions, Range::positive(), "-"));
-    TUMBLER_CHECK_INPUT(r->drum.rpm > 0, "-revolutions needs -drum_rpm > 0 (got %g)", r->drum.rpm);
-    r->t_end = r->revolutions * 60.0 / r->drum.rpm;
+    TUMBLER_CHECK_INPUT(r->drum.rpm != 0, "-revolutions needs -drum_rpm != 0 (got %g)", r->drum.rpm);
+    r->t_end = r->revolutions * 60.0 / std::fabs(r->drum.rpm);
   }
   PetscCall(check_range("-settle_time", r->settle_time, Range::non_negative(), "s"));
   PetscCall(check_range("-seed", seed, Range::closed(0, 1.8e19), "-"));

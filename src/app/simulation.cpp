@@ -80,7 +80,7 @@ PetscErrorCode Simulation::monitor_row()
                       "unstable run: grain %lld overlaps by %.3g of its diameter at t = %g s (DEM step %lld), beyond -dem_max_overlap %g; lower -dem_dt or raise -contact_young",
                       (long long)last_.max_overlap_grain, last_.max_overlap_ratio, time_of(step_), (long long)step_, r_.max_overlap);
   const double t = time_of(step_);
-  const double rev = t > 0 ? t * r_.drum.rpm / 60.0 : 0.0; // ramp-free count; exact for no spin-up
+  const double rev = t > 0 ? t * std::fabs(r_.drum.rpm) / 60.0 : 0.0; // ramp-free count; exact for no spin-up
   PetscCall(series_.append({t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
                             omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_}));
   PetscCall(log_monitor_.end());
@@ -115,7 +115,7 @@ PetscErrorCode Simulation::run()
       const double el   = now() - run_t0;
       const double rate = (step_ - step0) / el;
       PetscCall(PetscPrintf(comm_, "t = %8.4f s  rev = %6.3f  M = %.3f  M_vis = %.3f  %8.1f steps/s  %.3g particle-steps/s  %6.0f s left\n", time_of(step_),
-                            std::max(0.0, time_of(step_)) * r_.drum.rpm / 60.0, last_.lacey_3d, last_.lacey_visible, rate, rate * grains,
+                            std::max(0.0, time_of(step_)) * std::fabs(r_.drum.rpm) / 60.0, last_.lacey_3d, last_.lacey_visible, rate, rate * grains,
                             (n_total_ - step_) / rate));
       next_progress = now() + r_.progress_interval;
     }

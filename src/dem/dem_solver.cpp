@@ -30,7 +30,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   law_              = {m.e_star(), m.g_star(), derived_.alpha, m.friction, m.rolling, p.dt};
   const double g    = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
   // a grain can at most fall across the drum, or be hit by the wall at twice its speed
-  derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * drum.omega() * drum.radius, 1e-3});
+  derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * std::fabs(drum.omega()) * drum.radius, 1e-3});
   derived_.collision_time = 1e300;
   derived_.rayleigh_time  = 1e300;
   derived_.grain_mass.clear();
@@ -71,7 +71,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   {
     const double k = HertzNormal::stiffness(m.e_star(), worst_r);
     derived_.restitution_at_impact_speed = hertz_restitution_discrete(derived_.alpha, k, worst_m, derived_.impact_speed, p.dt);
-    derived_.restitution_at_wall_speed   = hertz_restitution_discrete(derived_.alpha, k, worst_m, std::max(drum.omega() * drum.radius, 1e-3), p.dt);
+    derived_.restitution_at_wall_speed   = hertz_restitution_discrete(derived_.alpha, k, worst_m, std::max(std::fabs(drum.omega()) * drum.radius, 1e-3), p.dt);
   }
   const double rcp = 0.64;
   TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
@@ -88,8 +88,14 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(log.integrate.registered("DEM integration", "DEMIntegrate"));
   cut_ = 2.0 * p.max_radius() + p.skin;
   xlo_ = drum.cx - drum.radius;
-  mx_  = std::max<PetscInt>(size_, (PetscInt)std::floor(2.0 * drum.radius / cut_));
-  hx_  = 2.0 * drum.radius / mx_;
+  // decomposition cells a quarter of the ghost cut wide (fine load balance); a slab keeps
+  // at least min_cells_ of them, so that it is never narrower than the cut and ghosts
+  // come from the two neighbouring slabs only
+  mx_        = std::max<PetscInt>(4 * size_, (PetscInt)std::floor(4.0 * 2.0 * drum.radius / cut_));
+  hx_        = 2.0 * drum.radius / mx_;
+  min_cells_ = (PetscInt)std::ceil(cut_ / hx_);
+  TUMBLER_CHECK_INPUT(mx_ >= min_cells_ * size_, "%d ranks cut the drum (diameter %g m) into slabs narrower than the ghost cut 2 r_max + skin = %g m: use at most %d ranks",
+                      size_, 2.0 * drum.radius, cut_, (int)(mx_ / min_cells_));
   std::vector<PetscInt> lx(size_, mx_ / size_);
   for (PetscInt r = 0; r < mx_ % size_; ++r) ++lx[r];
   PetscCall(DMCreate(comm, &sw_));
@@ -114,7 +120,7 @@ PetscErrorCode DemSolver::create_cell_dm(const std::vector<PetscInt> &lx)
 {
   PetscFunctionBeginUser;
   if (da_) PetscCall(DMDestroy(&da_));
-  const PetscInt my = std::max<PetscInt>(1, (PetscInt)std::floor(2.0 * drum_.radius / cut_));
+  const PetscInt my = std::max<PetscInt>(1, (PetscInt)std::floor(2.0 * drum_.radius / cut_)); // y, z: not decomposed
   const PetscInt mz = std::max<PetscInt>(1, (PetscInt)std::floor(drum_.length / cut_));
   PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, mx_, my, mz, size_, 1, 1, 1, 1, lx.data(), nullptr, nullptr,
                          &da_));
@@ -420,7 +426,7 @@ PetscErrorCode DemSolver::rebalance()
   for (int r = 0; r < size_ - 1; ++r) {
     const double target = (double)total * (r + 1) / size_;
     PetscInt     first  = c;
-    while (c < mx_ - (size_ - 1 - r) && (c == first || cum + hist[c] / 2 < target)) cum += hist[c++];
+    while (c < mx_ - (size_ - 1 - r) * min_cells_ && (c - first < min_cells_ || cum + hist[c] / 2 < target)) cum += hist[c++];
     lx[r] = c - first;
   }
   lx[size_ - 1] = mx_ - c;

@@ -53,9 +53,7 @@ struct AnalysisParams {
   std::string      velocity_field;          ///< -velocity_field FILE.csv
 };
 
-/// Reads the drum block (-drum_radius, -drum_length, -drum_rpm, -drum_center x,y).
-PetscErrorCode drum_set_from_options(DrumGeometry *drum);
-/// Reads every block of the tool (drum_, lacey_, vortex_, analysis_/analyze_, fit_) and checks ranges.
+/// Reads every block of the tool (drum_ through tumbler::drum_set_from_options, lacey_, vortex_, analysis_/analyze_, fit_) and checks ranges.
 PetscErrorCode analysis_set_from_options(AnalysisParams *p);
 
 } // namespace tumbler::analysis

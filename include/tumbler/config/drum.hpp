@@ -27,4 +27,8 @@ struct DrumGeometry {
   double volume() const { return PETSC_PI * radius * radius * length; }
 };
 
+/// Reads -drum_radius, -drum_length, -drum_rpm (negative: clockwise) and -drum_center x,y
+/// into @p drum (its values are the defaults) and checks them.
+PetscErrorCode drum_set_from_options(DrumGeometry *drum);
+
 } // namespace tumbler

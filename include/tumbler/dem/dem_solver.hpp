@@ -109,7 +109,7 @@ private:
   ContactLaw            law_{};
   DM                    sw_ = nullptr, da_ = nullptr;
   std::vector<PetscInt> lx_;
-  PetscInt              mx_ = 1;
+  PetscInt              mx_ = 1, min_cells_ = 1;
   double                xlo_ = 0, hx_ = 0, slab_lo_ = 0, slab_hi_ = 0, cut_ = 0;
   PetscInt              n_local_ = 0;
   PairList              pairs_;
