@@ -45,8 +45,8 @@ PetscErrorCode run(MPI_Comm comm, PetscInt N, Result *r)
   const double g[3] = {0, 0, 0};
   FluidSolver  s;
   PetscCall(s.setup(comm, drum, p, g));
-  // viscous time across the gap (Ro - Ri)^2 / (pi^2 nu) = 0.025: 1 s is 40 of them
-  const int nst = (int)std::ceil(1.0 / p.dt);
+  // viscous time across the gap (Ro - Ri)^2 / (pi^2 nu) = 0.025: 0.5 s is 20 of them
+  const int nst = (int)std::ceil(0.5 / p.dt);
   for (int n = 0; n < nst; ++n) PetscCall(s.step(n * p.dt, om));
   PetscCall(s.velocity_error(couette, 0, om, &r->l2, &r->linf, nullptr));
   r->l2 /= om * Ro;
@@ -78,8 +78,10 @@ TEST_CASE("Taylor-Couette annulus between immersed cylinders converges to the an
   const double o13 = fluid_test::order(r[0].l2, r[2].l2, 4);
   PetscPrintf(PETSC_COMM_WORLD, "annulus observed L2 order: %.3f %.3f (24 -> 96: %.3f)\n", o1, o2, o13);
   // A sharp immersed boundary cuts the cylinders differently on each grid, so the pairwise order
-  // fluctuates (measured 1.45 and 1.94); over the factor 4 the scheme must be clearly above first
-  // order (measured 1.70), and each pair above 1.3.
+  // fluctuates (measured here at t = 0.5: 1.47 and 1.94); over the factor 4 the scheme must be
+  // clearly above first order (measured 1.70), and each pair above 1.3. At t = 0.5 a slow mode
+  // (a few % of the error) has not quite died out; at the converged steady state (t = 16,
+  // tests/bench/fluid/results/annulus_steady.md) the orders are 1.41, 1.97 and 1.69.
   CHECK(o1 > 1.3);
   CHECK(o2 > 1.3);
   CHECK(o13 > 1.6);

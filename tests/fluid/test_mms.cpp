@@ -64,8 +64,9 @@ PetscErrorCode run(MPI_Comm comm, PetscInt N, Result *r)
   }
   PetscCall(s.set_momentum_source(nullptr, f));
   PetscCall(VecDestroy(&f));
-  // the slowest error mode decays like exp(-2 nu k^2 t): 2.5 s is 10 e-folds
-  const double t_end = 2.5;
+  // starting from the exact field, what is left to decay is the discretisation error itself; its
+  // slowest mode goes like exp(-2 nu k^2 t): 1.5 s is 6 e-folds, 0.25 % of it is left
+  const double t_end = 1.5;
   const int    nst   = (int)std::ceil(t_end / p.dt);
   for (int n = 0; n < nst; ++n) PetscCall(s.step(n * p.dt, 0.0));
   double l2, linf;

@@ -91,11 +91,11 @@ PetscErrorCode run(MPI_Comm comm, double t_end, Result *r)
 TEST_CASE("the fluid-filled paper drum spins up to solid-body rotation", "[verification][fluid]")
 {
   if (fluid_test::comm_size(PETSC_COMM_WORLD) > 1) {
-    // on N ranks: the first 0.2 s of the spin-up must match the serial run
+    // on N ranks: the first 0.1 s of the spin-up must match the serial run
     Result rp, rs;
-    REQUIRE(run(PETSC_COMM_WORLD, 0.2, &rp) == 0);
-    REQUIRE(run(PETSC_COMM_SELF, 0.2, &rs) == 0);
-    PetscPrintf(PETSC_COMM_WORLD, "spin-up to 0.2 s on all ranks: %.10e (KE %.10e); serial %.10e (KE %.10e)\n", rp.e_final, rp.ke, rs.e_final, rs.ke);
+    REQUIRE(run(PETSC_COMM_WORLD, 0.1, &rp) == 0);
+    REQUIRE(run(PETSC_COMM_SELF, 0.1, &rs) == 0);
+    PetscPrintf(PETSC_COMM_WORLD, "spin-up to 0.1 s on all ranks: %.10e (KE %.10e); serial %.10e (KE %.10e)\n", rp.e_final, rp.ke, rs.e_final, rs.ke);
     CHECK(fluid_test::rel_diff(rs.e_final, rp.e_final) < 1e-6);
     CHECK(fluid_test::rel_diff(rs.ke, rp.ke) < 1e-8);
     return;

@@ -29,8 +29,13 @@
 ///   follow the solid velocity (omega x r outside the drum, 0 in a fixed core). Both are imposed
 ///   implicitly as a stiff penalty K rho/dt in the predictor (K = -fluid_ib_stiffness), which keeps
 ///   the whole-box projection consistent (a steady state exists, the divergence is at the KSP
-///   tolerance in every cell). End caps: no-slip walls moving with omega x r, by a reflected ghost
-///   (second order).
+///   tolerance in every cell). End caps: no-slip walls moving with omega x r, through a quadratic
+///   ghost value (second order, also for the pressure next to the wall).
+/// - Observed orders (tests/fluid): steady Taylor-Green box, velocity ~4 (superconvergent on that
+///   symmetric field) and pressure 2.2-2.4; Taylor-Couette between two immersed cylinders 1.4-2.0
+///   pairwise, 1.7 over a factor 4 in h. Solid-body rotation is reproduced exactly.
+/// - Cells outside the drum hold eps = 1 (set_fluid_fraction enforces it) so that the fluxes of
+///   the moving solid through the box walls balance.
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/fluid/fluid_params.hpp"
