@@ -39,6 +39,8 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(PetscStrncpy(adv, advection_name(p->advection), sizeof adv));
   PetscCall(PetscStrncpy(caps, p->end_caps == EndCaps::slip ? "slip" : "noslip", sizeof caps));
   p->d_p_max = d_p_max;
+  char visc[32];
+  PetscCall(PetscStrncpy(visc, p->viscous_implicit ? "implicit" : "explicit", sizeof visc));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid phase (locally averaged Navier-Stokes, projection method)", "fluid");
   PetscCall(PetscOptionsString("-fluid", "Fluid phase: 'on' or 'none' (a dry scene: no fluid object is built)", "", mode, mode, sizeof mode, &set));
   PetscCall(PetscOptionsReal("-fluid_density", help("Fluid density rho_f", "kg/m3").c_str(), "", p->density, &p->density, nullptr));
@@ -55,7 +57,11 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscBool deps = p->deps_dt ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-fluid_deps_dt", "Keep d(eps)/dt in the continuity equation", "", deps, &deps, nullptr));
   p->deps_dt = deps == PETSC_TRUE;
+  PetscCall(PetscOptionsString("-fluid_viscous_scheme", "Viscous term: implicit (backward Euler, no step limit) or explicit (limit nu dt sum 1/h^2 <= 1/2)", "", visc, visc, sizeof visc, nullptr));
   PetscOptionsEnd();
+  std::string vs(visc);
+  TUMBLER_CHECK_INPUT(vs == "implicit" || vs == "explicit", "-fluid_viscous_scheme = '%s' is not valid: allowed implicit, explicit", visc);
+  p->viscous_implicit = vs == "implicit";
 
   std::string m(mode);
   TUMBLER_CHECK_INPUT(m == "on" || m == "none", "-fluid = '%s' is not valid: allowed 'on' or 'none'", mode);

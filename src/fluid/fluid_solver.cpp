@@ -114,8 +114,9 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   // is reported for accuracy only.
   const double omega = drum.omega(), uwall = std::fabs(omega) * drum.radius, cfl = uwall * p.dt / hmin;
   TUMBLER_CHECK_INPUT(cfl <= p.cfl_max, "-fluid_dt = %g s gives the wall CFL omega R dt / h = %g, above -fluid_cfl_max = %g (omega = %g rad/s, R = %g m, h = %g m): use -fluid_dt <= %g s", p.dt, cfl, p.cfl_max, omega, drum.radius, hmin, p.cfl_max * hmin / std::max(uwall, 1e-300));
-  const double nu = p.viscosity / p.density, visc = nu * p.dt / (hmin * hmin);
-  PetscCall(PetscInfo(nullptr, "fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", h = %g m, wall CFL %g, viscous number nu dt/h^2 = %g (implicit)\n", n_[0], n_[1], n_[2], hmin, cfl, visc));
+  const double nu = p.viscosity / p.density, sih2 = 1.0 / (h_[0] * h_[0]) + 1.0 / (h_[1] * h_[1]) + 1.0 / (h_[2] * h_[2]), visc = nu * p.dt * sih2;
+  TUMBLER_CHECK_INPUT(p.viscous_implicit || visc <= 0.5, "-fluid_dt = %g s with -fluid_viscous_scheme explicit gives the viscous number nu dt sum(1/h^2) = %g, above the stability limit 0.5 (nu = %g m2/s, h = %g m): use -fluid_dt <= %g s or the implicit scheme", p.dt, visc, nu, hmin, 0.5 / (nu * sih2));
+  PetscCall(PetscInfo(nullptr, "fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", h = %g m, wall CFL %g, viscous number nu dt sum(1/h^2) = %g (%s)\n", n_[0], n_[1], n_[2], hmin, cfl, visc, p.viscous_implicit ? "implicit" : "explicit"));
 
   // The section is split over ranks, not the axis: the drum is short (8 cells at the paper grid)
   // and the advection needs two cells per rank.
@@ -500,6 +501,11 @@ PetscErrorCode FluidSolver::assemble_momentum()
             VISCOUS_NEIGHBOURS(c, i, j, k, eps, nbs);
             double diag = m + bf;
             nc          = 1;
+            if (!p_.viscous_implicit) {
+              vals[0] = diag; // explicit viscosity: only the mass and the drag are implicit
+              PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES));
+              continue;
+            }
             for (auto &nb : nbs) {
               if (nb.kind == NB_UNKNOWN) {
                 diag += nb.a;
@@ -650,6 +656,15 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             }
           }
           r += -rho * ef * A + T;
+          if (!p_.viscous_implicit) {
+            // explicit viscosity on u^n; the ghosts already hold the wall values (same quadratic
+            // ghost as the implicit rows, so the steady states of the two schemes coincide)
+            Nb nbs[6];
+            VISCOUS_NEIGHBOURS(c, I[0], I[1], I[2], eps, nbs);
+            for (auto &nb : nbs) r += nb.a * (u[nb.J[2]][nb.J[1]][nb.J[0]][c] - un);
+            rhs[k][j][i][c] = r;
+            continue;
+          }
           // known wall values enter only next to the box walls and the caps
           const bool near_wall = I[0] == 0 || I[1] == 0 || I[2] == 0 || I[0] >= n_[0] - 2 || I[1] >= n_[1] - 2 || I[2] >= n_[2] - 2;
           if (!near_wall) {

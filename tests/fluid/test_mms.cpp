@@ -26,7 +26,7 @@ struct Result {
   double eu, ep, div;
 };
 
-PetscErrorCode run(MPI_Comm comm, PetscInt N, Result *r)
+PetscErrorCode run(MPI_Comm comm, PetscInt N, Result *r, bool explicit_viscosity = false, double dt = 0.0)
 {
   PetscFunctionBeginUser;
   DrumGeometry box; // the bounding box [0, L]^2 x [0, 2h]
@@ -38,7 +38,8 @@ PetscErrorCode run(MPI_Comm comm, PetscInt N, Result *r)
   p.density           = rho;
   p.viscosity         = mu;
   p.cell              = L / N;
-  p.dt                = 0.4 * p.cell / U0; // CFL 0.4
+  p.dt                = dt > 0 ? dt : 0.4 * p.cell / U0; // CFL 0.4
+  p.viscous_implicit  = !explicit_viscosity;
   p.immersed_boundary = false;
   const double g[3]   = {0, 0, 0};
   FluidSolver  s;
@@ -136,4 +137,20 @@ TEST_CASE("steady Taylor-Green vortex in a box converges at second order", "[ver
   CHECK(op1 > 1.85);
   CHECK(op2 > 1.85);
   CHECK(r[2].div < 1e-10);
+}
+
+TEST_CASE("explicit viscosity: the start-up limit is checked and the steady state is the implicit one", "[verification][fluid]")
+{
+  Result ri, re;
+  REQUIRE(run(PETSC_COMM_WORLD, 12, &ri) == 0);
+  // nu dt sum(1/h^2) = 0.2 * 0.005 * 3 * 144 = 0.43 <= 0.5
+  REQUIRE(run(PETSC_COMM_WORLD, 12, &re, true, 0.005) == 0);
+  PetscPrintf(PETSC_COMM_WORLD, "MMS N=12 explicit viscosity: e_u %.6e e_p %.6e (implicit: %.6e %.6e)\n", re.eu, re.ep, ri.eu, ri.ep);
+  // the same discrete steady state; what differs is the transient left (0.25 % of the error)
+  CHECK(fluid_test::rel_diff(re.eu, ri.eu) < 1e-2);
+  CHECK(fluid_test::rel_diff(re.ep, ri.ep) < 1e-2);
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  Result bad;
+  CHECK(run(PETSC_COMM_WORLD, 12, &bad, true, 0.01) == PETSC_ERR_USER_INPUT); // 0.86 > 0.5
+  PetscPopErrorHandler();
 }

@@ -39,6 +39,7 @@ struct FluidParams {
   double      ib_stiffness = 1e4;       ///< direct-forcing penalty K: the IB rows carry K rho/dt [-]
   double      core_radius  = 0.0;       ///< fixed (non-rotating) immersed inner cylinder radius [m]; 0: none
   bool        deps_dt      = true;      ///< keep d(eps)/dt in the continuity equation
+  bool        viscous_implicit = true;  ///< backward Euler viscosity (no limit); false: explicit, nu dt sum(1/h^2) <= 1/2
   double      d_p_max      = 0.0;       ///< largest grain diameter the default cell was derived from [m]
 };
 

@@ -12,7 +12,8 @@
 /// - MAC (staggered) grid: p, eps, beta at cell centres, u_x, u_y, u_z at the faces; 2nd order
 ///   in space on the interior.
 /// - Time: incremental pressure-correction projection (Van Kan / Goda). Predictor: backward
-///   Euler for viscosity (div(eps mu grad u), implicit, KSP prefix momentum_) and for the drag
+///   Euler for viscosity (div(eps mu grad u), implicit, KSP prefix momentum_; -fluid_viscous_scheme
+///   explicit puts it on u^n under the limit nu dt sum(1/h^2) <= 1/2, checked at set-up) and for the drag
 ///   beta; the transpose part div(eps mu grad u^T) (non-zero only where eps varies) and the
 ///   advection are explicit. Projection: div(eps grad phi) = rho/dt (div(eps u*) + d(eps)/dt),
 ///   KSP prefix pressure_, constant null space attached; u = u* - dt/rho grad phi, p += phi.
