@@ -3,6 +3,7 @@
 add_library(tumbler_test_main OBJECT support/test_main.cpp)
 target_link_libraries(tumbler_test_main PUBLIC tumbler_deps Catch2::Catch2)
 
+set(TUMBLER_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 set(TUMBLER_MPIEXEC ${MPIEXEC_EXECUTABLE})
 # root on CI machines; oversubscribe lets 2-rank tests run on any core count
 set(TUMBLER_MPIEXEC_FLAGS --allow-run-as-root --oversubscribe --bind-to none)
@@ -23,6 +24,7 @@ function(tumbler_test)
       target_link_libraries(test_${T_NAME}_exe PRIVATE libtumbler Catch2::Catch2)
     endif()
   endif()
+  target_include_directories(test_${T_NAME}_exe PRIVATE ${TUMBLER_TEST_SUPPORT_DIR})
   if(NOT T_RANKS)
     set(T_RANKS 1)
   endif()

@@ -3,6 +3,7 @@
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/io/particle_table.hpp"
+#include "test_util.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -15,62 +16,12 @@
 
 namespace tumbler::analysis::testing {
 
-/// Folder under $TUMBLER_BINARY_DIR/test-tmp (or the system temp folder), made by rank 0 of
-/// @p comm, same name on all ranks, removed at scope exit.
-class TempDir {
+/// Shared helpers (tests/support/test_util.hpp), with the analysis prefix for temporary folders.
+class TempDir : public tumbler::test_support::TempDir {
 public:
-  explicit TempDir(MPI_Comm comm = PETSC_COMM_WORLD) : comm_(comm)
-  {
-    int rank = 0;
-    MPI_Comm_rank(comm_, &rank);
-    char buf[4096] = {0};
-    if (rank == 0) {
-      const char           *bin  = std::getenv("TUMBLER_BINARY_DIR");
-      std::filesystem::path base = bin ? std::filesystem::path(bin) / "test-tmp" : std::filesystem::temp_directory_path();
-      std::filesystem::create_directories(base);
-      std::string       tmpl = (base / "analysis-XXXXXX").string();
-      std::vector<char> t(tmpl.begin(), tmpl.end());
-      t.push_back('\0');
-      if (mkdtemp(t.data()))
-        std::snprintf(buf, sizeof buf, "%s", t.data());
-    }
-    MPI_Bcast(buf, sizeof buf, MPI_CHAR, 0, comm_);
-    path_ = buf;
-  }
-  ~TempDir()
-  {
-    int rank = 0;
-    MPI_Barrier(comm_);
-    MPI_Comm_rank(comm_, &rank);
-    std::error_code ec;
-    if (rank == 0 && !path_.empty())
-      std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-
-private:
-  MPI_Comm    comm_;
-  std::string path_;
+  explicit TempDir(MPI_Comm comm = PETSC_COMM_WORLD) : tumbler::test_support::TempDir(comm, "analysis") {}
 };
-
-/// PETSc errors return their code while alive; message() is the first error's text.
-class ErrorCapture {
-public:
-  ErrorCapture() { PetscPushErrorHandler(&ErrorCapture::handler, this); }
-  ~ErrorCapture() { PetscPopErrorHandler(); }
-  const std::string &message() const { return msg_; }
-  void               clear() { msg_.clear(); }
-
-private:
-  static PetscErrorCode handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
-  {
-    auto *self = static_cast<ErrorCapture *>(ctx);
-    if (p == PETSC_ERROR_INITIAL && self->msg_.empty() && mess)
-      self->msg_ = mess;
-    return n;
-  }
-  std::string msg_;
-};
+using tumbler::test_support::ErrorCapture;
 
 /// A drum bed: grains on a jittered cubic lattice of spacing d inside the circle of radius
 /// R - d/2 below y = cy + level, centres in [d/2, W - d/2]. species(x, y, z, rng) picks the
