@@ -2,6 +2,7 @@
 // (and, where there is one, the allowed range or the valid names). Options go through the
 // real options database (dem_params_from_options), the physics checks through setup().
 #include "dem_test_util.hpp"
+#include "test_util.hpp"
 #include "tumbler/dem/contact_registry.hpp"
 
 #include <cstdio>
@@ -12,56 +13,40 @@ using namespace demtest;
 
 namespace {
 
-struct Captured {
-  std::string    msg;
-  PetscErrorCode code = 0;
-};
-
-// Keeps the first (initial) message of an error; the repeats raised while the error
-// travels up through PetscCall carry no text.
-PetscErrorCode capture_handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
-{
-  auto *c = static_cast<Captured *>(ctx);
-  if (p == PETSC_ERROR_INITIAL) {
-    c->msg  = mess ? mess : "";
-    c->code = n;
-  }
-  return n;
-}
-
 using Opts = std::vector<std::pair<const char *, const char *>>;
 
 // Sets the options, reads the DEM parameters and (when @p with_setup) sets a solver up on
 // the default drum; returns what the error handler saw and the code returned.
-Captured try_options(const Opts &opts, bool with_setup, PetscErrorCode *rc)
+std::string try_options(const Opts &opts, bool with_setup, PetscErrorCode *rc)
 {
   for (const auto &o : opts) REQUIRE(PetscOptionsSetValue(nullptr, o.first, o.second) == 0);
-  Captured c;
-  DemParams p;
-  REQUIRE(PetscPushErrorHandler(capture_handler, &c) == 0);
-  *rc = tumbler::dem::dem_params_from_options(&p);
-  if (*rc == 0 && with_setup) {
-    DemSolver           dem;
-    tumbler::DrumGeometry drum; // defaults: R = 75 mm, W = 30 mm, 5 rpm
-    *rc = dem.setup(PETSC_COMM_WORLD, p, drum);
-    if (*rc == 0) dem.destroy();
+  std::string msg;
+  {
+    tumbler::test_support::ErrorCapture cap;
+    DemParams                           p;
+    *rc = tumbler::dem::dem_params_from_options(&p);
+    if (*rc == 0 && with_setup) {
+      DemSolver             dem;
+      tumbler::DrumGeometry drum; // defaults: R = 75 mm, W = 30 mm, 5 rpm
+      *rc = dem.setup(PETSC_COMM_WORLD, p, drum);
+      if (*rc == 0) dem.destroy();
+    }
+    msg = cap.message();
   }
-  REQUIRE(PetscPopErrorHandler() == 0);
   for (const auto &o : opts) REQUIRE(PetscOptionsClearValue(nullptr, o.first) == 0);
-  std::printf("%-60s -> %d: %s\n", (std::string(opts.at(0).first) + " " + opts.at(0).second).c_str(), (int)*rc, c.msg.c_str());
-  return c;
+  std::printf("%-60s -> %d: %s\n", (std::string(opts.at(0).first) + " " + opts.at(0).second).c_str(), (int)*rc, msg.c_str());
+  return msg;
 }
 
 void expect_rejected(const Opts &opts, bool with_setup, std::vector<std::string> must_contain)
 {
   PetscErrorCode rc = 0;
-  const Captured c  = try_options(opts, with_setup, &rc);
-  INFO("options " << opts.at(0).first << " " << opts.at(0).second << ": message '" << c.msg << "'");
+  const std::string msg = try_options(opts, with_setup, &rc);
+  INFO("options " << opts.at(0).first << " " << opts.at(0).second << ": message '" << msg << "'");
   CHECK(rc == PETSC_ERR_USER_INPUT);
-  CHECK(c.code == PETSC_ERR_USER_INPUT);
   for (const auto &s : must_contain) {
     INFO("expected to contain '" << s << "'");
-    CHECK(c.msg.find(s) != std::string::npos);
+    CHECK(msg.find(s) != std::string::npos);
   }
 }
 
@@ -71,9 +56,9 @@ TEST_CASE("the default DEM options are accepted", "[unit][dem]")
 {
   // The baseline the rejections below differ from in one option each.
   PetscErrorCode rc = 1;
-  const Captured c  = try_options({{"-dem_skin", "0.4e-3"}}, true, &rc);
+  const std::string msg = try_options({{"-dem_skin", "0.4e-3"}}, true, &rc);
   CHECK(rc == 0);
-  CHECK(c.msg.empty());
+  CHECK(msg.empty());
 }
 
 TEST_CASE("a DEM step too large for the Hertz collision time is rejected with the allowed range", "[unit][dem]")
