@@ -295,7 +295,7 @@ PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
   else PetscCall(VecSet(beta_, 0.0));
   if (f) PetscCall(VecCopy(f, f_));
   else PetscCall(VecSet(f_, 0.0));
-  momentum_dirty_ = true;
+  momentum_dirty_ = pressure_dirty_ = true; // the drag also weights the pressure correction
   PetscFunctionReturn(0);
 }
 
@@ -540,8 +540,10 @@ PetscErrorCode FluidSolver::assemble_pressure()
 {
   PetscFunctionBeginUser;
   PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
-  const PetscScalar ***eps;
+  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
+  const PetscScalar ***eps, ***beta;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
   PetscCall(MatZeroEntries(Ap_));
   const double V = h_[0] * h_[1] * h_[2];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -556,7 +558,8 @@ PetscErrorCode FluidSolver::assemble_pressure()
             PetscInt J[3] = {i, j, k};
             J[d] += s;
             if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
-            const double c = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]) * V / (h_[d] * h_[d]);
+            const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = 0.5 * (beta[k][j][i] + beta[J[2]][J[1]][J[0]]);
+            const double c  = ef * drag_factor(ef, bf) * V / (h_[d] * h_[d]);
             diag += c;
             cols[nc] = {J[2], J[1], J[0], 0};
             vals[nc] = -c;
@@ -567,6 +570,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
         PetscCall(MatSetValuesStencil(Ap_, 1, &row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &beta));
   PetscCall(MatAssemblyBegin(Ap_, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(Ap_, MAT_FINAL_ASSEMBLY));
   PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
@@ -807,8 +811,11 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   PetscCall(PetscLogEventBegin(event_project, 0, 0, 0, 0));
   PetscCall(scalar_to_local(da_s_, phi_, Sloc_));
   {
-    const PetscScalar ***ph, ****us;
+    const PetscScalar ***ph, ****us, ***ep, ***be;
     PetscScalar ****u;
+    PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
+    PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &ep));
+    PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &be));
     PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecGetArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
@@ -820,10 +827,15 @@ PetscErrorCode FluidSolver::step(double t, double omega)
             PetscInt I2[3] = {i, j, k};
             I2[c] += 1;
             double v = us[k][j][i][c];
-            if (type_[lidx(c, i, j, k)] != WALL) v -= dt / rho * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
+            if (type_[lidx(c, i, j, k)] != WALL) {
+              const double ef = 0.5 * (ep[k][j][i] + ep[I2[2]][I2[1]][I2[0]]), bf = 0.5 * (be[k][j][i] + be[I2[2]][I2[1]][I2[0]]);
+              v -= dt / rho * drag_factor(ef, bf) * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
+            }
             u[k][j][i][c] = v;
             cfl           = std::max(cfl, std::fabs(v) * dt / h_[c]);
           }
+    PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &ep));
+    PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &be));
     PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));

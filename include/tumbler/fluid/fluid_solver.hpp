@@ -15,8 +15,10 @@
 ///   Euler for viscosity (div(eps mu grad u), implicit, KSP prefix momentum_; -fluid_viscous_scheme
 ///   explicit puts it on u^n under the limit nu dt sum(1/h^2) <= 1/2, checked at set-up) and for the drag
 ///   beta; the transpose part div(eps mu grad u^T) (non-zero only where eps varies) and the
-///   advection are explicit. Projection: div(eps grad phi) = rho/dt (div(eps u*) + d(eps)/dt),
-///   KSP prefix pressure_, constant null space attached; u = u* - dt/rho grad phi, p += phi.
+///   advection are explicit. Projection: div(eps a grad phi) = rho/dt (div(eps u*) + d(eps)/dt),
+///   KSP prefix pressure_, constant null space attached; u = u* - a dt/rho grad phi, p += phi, with
+///   a = 1/(1 + beta dt/(eps rho)) on each face: the implicit drag also resists the correction, so
+///   that a stiff drag (dense bed) does not limit the step (a = 1 without drag: div(eps grad phi)).
 ///   First order in time; the steady states the tests check carry no time error.
 /// - Advection: conservative flux form minus u div(u), upwind-biased face values with van Leer
 ///   limited slopes by default (-fluid_advection).
@@ -130,6 +132,8 @@ private:
     bool     outer; ///< true: drum wall (omega x r); false: fixed core (0)
   };
 
+  /// The implicit drag also resists the pressure correction: u = u* - dt/rho grad(phi) / (1 + beta dt/(eps rho)).
+  double drag_factor(double eps, double beta) const { return 1.0 / (1.0 + beta * p_.dt / (eps * p_.density)); }
   void position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
