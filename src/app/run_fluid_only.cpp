@@ -2,7 +2,9 @@
 #include "tumbler/fluid/fluid_solver.hpp"
 
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <sys/stat.h>
 
 namespace tumbler {
 
@@ -21,6 +23,7 @@ PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const flu
   const bool write = !output_dir.empty();
   std::string csv_name = output_dir + "/fluid_timeseries.csv", csv_tmp = csv_name + ".tmp";
   if (write && rank == 0) {
+    PetscCheck(mkdir(output_dir.c_str(), 0755) == 0 || errno == EEXIST, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create the output folder %s", output_dir.c_str());
     csv = std::fopen(csv_tmp.c_str(), "w");
     PetscCheck(csv, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", csv_tmp.c_str());
     std::fprintf(csv, "t,omega,err_solid_body,kinetic_energy,pressure_its,momentum_its,div_max,wall_s\n");

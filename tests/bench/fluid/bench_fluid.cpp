@@ -4,7 +4,7 @@
 //   -bench_mode spinup   : spin-up error against solid-body rotation after -bench_t_end, and run time
 //   -bench_mode annulus  : Taylor-Couette error (as tests/fluid/test_annulus.cpp) at -bench_n, -bench_cfl
 //   -bench_mode cost     : time of one CFD step at the paper grid, against 20 DEM sub-steps of 14 ms
-//   -bench_mode case     : run_fluid_only on a case file (-drum_*, -run_t_end, -run_spinup_time, -output_dir)
+//   -bench_mode case     : run_fluid_only on a case file (-drum_*, -t_end, -spinup_time, -output_dir)
 #include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/fluid/fluid_solver.hpp"
 
@@ -23,15 +23,6 @@ static PetscErrorCode get_real(const char *name, double *v)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode drum_from_options(DrumGeometry *d)
-{
-  PetscFunctionBeginUser;
-  PetscCall(get_real("-drum_radius", &d->radius));
-  PetscCall(get_real("-drum_length", &d->length));
-  PetscCall(get_real("-drum_rpm", &d->rpm));
-  PetscFunctionReturn(0);
-}
-
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
@@ -41,7 +32,7 @@ int main(int argc, char **argv)
   const std::string m(mode);
   const double      g[3] = {0, -9.81, 0};
   DrumGeometry      drum;
-  PetscCall(drum_from_options(&drum));
+  PetscCall(drum_set_from_options(&drum)); // -drum_radius, -drum_length, -drum_rpm, -drum_center
   if (m == "solver" || m == "cost" || m == "spinup") {
     FluidParams p;
     if (m == "spinup") p.viscosity = 1.0;
@@ -124,8 +115,8 @@ int main(int argc, char **argv)
     PetscCall(fluid_params_from_options(&p, 0.002));
     double t_end = 10, spin = 0;
     char   out[PETSC_MAX_PATH_LEN] = "";
-    PetscCall(get_real("-run_t_end", &t_end));
-    PetscCall(get_real("-run_spinup_time", &spin));
+    PetscCall(get_real("-t_end", &t_end));
+    PetscCall(get_real("-spinup_time", &spin));
     PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output_dir", out, sizeof out, nullptr));
     PetscCall(run_fluid_only(PETSC_COMM_WORLD, drum, p, g, t_end, spin, out, 10));
   } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bench_mode %s: valid choices solver, spinup, annulus, cost, case", mode);
