@@ -24,6 +24,7 @@ int main(int argc, char **argv)
   // Skip what a scene doesn't need: a dry run builds no fluid objects, a fluid-only run no swarm.
   tumbler::fluid::FluidParams fp;
   if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius()));
+  fp.enabled = r.fluid != "none";
   if (help_only) {
   } else if (r.particles == "none") {
     int rank;

@@ -34,7 +34,7 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   using options::help;
   using options::Range;
   PetscFunctionBeginUser;
-  char      mode[64] = "navier_stokes", adv[64], caps[64];
+  char      adv[64], caps[64];
   PetscBool set;
   PetscCall(PetscStrncpy(adv, advection_name(p->advection), sizeof adv));
   PetscCall(PetscStrncpy(caps, p->end_caps == EndCaps::slip ? "slip" : "noslip", sizeof caps));
@@ -42,7 +42,6 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   char visc[32];
   PetscCall(PetscStrncpy(visc, p->viscous_implicit ? "implicit" : "explicit", sizeof visc));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid phase (locally averaged Navier-Stokes, projection method)", "fluid");
-  PetscCall(PetscOptionsString("-fluid", "Fluid phase: navier_stokes or none (a dry scene: no fluid object is built)", "", mode, mode, sizeof mode, &set));
   PetscCall(PetscOptionsReal("-fluid_density", help("Fluid density rho_f", "kg/m3").c_str(), "", p->density, &p->density, nullptr));
   PetscCall(PetscOptionsReal("-fluid_viscosity", help("Dynamic viscosity mu_f", "Pa s").c_str(), "", p->viscosity, &p->viscosity, nullptr));
   PetscCall(PetscOptionsReal("-fluid_cell", help("CFD cell size (0: 2 d_p of the largest species)", "m").c_str(), "", p->cell, &p->cell, nullptr));
@@ -63,9 +62,6 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   TUMBLER_CHECK_INPUT(vs == "implicit" || vs == "explicit", "-fluid_viscous_scheme = '%s' is not valid: allowed implicit, explicit", visc);
   p->viscous_implicit = vs == "implicit";
 
-  std::string m(mode);
-  TUMBLER_CHECK_INPUT(m == "navier_stokes" || m == "none", "-fluid = '%s' is not valid: allowed navier_stokes, none", mode);
-  p->enabled = (m == "navier_stokes");
   const Advection *a = nullptr;
   PetscCall(advection_registry().find("-fluid_advection", adv, &a));
   p->advection = *a;

@@ -69,11 +69,7 @@ TEST_CASE("-fluid_* options are read, checked and named in errors", "[unit][flui
   CHECK(p.viscosity == Approx(0.002));
   CHECK(p.cell == Approx(0.004)); // 2 d_p
   CHECK(p.advection == Advection::central);
-  CHECK(p.enabled);
-  PetscOptionsSetValue(nullptr, "-fluid", "none");
-  REQUIRE(fluid_params_from_options(&p, 0.002) == 0);
-  CHECK_FALSE(p.enabled);
-  PetscOptionsClearValue(nullptr, "-fluid");
+  CHECK(p.enabled); // the scene switch -fluid none belongs to the app (run_params), not to this block
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
   PetscOptionsSetValue(nullptr, "-fluid_density", "-3");
   CHECK(fluid_params_from_options(&p, 0.002) == PETSC_ERR_USER_INPUT);

@@ -27,7 +27,7 @@ enum class EndCaps {
 
 /// @brief Physical and numerical parameters of the fluid phase (SI units).
 struct FluidParams {
-  bool        enabled   = true;   ///< -fluid navier_stokes (default) | none: a dry scene builds no fluid object
+  bool        enabled   = true;   ///< set by the scene's -fluid switch (read by the app): a dry scene builds no fluid object
   double      density   = 1000.0; ///< rho_f [kg/m3]
   double      viscosity = 1e-3;   ///< mu_f [Pa s]
   double      cell      = 0.0;    ///< CFD cell size [m]; 0 means 2 d_p of the largest species

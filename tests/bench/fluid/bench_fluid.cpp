@@ -4,7 +4,7 @@
 //   -bench_mode spinup   : spin-up error against solid-body rotation after -bench_t_end, and run time
 //   -bench_mode annulus  : Taylor-Couette error (as tests/fluid/test_annulus.cpp) at -bench_n, -bench_cfl
 //   -bench_mode cost     : time of one CFD step at the paper grid, against 20 DEM sub-steps of 14 ms
-//   -bench_mode case     : run_fluid_only on a case file (-drum_*, -t_end, -spinup_time, -output_dir)
+//   -bench_mode case     : run_fluid_only on a case file (-drum_*, -t_end, -drum_spinup_time, -output_dir)
 #include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/fluid/fluid_solver.hpp"
 
@@ -116,7 +116,7 @@ int main(int argc, char **argv)
     double t_end = 10, spin = 0;
     char   out[PETSC_MAX_PATH_LEN] = "";
     PetscCall(get_real("-t_end", &t_end));
-    PetscCall(get_real("-spinup_time", &spin));
+    PetscCall(get_real("-drum_spinup_time", &spin));
     PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output_dir", out, sizeof out, nullptr));
     PetscCall(run_fluid_only(PETSC_COMM_WORLD, drum, p, g, t_end, spin, out, 10));
   } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bench_mode %s: valid choices solver, spinup, annulus, cost, case", mode);
