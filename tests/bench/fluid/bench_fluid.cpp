@@ -68,7 +68,12 @@ int main(int argc, char **argv)
       tp /= timed;
       tm /= timed;
       its /= timed;
-      const double dem = 20 * 14e-3; // 20 DEM sub-steps of ~14 ms (28,548 grains, one core)
+      // the DEM sub-steps this CFD step accompanies: their time is measured by the caller
+      // (run_fluid_bench.py times tumbler on the paper bed) and passed in
+      double dem_step = 0;
+      PetscCall(get_real("-bench_dem_step_seconds", &dem_step));
+      PetscCheck(m != "cost" || dem_step > 0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bench_mode cost needs -bench_dem_step_seconds (the measured DEM step time) > 0");
+      const double dem = 20 * (dem_step > 0 ? dem_step : 1.0); // 20 DEM sub-steps per CFD step (dt 5e-5 s vs 1e-3 s)
       PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=%s label=%s nx=%d ny=%d nz=%d cells=%d setup=%.4f its=%.1f t_pressure=%.5f t_momentum=%.5f t_step=%.5f dem_fraction=%.4f\n", mode, label, (int)n[0], (int)n[1], (int)n[2], (int)(n[0] * n[1] * n[2]), t_setup, its, tp, tm, tp + tm, (tp + tm) / dem));
     }
     PetscCall(s.destroy());

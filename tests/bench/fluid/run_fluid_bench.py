@@ -7,7 +7,7 @@
 Writes tests/bench/fluid/results/: solvers.csv/.md (iterations and time per pressure solve for
 each recipe in options/ at three grids), work.csv/.md + work.png (run time against the spin-up
 and annulus errors over grids and steps), cost.md (one CFD step at the paper grid against 20 DEM
-sub-steps of 14 ms) and spinup_water.csv + spinup_water.png (the water-filled paper drum from
+sub-steps, timed here with tumbler on the paper bed of shared/bench/lammps-drum) and spinup_water.csv + spinup_water.png (the water-filled paper drum from
 rest to 5 rpm). The plots need matplotlib (Debian: python3-matplotlib).
 """
 import argparse
@@ -131,16 +131,30 @@ def annulus_steady(exe):
             math.log(e[0] / e[1]) / math.log(2), math.log(e[1] / e[2]) / math.log(2), math.log(e[0] / e[2]) / math.log(4)))
 
 
+def dem_step_seconds(exe):
+    """Time of one DEM step of the paper-scale dry drum (28,548 grains, 1 rank), measured now."""
+    import json
+    tumbler = os.path.join(os.path.dirname(exe), "..", "..", "tumbler")  # BUILD/tests/fluid/bench_fluid -> BUILD/tumbler
+    bed = os.path.join(ROOT, "..", "shared", "bench", "lammps-drum", "bed.csv")
+    tmp = tempfile.mkdtemp(prefix="tumbler_dem_step_")
+    subprocess.run([tumbler, "-options_file", os.path.join(ROOT, "tests", "bench", "dem_drum", "paper_drum.opts"), "-particles_init", bed,
+                    "-t_end", "0.05", "-timing_warmup_steps", "200", "-output_dir", tmp], check=True, capture_output=True, cwd=ROOT)
+    t = json.load(open(os.path.join(tmp, "summary.json")))["timing"]
+    shutil.rmtree(tmp, ignore_errors=True)
+    return t["dem_seconds"] / t["dem_steps_timed"]
+
+
 def cost(exe):
     best = None
+    dem_step = dem_step_seconds(exe)
     for _ in range(3):
-        r = run(exe, ["-bench_mode", "cost"])
+        r = run(exe, ["-bench_mode", "cost", "-bench_dem_step_seconds", repr(dem_step)])
         if best is None or float(r["t_step"]) < float(best["t_step"]):
             best = r
     with open(os.path.join(OUT, "cost.md"), "w") as fh:
         fh.write("# One CFD step at the paper grid (38x38x8, water, 5 rpm, default solvers, 1 rank, best of 3 runs of 40 steps)\n\n")
         fh.write("| momentum [ms] | pressure + projection [ms] | step [ms] | pressure its | 20 DEM sub-steps [ms] | fraction |\n|---|---|---|---|---|---|\n")
-        fh.write("| %.1f | %.1f | %.1f | %s | 280 | %.3f |\n" % (1e3 * float(best["t_momentum"]), 1e3 * float(best["t_pressure"]), 1e3 * float(best["t_step"]), best["its"], float(best["dem_fraction"])))
+        fh.write("| %.1f | %.1f | %.1f | %s | %.0f | %.3f |\n" % (1e3 * float(best["t_momentum"]), 1e3 * float(best["t_pressure"]), 1e3 * float(best["t_step"]), best["its"], 20e3 * dem_step, float(best["dem_fraction"])))
     print(best)
 
 
