@@ -40,7 +40,17 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     resume = true;
   } else if (!r_.particles_init.empty()) {
     io::ParticleTable t;
-    if (rank_ == 0) PetscCall(io::read_particle_csv(r_.particles_init, &t));
+    long long         outside = -1;
+    if (rank_ == 0) {
+      PetscCall(io::read_particle_csv(r_.particles_init, &t));
+      for (size_t i = 0; i < t.size() && outside < 0; ++i) {
+        const double dx = t.x[3 * i] - r_.drum.cx, dy = t.x[3 * i + 1] - r_.drum.cy, z = t.x[3 * i + 2];
+        if (dx * dx + dy * dy > r_.drum.radius * r_.drum.radius || z < 0 || z > r_.drum.length) outside = (long long)i;
+      }
+    }
+    PetscCallMPI(MPI_Bcast(&outside, 1, MPI_LONG_LONG, 0, comm));
+    TUMBLER_CHECK_INPUT(outside < 0, "-particles_init %s: grain in data row %lld has its centre outside the drum (-drum_radius %g m, -drum_length %g m, -drum_center %g,%g)",
+                        r_.particles_init.c_str(), outside + 1, r_.drum.radius, r_.drum.length, r_.drum.cx, r_.drum.cy);
     PetscCall(dem_.add(t));
   } else {
     PetscCall(dem_.insert_random(r_.seed));
@@ -138,6 +148,11 @@ PetscErrorCode Simulation::write_summary()
   const PetscInt64 N = dem_.global_count();
   double           dem_max = times_.dem;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dem_max, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  const auto                    &L = dem_.log;
+  const std::vector<std::string> phase_names{"dem_neighbour_search", "dem_contacts", "dem_migration", "dem_ghosts", "dem_integration", "monitors", "output"};
+  std::vector<double>            phase_max{L.neighbor.seconds(), L.contacts.seconds(), L.migrate.seconds(), L.ghosts.seconds(), L.integrate.seconds(),
+                                log_monitor_.seconds(),  log_output_.seconds()};
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, phase_max.data(), (int)phase_max.size(), MPI_DOUBLE, MPI_MAX, comm_));
   if (rank_ == 0) {
     io::JsonWriter j;
     const auto    &d = dem_.derived();
@@ -181,6 +196,9 @@ PetscErrorCode Simulation::write_summary()
     j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_);
     const double ps = steps_timed_ > 0 && dem_max > 0 ? (double)N * steps_timed_ / dem_max : 0.0;
     j.field("particle_steps_per_second", ps).field("particle_steps_per_second_per_core", ps / size);
+    j.key("phase_seconds_max_over_ranks").begin_object();
+    for (size_t k = 0; k < phase_names.size(); ++k) j.field(phase_names[k], phase_max[k]);
+    j.end_object();
     j.end_object();
     j.end_object();
     PetscCall(j.write(r_.output_dir + "/summary.json"));

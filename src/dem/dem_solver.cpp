@@ -127,11 +127,17 @@ PetscErrorCode DemSolver::create_cell_dm(const std::vector<PetscInt> &lx)
   PetscCall(DMSetUp(da_));
   PetscCall(DMDASetUniformCoordinates(da_, drum_.cx - drum_.radius, drum_.cx + drum_.radius, drum_.cy - drum_.radius, drum_.cy + drum_.radius, 0.0, drum_.length));
   PetscCall(DMSwarmSetCellDM(sw_, da_));
-  lx_              = lx;
-  const PetscInt c = std::accumulate(lx.begin(), lx.begin() + rank_, (PetscInt)0);
-  slab_lo_         = rank_ == 0 ? -1e300 : xlo_ + c * hx_;
-  slab_hi_         = rank_ == size_ - 1 ? 1e300 : xlo_ + (c + lx[rank_]) * hx_;
+  lx_     = lx;
+  slab_lo_ = slab_edge(rank_);
+  slab_hi_ = slab_edge(rank_ + 1);
   PetscFunctionReturn(0);
+}
+
+double DemSolver::slab_edge(int r) const
+{
+  if (r <= 0) return -1e300; // the outer slabs extend to infinity: every grain has an owner
+  if (r >= size_) return 1e300;
+  return xlo_ + std::accumulate(lx_.begin(), lx_.begin() + r, (PetscInt)0) * hx_;
 }
 
 PetscErrorCode DemSolver::set_slab_cells(const std::vector<PetscInt> &lx)
@@ -487,12 +493,7 @@ PetscErrorCode DemSolver::rebuild()
     PetscCall(DMSwarmGetField(sw_, DMSwarmField_rank, nullptr, nullptr, (void **)&rank_field));
     PetscCall(DMSwarmGetField(sw_, DMSwarmPICField_coor, nullptr, nullptr, (void **)&x));
     std::vector<double> bounds(size_ + 1);
-    bounds[0] = -1e300;
-    PetscInt c = 0;
-    for (int r = 0; r < size_; ++r) {
-      c += lx_[r];
-      bounds[r + 1] = r == size_ - 1 ? 1e300 : xlo_ + c * hx_;
-    }
+    for (int r = 0; r <= size_; ++r) bounds[r] = slab_edge(r);
     for (PetscInt i = 0; i < n_local_; ++i) {
       const int r   = (int)(std::upper_bound(bounds.begin(), bounds.end(), x[3 * i]) - bounds.begin()) - 1;
       rank_field[i] = std::min(size_ - 1, std::max(0, r));

@@ -29,5 +29,7 @@ expect "-gravity needs 3 components" -gravity 0,-9.81
 expect "-fluid: unknown value" -fluid water
 expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
+printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,1,0.001,0.05,0,0.005,0,0,0\n' > "$d/outside.csv"
+expect "grain in data row 2 has its centre outside the drum" -particles_init "$d/outside.csv"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -28,6 +28,13 @@ struct LogPhase {
     PetscCall(PetscLogEventBegin(event, 0, 0, 0, 0));
     PetscFunctionReturn(0);
   }
+  /// Seconds spent in the phase so far on this rank (0 when logging is off).
+  double seconds() const
+  {
+    PetscEventPerfInfo info{};
+    if (stage < 0 || event < 0 || PetscLogEventGetPerfInfo(stage, event, &info)) return 0.0;
+    return info.time;
+  }
   PetscErrorCode end() const
   {
     PetscFunctionBeginUser;

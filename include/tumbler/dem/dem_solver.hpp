@@ -98,6 +98,7 @@ private:
   PetscErrorCode rebuild();
   PetscErrorCode create_cell_dm(const std::vector<PetscInt> &lx);
   PetscErrorCode rebalance();
+  double         slab_edge(int r) const; ///< lower x edge of rank r's slab (r = size: the upper edge of the last)
   PetscErrorCode sort_local();
   PetscErrorCode unpack_history(const SwarmView &s);
 
