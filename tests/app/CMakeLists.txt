@@ -6,3 +6,5 @@ set_tests_properties(app_restart app_bad_input PROPERTIES LABELS "regression" TI
 set_tests_properties(app_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_cases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cases_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR})
 set_tests_properties(app_cases PROPERTIES LABELS "regression" TIMEOUT 300)
+tumbler_test(NAME app_monitor SOURCES test_monitor.cpp LABELS regression)
+tumbler_test(NAME app_monitor SOURCES test_monitor.cpp RANKS 2 LABELS regression)
