@@ -16,8 +16,8 @@ const Registry<RollingModel> &rolling_models()
 {
   static const Registry<RollingModel> r = [] {
     Registry<RollingModel> reg("rolling resistance model");
-    reg.add("cdt", "constant directional torque mu_r R* F_n, capped per step (contact_rolling.hpp)", RollingModel::cdt);
-    reg.add("none", "no rolling resistance", RollingModel::none);
+    reg.add("cdt", "constant directional torque mu_r R* F_n, capped per step (contact_rolling_cdt.hpp)", RollingModel::cdt);
+    reg.add("none", "no rolling resistance (contact_rolling_none.hpp)", RollingModel::none);
     return reg;
   }();
   return r;

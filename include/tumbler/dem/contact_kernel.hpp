@@ -7,7 +7,8 @@
 /// w_rel = w_i - w_partner. Returns the force on i; the partner gets the opposite.
 #pragma once
 #include "tumbler/dem/contact_normal_hertz.hpp"
-#include "tumbler/dem/contact_rolling.hpp"
+#include "tumbler/dem/contact_rolling_cdt.hpp"
+#include "tumbler/dem/contact_rolling_none.hpp"
 #include "tumbler/dem/contact_tangential_mindlin.hpp"
 #include "tumbler/dem/vec3.hpp"
 

@@ -1,35 +1,15 @@
 /// @file
 /// @brief The rolling-resistance model family, chosen by `-contact_rolling_type`.
 ///
-/// - `cdt`: constant directional torque (Zhou et al. 1999; model A of Ai et al. 2011):
-///   M_r = -mu_r R* F_n w_roll/|w_roll| on grain i, w_roll = the part of w_i - w_j normal
-///   to the contact normal (twisting excluded). The torque is capped so that within one
-///   step it cannot reverse the relative rolling of the pair (I* |w_roll| / dt, with
-///   I* = I_i I_j/(I_i + I_j)), which removes the sign chatter of the plain model at rest.
-/// - `none`: no rolling resistance.
+/// Each model is a struct with a static `torque(mu_r, r_star, fn, n, w_rel, i_star, dt)`
+/// returning the rolling torque on grain i (grain j receives the opposite), in a file of its
+/// own; the registry (contact_registry.cpp) maps the name to the enum, and the contact loop
+/// is instantiated once per model. Adding a model: one header, one enum value, one
+/// registration line, one dispatch case in DemSolver, one test.
 #pragma once
-#include "tumbler/dem/vec3.hpp"
 
 namespace tumbler::dem {
 
 enum class RollingModel { cdt, none };
-
-struct RollingCdt {
-  /// Rolling torque on grain i (grain j receives the opposite).
-  static Vec3 torque(double mu_r, double r_star, double fn, Vec3 n, Vec3 w_rel, double i_star, double dt)
-  {
-    const Vec3   w_roll = w_rel - dot(w_rel, n) * n;
-    const double wr     = norm(w_roll);
-    if (wr <= 0.0) return {};
-    double m = mu_r * r_star * fn;
-    const double cap = i_star * wr / dt;
-    if (m > cap) m = cap;
-    return (-m / wr) * w_roll;
-  }
-};
-
-struct RollingNone {
-  static Vec3 torque(double, double, double, Vec3, Vec3, double, double) { return {}; }
-};
 
 } // namespace tumbler::dem

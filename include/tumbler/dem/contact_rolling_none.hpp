@@ -1,0 +1,12 @@
+/// @file
+/// @brief `none`: no rolling resistance.
+#pragma once
+#include "tumbler/dem/vec3.hpp"
+
+namespace tumbler::dem {
+
+struct RollingNone {
+  static Vec3 torque(double, double, double, Vec3, Vec3, double, double) { return {}; }
+};
+
+} // namespace tumbler::dem
