@@ -7,7 +7,10 @@
 /// mass scale left (Tsuji, Tanaka & Ishida 1992), so the restitution coefficient is a
 /// function of alpha alone. Unlike the closed forms used in many codes (which are exact
 /// only for a linear spring), alpha(e) is found here by integrating that ODE and solving
-/// e(alpha) = e, so a normal impact returns the requested e at any speed (tested).
+/// e(alpha) = e, so a normal impact returns the requested e at any speed once the step
+/// resolves the collision (within 1 % from ~100 steps per collision, tested). At coarse
+/// steps the integrator shifts e (the damping term is not smooth at contact onset):
+/// hertz_restitution_discrete() says by how much, and summary.json reports it for a run.
 #pragma once
 #include <cmath>
 
