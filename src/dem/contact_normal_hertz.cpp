@@ -53,11 +53,13 @@ double hertz_restitution_discrete(double alpha, double k, double m_star, double 
   double    sum    = 0;
   const double eta = alpha * std::sqrt(m_star * k);
   for (int ph = 0; ph < phases; ++ph) {
-    // delta = overlap, u = d(delta)/dt (> 0 approaching); contact starts (ph + 0.5)/phases of a step in
-    double delta = (ph + 0.5) / phases * v * dt, u = v;
+    // delta = overlap, u = d(delta)/dt (> 0 approaching). As in the solver, the last force
+    // evaluation before the impact found no contact; the drift of the next step brings the
+    // overlap to (ph + 0.5)/phases of v dt.
+    double delta = ((ph + 0.5) / phases - 1.0) * v * dt, u = v;
     auto   acc   = [&](double d, double ud) { return d > 0 ? -HertzNormal::force(d, -ud, k, eta) / m_star : 0.0; };
-    double a     = acc(delta, u);
-    for (int n = 0; n < 1000000 && delta > 0; ++n) {
+    double a     = 0.0;
+    for (int n = 0; n < 1000000 && (n == 0 || delta > 0); ++n) {
       const double uh = u + 0.5 * dt * a;
       delta += dt * uh;
       a = acc(delta, uh);
@@ -66,6 +68,23 @@ double hertz_restitution_discrete(double alpha, double k, double m_star, double 
     sum += -u / v;
   }
   return sum / phases;
+}
+
+double hertz_alpha_discrete(double e, double k, double m_star, double v, double dt)
+{
+  // e_discrete(alpha) falls as alpha grows; bracket then bisect
+  double lo = 0.0, hi = 0.5;
+  if (hertz_restitution_discrete(lo, k, m_star, v, dt) < e) return -1.0;
+  while (hertz_restitution_discrete(hi, k, m_star, v, dt) > e) {
+    lo = hi;
+    hi *= 2.0;
+    if (hi > 1e3) return -1.0;
+  }
+  for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (hertz_restitution_discrete(mid, k, m_star, v, dt) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 } // namespace tumbler::dem

@@ -16,7 +16,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   std::vector<double>   rho{7803.0, 1382.0}, diam{2e-3, 2e-3};
   std::vector<PetscInt> count{733, 733};
   std::string           rho_s = options::format_list(rho), diam_s = options::format_list(diam), count_s = options::format_list(count);
-  std::string           normal = p->normal_name, rolling = p->rolling_name;
+  std::string           normal = p->normal_name, rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "DEM: species, contact and stepping", "dem");
@@ -35,6 +35,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   if (set) normal = buf;
   PetscCall(PetscOptionsString("-contact_rolling_type", ("rolling resistance model: " + rolling_models().names()).c_str(), "", rolling.c_str(), buf, sizeof buf, &set));
   if (set) rolling = buf;
+  PetscCall(PetscOptionsString("-contact_damping_calibration", "alpha(e) of the resolved impact (continuous) or of this run's step at -contact_calibration_speed (discrete)", "", calib.c_str(), buf, sizeof buf, &set));
+  if (set) calib = buf;
+  PetscCall(PetscOptionsReal("-contact_calibration_speed", options::help("impact speed of the discrete calibration, 0 = the wall speed", "m/s").c_str(), "", p->calibration_speed, &p->calibration_speed, nullptr));
   PetscCall(PetscOptionsReal("-dem_dt", options::help("DEM time step", "s").c_str(), "", p->dt, &p->dt, nullptr));
   PetscCall(PetscOptionsReal("-dem_skin", options::help("Verlet skin of the neighbour list", "m").c_str(), "", p->skin, &p->skin, nullptr));
   PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
@@ -66,6 +69,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(check_range("-dem_rebalance_tolerance", p->rebalance_tolerance, {1.0, 1e300, false, false}, "-"));
   PetscCall(options::check_int_range("-dem_sort_every", p->sort_every, 1, 1000000000));
   PetscCall(options::check_int_range("-dem_history_slots", p->history_slots, 4, 64));
+  TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
+  p->damping_discrete = calib == "discrete";
+  PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));
   const NormalModel  *nm;
   const RollingModel *rm;
   PetscCall(normal_models().find("-contact_normal_type", normal, &nm));

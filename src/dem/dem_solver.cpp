@@ -27,7 +27,6 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   // --- physics checks before any work ---------------------------------------------------
   const Material &m = p.material;
   derived_.alpha    = hertz_alpha_of_restitution(m.restitution);
-  law_              = {m.e_star(), m.g_star(), derived_.alpha, m.friction, m.rolling, p.dt};
   const double g    = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
   // a grain can at most fall across the drum, or be hit by the wall at twice its speed
   derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * std::fabs(drum.omega()) * drum.radius, 1e-3});
@@ -70,9 +69,16 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
                       p.dt, worst, derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
   {
     const double k = HertzNormal::stiffness(m.e_star(), worst_r);
+    if (p.damping_discrete) {
+      const double v = p.calibration_speed > 0 ? p.calibration_speed : std::max(std::fabs(drum.omega()) * drum.radius, 1e-3);
+      derived_.alpha = hertz_alpha_discrete(m.restitution, k, worst_m, v, p.dt);
+      TUMBLER_CHECK_INPUT(derived_.alpha >= 0, "-contact_damping_calibration discrete: no damping makes -dem_dt %g s return e = %g at %g m/s; use continuous or a smaller -dem_dt",
+                          p.dt, m.restitution, v);
+    }
     derived_.restitution_at_impact_speed = hertz_restitution_discrete(derived_.alpha, k, worst_m, derived_.impact_speed, p.dt);
     derived_.restitution_at_wall_speed   = hertz_restitution_discrete(derived_.alpha, k, worst_m, std::max(std::fabs(drum.omega()) * drum.radius, 1e-3), p.dt);
   }
+  law_ = {m.e_star(), m.g_star(), derived_.alpha, m.friction, m.rolling, p.dt};
   const double rcp = 0.64;
   TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
                       rcp, drum.volume());

@@ -8,3 +8,4 @@ tumbler_test(NAME dem_walls SOURCES test_walls.cpp LABELS verification MODULES c
 tumbler_test(NAME dem_inputs SOURCES test_inputs.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 2 LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES config io dem)
+tumbler_test(NAME dem_damping_calibration SOURCES test_damping_calibration.cpp LABELS verification MODULES config io dem)

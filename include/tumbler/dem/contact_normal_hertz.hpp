@@ -42,4 +42,8 @@ double hertz_alpha_of_restitution(double e);
 /// (the damping term is not smooth at contact onset): this says how much at a run's dt.
 double hertz_restitution_discrete(double alpha, double k, double m_star, double v, double dt);
 
+/// Damping ratio that makes the solver's integrator return @p e at impact speed @p v and step
+/// @p dt for the pair (k, m*) (the `discrete` calibration); -1 when no alpha in [0, 1e3] does.
+double hertz_alpha_discrete(double e, double k, double m_star, double v, double dt);
+
 } // namespace tumbler::dem

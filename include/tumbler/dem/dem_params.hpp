@@ -24,6 +24,10 @@ struct DemParams {
   NormalModel          normal  = NormalModel::hertz;
   RollingModel         rolling = RollingModel::cdt;
   std::string          normal_name = "hertz", rolling_name = "cdt";
+  /// continuous: alpha(e) of the resolved impact (dt-independent); discrete: alpha that makes
+  /// this run's integrator return e for the stiffest pair at calibration_speed
+  bool                 damping_discrete  = false;
+  double               calibration_speed = 0.0; ///< [m/s]; 0 = the wall speed omega R
   double               dt   = 5e-5;   ///< DEM step [s]
   double               skin = 0.4e-3; ///< Verlet skin [m]
   double               gravity[3] = {0.0, -9.81, 0.0}; ///< [m/s2]
