@@ -1,12 +1,11 @@
 #include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/fluid/fluid_solver.hpp"
+#include "tumbler/io/atomic_file.hpp"
+#include "tumbler/io/timeseries_csv.hpp"
 
 #include <cmath>
-#include <cerrno>
-#include <cstdio>
-#include <sys/stat.h>
 
-namespace tumbler {
+namespace tumbler::app {
 
 PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const fluid::FluidParams &params, const double gravity[3], double t_end, double spinup_time, const std::string &output_dir, int n_snapshots)
 {
@@ -19,14 +18,13 @@ PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const flu
   const long   csv_every = std::max(1L, nsteps / 200), snap_every = n_snapshots > 0 ? std::max(1L, nsteps / n_snapshots) : 0;
   PetscMPIInt  rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  FILE *csv = nullptr;
   const bool write = !output_dir.empty();
-  std::string csv_name = output_dir + "/fluid_timeseries.csv", csv_tmp = csv_name + ".tmp";
-  if (write && rank == 0) {
-    PetscCheck(mkdir(output_dir.c_str(), 0755) == 0 || errno == EEXIST, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create the output folder %s", output_dir.c_str());
-    csv = std::fopen(csv_tmp.c_str(), "w");
-    PetscCheck(csv, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", csv_tmp.c_str());
-    std::fprintf(csv, "t,omega,err_solid_body,kinetic_energy,pressure_its,momentum_its,div_max,wall_s\n");
+  // one row per output interval, flushed as it is written: a killed run keeps its rows
+  io::TimeSeriesCsv csv;
+  if (write) {
+    if (rank == 0) PetscCall(io::ensure_directory(output_dir));
+    PetscCallMPI(MPI_Barrier(comm));
+    PetscCall(csv.open(comm, output_dir + "/fluid_timeseries.csv", {"t", "omega", "err_solid_body", "kinetic_energy", "pressure_its", "momentum_its", "div_max", "wall_s"}));
   }
   auto solid = [&](double, double w, const double x[3], double u[3]) {
     drum.wall_velocity(w, x[0], x[1], u);
@@ -44,19 +42,14 @@ PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const flu
       double l2, li, ke;
       PetscCall(s.velocity_error(solid, t1, om, &l2, &li, nullptr));
       PetscCall(s.kinetic_energy(&ke));
-      if (csv) {
-        std::fprintf(csv, "%.6f,%.6g,%.6e,%.6e,%d,%d,%.3e,%.3f\n", t1, om, l2 / std::max(uw, 1e-300), ke, (int)s.stats().pressure_its, (int)s.stats().momentum_its, s.stats().div_max, MPI_Wtime() - w0);
-        std::fflush(csv);
-      }
+      if (write)
+        PetscCall(csv.append({t1, om, l2 / std::max(uw, 1e-300), ke, (double)s.stats().pressure_its, (double)s.stats().momentum_its, s.stats().div_max, MPI_Wtime() - w0}));
     }
     if (write && snap_every && ((n + 1) % snap_every == 0 || last)) PetscCall(s.write_hdf5(output_dir, snap++, t1));
   }
-  if (csv) {
-    std::fclose(csv);
-    PetscCheck(std::rename(csv_tmp.c_str(), csv_name.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", csv_tmp.c_str());
-  }
+  if (write) PetscCall(csv.close());
   PetscCall(s.destroy());
   PetscFunctionReturn(0);
 }
 
-} // namespace tumbler
+} // namespace tumbler::app

@@ -31,7 +31,7 @@ int main(int argc, char **argv)
     PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
     if (rank == 0) PetscCall(tumbler::io::ensure_directory(r.output_dir));
     PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
-    PetscCall(tumbler::run_fluid_only(PETSC_COMM_WORLD, r.drum, fp, r.gravity, r.t_end, r.spinup_time, r.output_dir));
+    PetscCall(tumbler::app::run_fluid_only(PETSC_COMM_WORLD, r.drum, fp, r.gravity, r.t_end, r.spinup_time, r.output_dir));
   } else {
     TUMBLER_CHECK_INPUT(r.fluid == "none", "-fluid %s with -particles dem: the coupled CFD-DEM step is not built yet (coupling module); run dry (-fluid none) or the fluid alone (-particles none)", r.fluid.c_str());
     tumbler::app::Simulation sim;

@@ -5,12 +5,10 @@ foreach(t mms annulus spinup hydrostatic projection drag io recipes)
   tumbler_test(NAME fluid_${t} SOURCES test_${t}.cpp LABELS verification MODULES config fluid ARGS ${FLUID_ARGS})
   tumbler_test(NAME fluid_${t} SOURCES test_${t}.cpp LABELS verification MODULES config fluid RANKS 2 ARGS ${FLUID_ARGS})
 endforeach()
-# the fluid-only scene (src/app/run_fluid_only.cpp is compiled in directly: the rest of app is
-# not needed and may be mid-edit)
-tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp ${CMAKE_SOURCE_DIR}/src/app/run_fluid_only.cpp LABELS regression MODULES config fluid ARGS ${FLUID_ARGS})
-tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp ${CMAKE_SOURCE_DIR}/src/app/run_fluid_only.cpp LABELS regression MODULES config fluid RANKS 2 ARGS ${FLUID_ARGS})
+# the fluid-only scene (app::run_fluid_only, from libtumbler)
+tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regression ARGS ${FLUID_ARGS})
+tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regression RANKS 2 ARGS ${FLUID_ARGS})
 
 # Benchmarks (outside ctest): tests/bench/fluid/run_fluid_bench.py drives this program.
-add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/bench/fluid/bench_fluid.cpp ${CMAKE_SOURCE_DIR}/src/app/run_fluid_only.cpp
-               $<TARGET_OBJECTS:tumbler_config> $<TARGET_OBJECTS:tumbler_fluid>)
-target_link_libraries(bench_fluid PRIVATE tumbler_deps)
+add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/bench/fluid/bench_fluid.cpp)
+target_link_libraries(bench_fluid PRIVATE libtumbler)

@@ -30,7 +30,7 @@ TEST_CASE("fluid-only scene writes a time series and snapshots", "[regression][f
   p.viscosity       = 1.0;
   p.dt              = 1e-2;
   const double g[3] = {0, -9.81, 0};
-  REQUIRE(run_fluid_only(PETSC_COMM_WORLD, drum, p, g, 0.5, 0.1, dir, 2) == 0);
+  REQUIRE(tumbler::app::run_fluid_only(PETSC_COMM_WORLD, drum, p, g, 0.5, 0.1, dir, 2) == 0);
   std::ifstream in(std::string(dir) + "/fluid_timeseries.csv");
   std::string   line, last;
   int           rows = 0;

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace tumbler {
+namespace tumbler::app {
 
 /// @brief Runs the fluid alone from rest to @p t_end [s].
 ///
@@ -18,4 +18,4 @@ namespace tumbler {
 /// The folder is created if missing; an empty @p output_dir writes nothing.
 PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const fluid::FluidParams &params, const double gravity[3], double t_end, double spinup_time, const std::string &output_dir, int n_snapshots = 10);
 
-} // namespace tumbler
+} // namespace tumbler::app

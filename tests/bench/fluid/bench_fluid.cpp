@@ -123,7 +123,7 @@ int main(int argc, char **argv)
     PetscCall(get_real("-t_end", &t_end));
     PetscCall(get_real("-drum_spinup_time", &spin));
     PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output_dir", out, sizeof out, nullptr));
-    PetscCall(run_fluid_only(PETSC_COMM_WORLD, drum, p, g, t_end, spin, out, 10));
+    PetscCall(tumbler::app::run_fluid_only(PETSC_COMM_WORLD, drum, p, g, t_end, spin, out, 10));
   } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bench_mode %s: valid choices solver, spinup, annulus, cost, case", mode);
   PetscCall(PetscFinalize());
   return 0;
