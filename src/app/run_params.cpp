@@ -16,7 +16,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   char      buf[PETSC_MAX_PATH_LEN];
   PetscBool set, t_set = PETSC_FALSE, rev_set = PETSC_FALSE;
   std::string g = options::format_list(std::vector<double>{r->gravity[0], r->gravity[1], r->gravity[2]});
-  PetscReal seed = (PetscReal)r->seed;
+  PetscInt  seed = (PetscInt)r->seed;
   PetscFunctionBeginUser;
   PetscCall(drum_set_from_options(&r->drum));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
@@ -27,7 +27,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(PetscOptionsReal("-revolutions", help("drum revolutions after settling (instead of -t_end)", "-").c_str(), "", r->revolutions, &r->revolutions, &rev_set));
   PetscCall(PetscOptionsReal("-settle_time", help("settling under gravity with the drum at rest (default 0 with -particles_init)", "s").c_str(), "", r->settle_time, &r->settle_time, &set));
   r->settle_set = set;
-  PetscCall(PetscOptionsReal("-seed", "seed of the random insertion [-]", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsInt("-seed", "seed of the random insertion [-]", "", seed, &seed, nullptr));
   PetscCall(PetscOptionsString("-output_dir", "folder for all outputs (created)", "", r->output_dir.c_str(), buf, sizeof buf, &set));
   if (set) r->output_dir = buf;
   PetscCall(PetscOptionsString("-particles_init", "start from the grains in this particle CSV instead of inserting", "", "", buf, sizeof buf, &set));
@@ -65,7 +65,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
     r->t_end = r->revolutions * 60.0 / std::fabs(r->drum.rpm);
   }
   PetscCall(check_range("-settle_time", r->settle_time, Range::non_negative(), "s"));
-  PetscCall(check_range("-seed", seed, Range::closed(0, 1.8e19), "-"));
+  PetscCall(options::check_int_range("-seed", seed, 0, PETSC_MAX_INT));
   r->seed = (unsigned long long)seed;
   PetscCall(check_range("-checkpoint_interval", r->checkpoint_interval, Range::non_negative(), "s"));
   PetscCall(check_range("-monitor_interval", r->monitor_interval, Range::positive(), "s"));
