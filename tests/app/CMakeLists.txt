@@ -11,3 +11,5 @@ tumbler_test(NAME app_monitor SOURCES test_monitor.cpp RANKS 2 LABELS regression
 find_package(Python3 COMPONENTS Interpreter QUIET)
 add_test(NAME app_solver_vs_analyze COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solver_vs_analyze_check.sh $<TARGET_FILE:tumbler> $<TARGET_FILE:tumbler-analyze> ${Python3_EXECUTABLE})
 set_tests_properties(app_solver_vs_analyze PROPERTIES LABELS "regression" TIMEOUT 300)
+add_test(NAME app_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_check.sh $<TARGET_FILE:tumbler>)
+set_tests_properties(app_help PROPERTIES LABELS "regression" TIMEOUT 120)
