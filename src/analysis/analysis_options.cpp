@@ -2,6 +2,7 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/config/options.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace tumbler::analysis {
@@ -74,9 +75,13 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(options::check_int_range("-vortex_min_samples", p->vortex.min_samples, 1, PETSC_MAX_INT));
 
   char      out[PETSC_MAX_PATH_LEN] = "", png[PETSC_MAX_PATH_LEN] = "", vf[PETSC_MAX_PATH_LEN] = "", tmap[1024] = "", fit[PETSC_MAX_PATH_LEN] = "";
-  PetscBool tmap_set = PETSC_FALSE;
+  PetscBool tmap_set = PETSC_FALSE, heavy_set = PETSC_FALSE, rho_set = PETSC_FALSE;
+  char      rho[1024] = "";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "tumbler-analyze: inputs, contacts and outputs", "analysis");
-  PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based)", "", p->heavy_species, &p->heavy_species, nullptr));
+  PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based; default: the densest of -species_density, else 0)", "",
+                            p->heavy_species, &p->heavy_species, &heavy_set));
+  PetscCall(PetscOptionsString("-species_density", help("grain density per species (as the solver's); picks the heavy species", "kg/m3").c_str(), "", "", rho,
+                               sizeof rho, &rho_set));
   PetscCall(PetscOptionsReal("-contact_count_factor", help("contact when the centre distance <= factor (r_i + r_j); the paper's 1.05 d_p", "-").c_str(), "",
                              p->contact_factor, &p->contact_factor, nullptr));
   PetscCall(PetscOptionsReal(
@@ -96,6 +101,11 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(PetscOptionsString("-analyze_fit", "fit M = (1-c) exp(b (D-1)) + c to a CSV of runs (columns D, M and Re_g, omega [rad/s] or rpm)", "", fit, fit,
                                sizeof fit, nullptr));
   PetscOptionsEnd();
+  if (rho_set && !heavy_set) { // the solver's convention: heavy = the densest species
+    std::vector<double> r;
+    PetscCall(options::parse_real_list("-species_density", rho, &r));
+    p->heavy_species = (PetscInt)(std::max_element(r.begin(), r.end()) - r.begin());
+  }
   PetscCall(options::check_int_range("-analysis_heavy_species", p->heavy_species, 0, 1000));
   PetscCall(check_range("-contact_count_factor", p->contact_factor, Range::closed(1.0, 2.0), "-"));
   PetscCall(check_range("-analysis_grain_diameter", p->grain_diameter, Range::non_negative(), "m"));

@@ -56,3 +56,24 @@ TEST_CASE("analysis options are read under their documented names and checked", 
                         "-analysis_heavy_species", "-analyze_type_map", "-o", "-contact_count_factor"})
     PetscOptionsClearValue(nullptr, k);
 }
+
+TEST_CASE("the heavy species follows the solver's convention when densities are given", "[unit][analysis]")
+{
+  using namespace tumbler::analysis;
+  // no -analysis_heavy_species: the densest species of -species_density is heavy (solver's rule)
+  PetscOptionsSetValue(nullptr, "-species_density", "1382,7803");
+  AnalysisParams p;
+  REQUIRE(analysis_set_from_options(&p) == 0);
+  CHECK(p.heavy_species == 1);
+  // an explicit choice wins
+  PetscOptionsSetValue(nullptr, "-analysis_heavy_species", "0");
+  AnalysisParams q;
+  REQUIRE(analysis_set_from_options(&q) == 0);
+  CHECK(q.heavy_species == 0);
+  PetscOptionsClearValue(nullptr, "-analysis_heavy_species");
+  PetscOptionsClearValue(nullptr, "-species_density");
+  // neither: species 0
+  AnalysisParams r;
+  REQUIRE(analysis_set_from_options(&r) == 0);
+  CHECK(r.heavy_species == 0);
+}

@@ -43,7 +43,7 @@ struct AnalysisParams {
   LaceyParams      lacey;
   VortexParams     vortex;
   FitParams        fit;
-  PetscInt         heavy_species  = 0;      ///< -analysis_heavy_species
+  PetscInt         heavy_species  = 0;      ///< -analysis_heavy_species, or the densest of -species_density
   double           contact_factor = 1.05;   ///< -contact_count_factor (the solver's name, so one options file serves both)
   double           grain_diameter = 0.0;    ///< -analysis_grain_diameter [m]; 0: from the data
   double           average_from   = -1e300; ///< -analysis_average_from [s]
