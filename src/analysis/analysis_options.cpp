@@ -36,22 +36,29 @@ template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsOb
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode lacey_set_from_options(LaceyParams *p)
+{
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
+  PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->cell,
+                             &p->cell, nullptr));
+  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->min_count, &p->min_count,
+                            nullptr));
+  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "",
+                             p->layer, &p->layer, nullptr));
+  PetscOptionsEnd();
+  PetscCall(check_range("-lacey_cell", p->cell, Range::non_negative(), "m"));
+  PetscCall(check_range("-lacey_layer", p->layer, Range::non_negative(), "m"));
+  PetscCall(options::check_int_range("-lacey_min_count", p->min_count, 1, PETSC_MAX_INT));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode analysis_set_from_options(AnalysisParams *p)
 {
   PetscFunctionBeginUser;
   PetscCall(tumbler::drum_set_from_options(&p->drum));
 
-  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
-  PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->lacey.cell,
-                             &p->lacey.cell, nullptr));
-  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->lacey.min_count, &p->lacey.min_count,
-                            nullptr));
-  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "",
-                             p->lacey.layer, &p->lacey.layer, nullptr));
-  PetscOptionsEnd();
-  PetscCall(check_range("-lacey_cell", p->lacey.cell, Range::non_negative(), "m"));
-  PetscCall(check_range("-lacey_layer", p->lacey.layer, Range::non_negative(), "m"));
-  PetscCall(options::check_int_range("-lacey_min_count", p->lacey.min_count, 1, PETSC_MAX_INT));
+  PetscCall(lacey_set_from_options(&p->lacey));
 
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Averaged velocity fields and Gamma1/Gamma2 vortex cores (Graftieaux et al. 2001)", "analysis");
   PetscCall(PetscOptionsReal("-vortex_grid", help("spacing of the x-y grid of the averaged velocity; 0 = 1 d", "m").c_str(), "", p->vortex.grid,

@@ -11,8 +11,8 @@ PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
   for (size_t s = 0; s < p.species.size(); ++s)
     if (p.species[s].density > p.species[heavy_].density) heavy_ = (int)s;
   const double d = 2.0 * p.max_radius();
-  cell_          = r.lacey_cell > 0 ? r.lacey_cell : 2.0 * d;
-  layer_         = r.lacey_layer > 0 ? r.lacey_layer : d;
+  cell_          = r.lacey.cell > 0 ? r.lacey.cell : 2.0 * d;
+  layer_         = r.lacey.layer > 0 ? r.lacey.layer : d;
   // the neighbour list must hold every pair the contact criterion counts
   TUMBLER_CHECK_INPUT(p.skin >= (r.contact_factor - 1.0) * d, "-dem_skin = %g m must be at least (-contact_count_factor - 1) d = %g m for the contact ratios", p.skin,
                       (r.contact_factor - 1.0) * d);
@@ -58,8 +58,8 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
   cc.ll              = c3[1];
   cc.hl              = c3[2];
   row->z             = analysis::ratios_from_counts(cc);
-  row->lacey_3d      = bins_[0].compute(r_.lacey_min_count).M;
-  row->lacey_visible = analysis::lacey_pooled({&bins_[1], &bins_[2]}, r_.lacey_min_count).M;
+  row->lacey_3d      = bins_[0].compute(r_.lacey.min_count).M;
+  row->lacey_visible = analysis::lacey_pooled({&bins_[1], &bins_[2]}, r_.lacey.min_count).M;
   PetscCall(dem.kinetic_energy(&row->kinetic_energy));
   PetscCall(dem.max_overlap(&row->max_overlap_ratio, &row->max_overlap_grain));
   PetscFunctionReturn(0);

@@ -19,6 +19,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscInt  seed = (PetscInt)r->seed;
   PetscFunctionBeginUser;
   PetscCall(drum_set_from_options(&r->drum));
+  PetscCall(analysis::lacey_set_from_options(&r->lacey));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
   PetscCall(PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
   PetscCall(PetscOptionsString("-gravity", help("gravity gx,gy,gz", "m/s2").c_str(), "", g.c_str(), buf, sizeof buf, &set));
@@ -44,9 +45,6 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval, nullptr));
   PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval, &r->snapshot_interval, nullptr));
   PetscCall(PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));
-  PetscCall(PetscOptionsReal("-lacey_cell", help("Lacey cell side, 0 = 2 d of the largest species", "m").c_str(), "", r->lacey_cell, &r->lacey_cell, nullptr));
-  PetscCall(PetscOptionsInt("-lacey_min_count", "Lacey: cells with fewer grains are left out [-]", "", r->lacey_min_count, &r->lacey_min_count, nullptr));
-  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer at each end cap for lacey_visible, 0 = 1 d", "m").c_str(), "", r->lacey_layer, &r->lacey_layer, nullptr));
   PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor, &r->contact_factor, nullptr));
   PetscCall(PetscOptionsReal("-dem_max_overlap", help("stop when an overlap exceeds this fraction of the smaller diameter", "-").c_str(), "", r->max_overlap, &r->max_overlap, nullptr));
   PetscCall(PetscOptionsInt("-timing_warmup_steps", "DEM steps left out of the particle-steps/s figure in summary.json [-]", "", r->timing_warmup_steps, &r->timing_warmup_steps, nullptr));
@@ -71,9 +69,6 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(check_range("-monitor_interval", r->monitor_interval, Range::positive(), "s"));
   PetscCall(check_range("-output_snapshot_interval", r->snapshot_interval, Range::non_negative(), "s"));
   PetscCall(check_range("-progress_interval", r->progress_interval, Range::positive(), "s"));
-  PetscCall(check_range("-lacey_cell", r->lacey_cell, Range::non_negative(), "m"));
-  PetscCall(check_range("-lacey_layer", r->lacey_layer, Range::non_negative(), "m"));
-  PetscCall(options::check_int_range("-lacey_min_count", r->lacey_min_count, 1, 1000000));
   PetscCall(check_range("-contact_count_factor", r->contact_factor, Range::closed(1.0, 2.0), "-"));
   PetscCall(options::check_int_range("-timing_warmup_steps", r->timing_warmup_steps, 0, 1000000000));
   PetscCall(check_range("-dem_max_overlap", r->max_overlap, Range::open_closed(0.0, 1.0), "-"));

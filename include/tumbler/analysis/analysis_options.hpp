@@ -53,6 +53,10 @@ struct AnalysisParams {
   std::string      velocity_field;          ///< -velocity_field FILE.csv
 };
 
+/// Reads -lacey_cell, -lacey_min_count, -lacey_layer (one reader for the solver's monitor
+/// and tumbler-analyze) and checks them.
+PetscErrorCode lacey_set_from_options(LaceyParams *p);
+
 /// Reads every block of the tool (drum_ through tumbler::drum_set_from_options, lacey_, vortex_, analysis_/analyze_, fit_) and checks ranges.
 PetscErrorCode analysis_set_from_options(AnalysisParams *p);
 

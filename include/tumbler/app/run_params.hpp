@@ -1,6 +1,7 @@
 /// @file
 /// @brief What a run does: scene, phases, outputs, monitors. Read in one options block.
 #pragma once
+#include "tumbler/analysis/analysis_options.hpp"
 #include "tumbler/config/drum.hpp"
 
 #include <petscsys.h>
@@ -33,8 +34,7 @@ struct RunParams {
   double       snapshot_interval   = 0.5;  ///< [s] simulated, 0 = none
   double       checkpoint_interval = 0.0;  ///< [s] simulated, 0 = none
   double       progress_interval   = 10.0; ///< [s] wall clock
-  double       lacey_cell = 0, lacey_layer = 0; ///< [m]; 0 = 2 d and 1 d of the largest species
-  PetscInt     lacey_min_count  = 3;
+  analysis::LaceyParams lacey; ///< cells, least count, visible layer (read by analysis' reader)
   double       contact_factor   = 1.05; ///< contact criterion l <= factor (r_i + r_j)
   double       max_overlap      = 0.2;  ///< stop when an overlap exceeds this fraction of a diameter
   PetscInt     timing_warmup_steps = 0;  ///< DEM steps left out of the particle-steps/s figure
