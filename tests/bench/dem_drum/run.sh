@@ -42,6 +42,10 @@ loops=[float(m.group(1)) for m in re.finditer(r"Loop time of ([0-9.eE+-]+) on", 
 print(28548*3000/(loops[-1]*int(sys.argv[2])))
 PY
 }
+# memory: peak resident size of a short 1-rank run on the bed, less that of a run with 20 grains
+peak_kb() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -n 1; }
+mem_bed=$(peak_kb "$exe" -options_file "$here/paper_drum.opts" -particles_init "$bed" -t_end 0.005 -output_dir "$out/m1")
+mem_base=$(peak_kb "$exe" -options_file "$here/paper_drum.opts" -species_count 10,10 -settle_time 0 -t_end 0.005 -output_dir "$out/m0")
 declare -A T L
 for n in 1 2; do
   T[$n]=""; L[$n]=""
@@ -50,9 +54,9 @@ for n in 1 2; do
     L[$n]+="$(lammps_run $n) "
   done
 done
-python3 - "$here/results.md" "${T[1]}" "${L[1]}" "${T[2]}" "${L[2]}" "$(date -u +%Y-%m-%d)" "$(nproc)" "$out/t1/log_view.txt" "$out/t2/log_view.txt" <<'PY'
+python3 - "$here/results.md" "${T[1]}" "${L[1]}" "${T[2]}" "${L[2]}" "$(date -u +%Y-%m-%d)" "$(nproc)" "$out/t1/log_view.txt" "$out/t2/log_view.txt" "$mem_bed" "$mem_base" <<'PY'
 import statistics as st, sys, re
-path, t1, l1, t2, l2, day, cores, lv1, lv2 = sys.argv[1:]
+path, t1, l1, t2, l2, day, cores, lv1, lv2, mem_bed, mem_base = sys.argv[1:]
 f = lambda s: [float(x) for x in s.split()]
 t1, l1, t2, l2 = map(f, (t1, l1, t2, l2))
 m = st.median
@@ -79,9 +83,18 @@ dt = 5e-5 s, skin 0.4 mm, from shared/bench/lammps-drum/bed.csv; 500 warm-up ste
 
 Parallel efficiency on 2 ranks (per-core rate over the 1-rank rate): tumbler {m(t2)/m(t1)*100:.0f} %, LAMMPS {m(l2)/m(l1)*100:.0f} %.
 
+Memory: peak resident size {int(mem_bed)/1024:.0f} MiB for the 28,548 grains against {int(mem_base)/1024:.0f} MiB for 20 grains (PETSc and MPI
+themselves): {(int(mem_bed)-int(mem_base))*1024/28548:.0f} bytes per grain, 1 rank.
+
 Where tumbler's DEM time goes (-log_view events, last run): 1 rank: {events(lv1)}; 2 ranks: {events(lv2)}.
 
 All runs (particle-steps/s/core): tumbler 1 rank {t1}, LAMMPS 1 rank {l1}, tumbler 2 ranks {t2}, LAMMPS 2 ranks {l2}.
+
+Notes: both codes run the same bed, drum, materials, step and skin, but not the same damping
+and rolling laws: LAMMPS uses Tsuji damping with the input 0.367 (which returns e = 0.50 in its
+own collision tests) and SDS rolling; tumbler uses Hertz + Tsuji-form damping calibrated to e
+and constant-directional-torque rolling (README, Physics). LAMMPS checks its neighbour list
+every step, as tumbler does (rebuilt only past half the skin).
 """)
 print(open(path).read())
 PY
