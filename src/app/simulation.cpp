@@ -82,7 +82,6 @@ double Simulation::omega_at(double t) const
 PetscErrorCode Simulation::monitor_row()
 {
   PetscFunctionBeginUser;
-  const double t0 = now();
   PetscCall(log_monitor_.begin());
   PetscCall(dem_.check_state(step_));
   PetscCall(monitor_.measure(dem_, &last_));
@@ -94,7 +93,6 @@ PetscErrorCode Simulation::monitor_row()
   PetscCall(series_.append({t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
                             omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_}));
   PetscCall(log_monitor_.end());
-  times_.monitor += now() - t0;
   PetscFunctionReturn(0);
 }
 
@@ -193,7 +191,7 @@ PetscErrorCode Simulation::write_summary()
     j.field("max_overlap_ratio", last_.max_overlap_ratio).field("neighbor_rebuilds", (std::int64_t)dem_.rebuilds());
     j.end_object();
     j.key("timing").begin_object();
-    j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", times_.monitor).field("output_seconds", times_.output);
+    j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", phase_max[5]).field("output_seconds", phase_max[6]);
     j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_);
     const double ps = steps_timed_ > 0 && dem_max > 0 ? (double)N * steps_timed_ / dem_max : 0.0;
     j.field("particle_steps_per_second", ps).field("particle_steps_per_second_per_core", ps / size);
@@ -211,12 +209,10 @@ PetscErrorCode Simulation::write_snapshot()
 {
   io::ParticleTable t;
   PetscFunctionBeginUser;
-  const double t0 = now();
   PetscCall(log_output_.begin());
   PetscCall(dem_.local_table(&t));
   PetscCall(snapshots_.write(time_of(step_), (PetscInt)step_, t));
   PetscCall(log_output_.end());
-  times_.output += now() - t0;
   PetscFunctionReturn(0);
 }
 // A checkpoint holds the DEM state and where the run is; the time series and snapshots on
@@ -225,7 +221,6 @@ PetscErrorCode Simulation::write_checkpoint()
 {
   io::CheckpointWriter w;
   PetscFunctionBeginUser;
-  const double t0 = now();
   PetscCall(log_output_.begin());
   PetscCall(w.add_attribute("run_step", (std::int64_t)step_));
   PetscCall(w.add_attribute("run_n_settle", (std::int64_t)n_settle_));
@@ -234,7 +229,6 @@ PetscErrorCode Simulation::write_checkpoint()
   PetscCall(dem_.write_state(&w));
   PetscCall(w.write(comm_, r_.output_dir + "/checkpoint.h5"));
   PetscCall(log_output_.end());
-  times_.output += now() - t0;
   PetscFunctionReturn(0);
 }
 

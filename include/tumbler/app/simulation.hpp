@@ -15,7 +15,7 @@
 namespace tumbler::app {
 
 struct StageTimes {
-  double dem = 0, monitor = 0, output = 0, setup = 0, total = 0;
+  double dem = 0, setup = 0, total = 0; ///< monitors and output: their log phases
 };
 
 class Simulation {
