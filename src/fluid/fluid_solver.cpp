@@ -187,6 +187,7 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(PCSetType(pc, PCGAMG)); // default: CG + smoothed-aggregation AMG (scales; options/ has others)
   PetscCall(KSPSetTolerances(kspp_, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
   momentum_dirty_ = pressure_dirty_ = true;
+  PetscCall(refresh_coefficients());
   PetscCall(assemble_momentum());
   PetscCall(assemble_pressure());
   PetscCall(KSPSetFromOptions(kspm_));
@@ -284,6 +285,7 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
   PetscCall(VecMin(eps_, nullptr, &mn));
   PetscCall(VecMax(eps_, nullptr, &mx));
   PetscCheck(mn > 0.0 && mx <= 1.0 + 1e-12, comm_, PETSC_ERR_ARG_OUTOFRANGE, "fluid fraction out of range: min %g, max %g (allowed (0, 1])", (double)mn, (double)mx);
+  PetscCall(refresh_coefficients());
   momentum_dirty_ = pressure_dirty_ = true;
   PetscFunctionReturn(0);
 }
@@ -295,6 +297,7 @@ PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
   else PetscCall(VecSet(beta_, 0.0));
   if (f) PetscCall(VecCopy(f, f_));
   else PetscCall(VecSet(f_, 0.0));
+  PetscCall(refresh_coefficients());
   momentum_dirty_ = pressure_dirty_ = true; // the drag also weights the pressure correction
   PetscFunctionReturn(0);
 }
@@ -406,6 +409,16 @@ static PetscErrorCode scalar_to_local(DM da, Vec g, Vec l)
   PetscFunctionReturn(0);
 }
 
+// eps and beta change only through setup and the two setters: their ghosted copies are
+// refreshed there, once, for every assembly and step that reads them.
+PetscErrorCode FluidSolver::refresh_coefficients()
+{
+  PetscFunctionBeginUser;
+  PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
+  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
+  PetscFunctionReturn(0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // operators
 
@@ -460,8 +473,6 @@ struct Nb {
 PetscErrorCode FluidSolver::assemble_momentum()
 {
   PetscFunctionBeginUser;
-  PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
-  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
   const PetscScalar ***eps, ***beta;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
@@ -539,8 +550,6 @@ PetscErrorCode FluidSolver::assemble_momentum()
 PetscErrorCode FluidSolver::assemble_pressure()
 {
   PetscFunctionBeginUser;
-  PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
-  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
   const PetscScalar ***eps, ***beta;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
@@ -776,7 +785,6 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   PetscCall(PetscLogStagePush(stage_momentum));
   PetscCall(PetscLogEventBegin(event_momentum, 0, 0, 0, 0));
   if (momentum_dirty_) PetscCall(assemble_momentum());
-  PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
   PetscCall(DMGlobalToLocal(da_v_, U_, INSERT_VALUES, Uloc_));
   PetscCall(fill_ghosts(Uloc_, t + dt, omega));
   PetscCall(momentum_rhs(t, omega, bm_));
@@ -813,7 +821,6 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   {
     const PetscScalar ***ph, ****us, ***ep, ***be;
     PetscScalar ****u;
-    PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
     PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &ep));
     PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &be));
     PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));

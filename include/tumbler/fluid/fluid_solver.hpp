@@ -139,6 +139,7 @@ private:
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
   PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
+  PetscErrorCode refresh_coefficients(); ///< ghosted eps and beta from the global vectors
   PetscErrorCode assemble_momentum();
   PetscErrorCode assemble_pressure();
   PetscErrorCode momentum_rhs(double t, double omega, Vec b);
