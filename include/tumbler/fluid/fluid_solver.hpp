@@ -37,6 +37,7 @@
 /// - Observed orders (tests/fluid): steady Taylor-Green box, velocity ~4 (superconvergent on that
 ///   symmetric field) and pressure 2.2-2.4; Taylor-Couette between two immersed cylinders 1.4-2.0
 ///   pairwise, 1.7 over a factor 4 in h. Solid-body rotation is reproduced exactly.
+///   viscous_stress_divergence: 1.94-1.98 (max norm, off the box walls) on three plane waves.
 /// - Cells outside the drum hold eps = 1 (set_fluid_fraction enforces it) so that the fluxes of
 ///   the moving solid through the box walls balance.
 #pragma once
@@ -99,6 +100,18 @@ public:
   PetscErrorCode pressure_gradient(Vec *gp);
   /// Velocity gradient at cell centres, 9 components d u_a / d x_b stored at a*3+b [1/s]; owned by the caller.
   PetscErrorCode velocity_gradient(Vec *grad);
+  /// Divergence of the viscous stress tau = mu (grad u + grad u^T) at cell centres [N/m3] (on dm_vector()),
+  /// div tau = mu (laplacian u + grad(div u)); the coupling's grains feel V div tau. Owned by the solver (like pressure_gradient).
+  ///
+  /// Computed on the faces with the MAC stencils of the momentum equation (eps = 1: the stress of the
+  /// fluid, not its locally averaged flux), then averaged to the cell centre: 2nd order inside. Box walls:
+  /// the neighbours outside the box are the ghosts the momentum operator uses (wall value along the normal,
+  /// quadratic reflection across; mirror on a slip cap), and a wall face itself, which carries no equation,
+  /// is extrapolated linearly from the two faces inside; the wall-adjacent cells are 1st order (the
+  /// quadratic ghost's O(h^3) over h^2). Immersed boundary: zero in the cells whose centre is in the solid
+  /// (it moves rigidly: no stress); fluid cells next to it use the velocity the forcing holds in the solid,
+  /// like velocity_gradient (low order within a cell of the wall).
+  PetscErrorCode viscous_stress_divergence(Vec *out);
 
   const StepStats &stats() const { return stats_; }
   /// Continuity residual div(eps u) + d(eps)/dt per cell after the last step (on dm()) [1/s].
@@ -134,7 +147,9 @@ private:
 
   /// The implicit drag also resists the pressure correction: u = u* - dt/rho grad(phi) / (1 + beta dt/(eps rho)).
   double drag_factor(double eps, double beta) const { return 1.0 / (1.0 + beta * p_.dt / (eps * p_.density)); }
+  struct ViscousNeighbour; // src/fluid/fluid_stencil.hpp
   void position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
+  void viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar ***eps, ViscousNeighbour nbs[6]) const;
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
@@ -143,6 +158,8 @@ private:
   PetscErrorCode assemble_momentum();
   PetscErrorCode assemble_pressure();
   PetscErrorCode momentum_rhs(double t, double omega, Vec b);
+  PetscErrorCode predict(double t, double omega); ///< u* from u^n (momentum stage)
+  PetscErrorCode project(double t, double omega); ///< pressure solve, u from u*, p += phi, the stats (pressure stage)
   PetscErrorCode divergence(Vec U, Vec div, double t, double omega); // div(eps u) [1/s] per cell
   PetscErrorCode update_pressure_total();
   PetscErrorCode check_ksp(KSP ksp, const char *name);
@@ -163,7 +180,7 @@ private:
   Vec         U_ = nullptr, Ustar_ = nullptr, Uloc_ = nullptr, bm_ = nullptr;
   Vec         P_ = nullptr, Pdyn_ = nullptr, phi_ = nullptr, bp_ = nullptr, div_ = nullptr, Sloc_ = nullptr;
   Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, betaloc_ = nullptr, f_ = nullptr, floc_ = nullptr;
-  Vec         cellu_ = nullptr, gradp_ = nullptr;
+  Vec         cellu_ = nullptr, gradp_ = nullptr, divtau_ = nullptr;
   Mat         Am_ = nullptr, Ap_ = nullptr;
   MatNullSpace nullsp_ = nullptr;
   KSP         kspm_ = nullptr, kspp_ = nullptr;

@@ -1,0 +1,328 @@
+// Fluid grid: set-up (DMDAs, vectors, solvers), geometry, immersed-boundary classification, inputs, tear-down.
+// The schemes and their orders are stated in include/tumbler/fluid/fluid_solver.hpp.
+#include "fluid_stencil.hpp"
+#include "tumbler/config/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tumbler::fluid {
+
+using namespace detail;
+
+// ---------------------------------------------------------------------------------------------
+// geometry
+
+void FluidSolver::position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3]) const
+{
+  const PetscInt idx[3] = {i, j, k};
+  for (int d = 0; d < 3; ++d) x[d] = x0_[d] + (idx[d] + (d == c ? 1.0 : 0.5)) * h_[d];
+}
+
+void FluidSolver::cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const { position(-1, i, j, k, x); }
+
+bool FluidSolver::in_fluid(double x, double y) const
+{
+  if (!p_.immersed_boundary) return true;
+  const double r2 = (x - drum_.cx) * (x - drum_.cx) + (y - drum_.cy) * (y - drum_.cy);
+  return r2 < drum_.radius * drum_.radius && r2 > p_.core_radius * p_.core_radius;
+}
+
+void FluidSolver::solid_velocity(double omega, const double x[3], double u[3]) const
+{
+  const double r2 = (x[0] - drum_.cx) * (x[0] - drum_.cx) + (x[1] - drum_.cy) * (x[1] - drum_.cy);
+  if (p_.core_radius > 0.0 && r2 <= p_.core_radius * p_.core_radius) {
+    u[0] = u[1] = u[2] = 0.0; // the fixed core
+    return;
+  }
+  drum_.wall_velocity(omega, x[0], x[1], u);
+}
+
+void FluidSolver::boundary_value(double t, double omega, const double x[3], double u[3]) const
+{
+  if (boundary_fn_) boundary_fn_(t, omega, x, u);
+  else solid_velocity(omega, x, u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// set-up
+
+PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const FluidParams &p, const double gravity[3])
+{
+  PetscFunctionBeginUser;
+  PetscCheck(p.enabled, comm, PETSC_ERR_ARG_WRONGSTATE, "FluidSolver::setup called with -fluid none: a dry scene builds no fluid objects");
+  PetscCall(detail::register_logging());
+  comm_ = comm;
+  drum_ = drum;
+  p_    = p;
+  for (int d = 0; d < 3; ++d) g_[d] = gravity[d];
+  TUMBLER_CHECK_INPUT(p.cell > 0.0, "-fluid_cell = %g m: must be positive", p.cell);
+  TUMBLER_CHECK_INPUT(p.core_radius < 0.9 * drum.radius, "-fluid_core_radius = %g m is out of range: allowed [0, %g) (0.9 R)", p.core_radius, 0.9 * drum.radius);
+  const double L[3] = {2.0 * drum.radius, 2.0 * drum.radius, drum.length};
+  x0_[0] = drum.cx - drum.radius;
+  x0_[1] = drum.cy - drum.radius;
+  x0_[2] = 0.0;
+  xc_[0] = drum.cx;
+  xc_[1] = drum.cy;
+  xc_[2] = 0.5 * drum.length;
+  for (int d = 0; d < 3; ++d) {
+    n_[d] = (PetscInt)std::ceil(L[d] / p.cell - 1e-9);
+    if (n_[d] < 2) n_[d] = 2;
+    h_[d] = L[d] / n_[d];
+  }
+  TUMBLER_CHECK_INPUT(n_[0] >= 4 && n_[2] >= 2, "-fluid_cell = %g m gives a %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT " grid: too coarse (need >= 4 cells across and 2 along)", p.cell, n_[0], n_[1], n_[2]);
+  const double hmin = std::min(h_[0], std::min(h_[1], h_[2]));
+  // Start-up checks: the advection is explicit, so the wall CFL must stay below the limit. The
+  // viscosity and the drag are implicit (backward Euler): no stability limit, the viscous number
+  // is reported for accuracy only.
+  const double omega = drum.omega(), uwall = std::fabs(omega) * drum.radius, cfl = uwall * p.dt / hmin;
+  TUMBLER_CHECK_INPUT(cfl <= p.cfl_max, "-fluid_dt = %g s gives the wall CFL omega R dt / h = %g, above -fluid_cfl_max = %g (omega = %g rad/s, R = %g m, h = %g m): use -fluid_dt <= %g s", p.dt, cfl, p.cfl_max, omega, drum.radius, hmin, p.cfl_max * hmin / std::max(uwall, 1e-300));
+  const double nu = p.viscosity / p.density, sih2 = 1.0 / (h_[0] * h_[0]) + 1.0 / (h_[1] * h_[1]) + 1.0 / (h_[2] * h_[2]), visc = nu * p.dt * sih2;
+  TUMBLER_CHECK_INPUT(p.viscous_implicit || visc <= 0.5, "-fluid_dt = %g s with -fluid_viscous_scheme explicit gives the viscous number nu dt sum(1/h^2) = %g, above the stability limit 0.5 (nu = %g m2/s, h = %g m): use -fluid_dt <= %g s or the implicit scheme", p.dt, visc, nu, hmin, 0.5 / (nu * sih2));
+  PetscCall(PetscInfo(nullptr, "fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", h = %g m, wall CFL %g, viscous number nu dt sum(1/h^2) = %g (%s)\n", n_[0], n_[1], n_[2], hmin, cfl, visc, p.viscous_implicit ? "implicit" : "explicit"));
+
+  // The section is split over ranks, not the axis: the drum is short (8 cells at the paper grid)
+  // and the advection needs two cells per rank.
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DMDA_STENCIL_BOX, n_[0], n_[1], n_[2], PETSC_DECIDE, PETSC_DECIDE, 1, 1, 1, nullptr, nullptr, nullptr, &da_s_));
+  PetscCall(DMSetUp(da_s_));
+  const PetscInt *lx, *ly, *lz;
+  PetscInt        m, nn, pp;
+  PetscCall(DMDAGetInfo(da_s_, nullptr, nullptr, nullptr, nullptr, &m, &nn, &pp, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
+  PetscCall(DMDAGetOwnershipRanges(da_s_, &lx, &ly, &lz));
+  for (PetscInt r = 0; r < m; ++r) TUMBLER_CHECK_INPUT(lx[r] >= 2, "fluid grid: a rank owns %" PetscInt_FMT " < 2 cells along x: too many ranks for %" PetscInt_FMT " cells", lx[r], n_[0]);
+  for (PetscInt r = 0; r < nn; ++r) TUMBLER_CHECK_INPUT(ly[r] >= 2, "fluid grid: a rank owns %" PetscInt_FMT " < 2 cells along y: too many ranks for %" PetscInt_FMT " cells", ly[r], n_[1]);
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DMDA_STENCIL_BOX, n_[0], n_[1], n_[2], m, nn, pp, 3, 2, lx, ly, lz, &da_v_));
+  PetscCall(DMSetUp(da_v_));
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DMDA_STENCIL_STAR, n_[0], n_[1], n_[2], m, nn, pp, 3, 1, lx, ly, lz, &da_m_));
+  PetscCall(DMSetUp(da_m_));
+  DM da_p;
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR, n_[0], n_[1], n_[2], m, nn, pp, 1, 1, lx, ly, lz, &da_p));
+  PetscCall(DMSetUp(da_p));
+  for (DM d : {da_s_, da_v_, da_m_, da_p}) PetscCall(DMDASetUniformCoordinates(d, x0_[0], x0_[0] + L[0], x0_[1], x0_[1] + L[1], x0_[2], x0_[2] + L[2]));
+  PetscCall(DMDAGetCorners(da_s_, &xs_, &ys_, &zs_, &xm_, &ym_, &zm_));
+
+  PetscCall(DMCreateGlobalVector(da_v_, &U_));
+  PetscCall(PetscObjectSetName((PetscObject)U_, "u_faces"));
+  PetscCall(VecDuplicate(U_, &Ustar_));
+  PetscCall(VecDuplicate(U_, &bm_));
+  PetscCall(VecDuplicate(U_, &f_));
+  PetscCall(VecDuplicate(U_, &cellu_));
+  PetscCall(PetscObjectSetName((PetscObject)cellu_, "u"));
+  PetscCall(VecDuplicate(U_, &gradp_));
+  PetscCall(PetscObjectSetName((PetscObject)gradp_, "grad_p"));
+  PetscCall(VecDuplicate(U_, &divtau_));
+  PetscCall(PetscObjectSetName((PetscObject)divtau_, "div_tau"));
+  PetscCall(DMCreateLocalVector(da_v_, &Uloc_));
+  PetscCall(DMCreateLocalVector(da_v_, &floc_));
+  PetscCall(DMCreateGlobalVector(da_s_, &P_));
+  PetscCall(PetscObjectSetName((PetscObject)P_, "p"));
+  for (Vec *v : {&Pdyn_, &phi_, &bp_, &div_, &eps_, &eps_old_, &beta_}) PetscCall(VecDuplicate(P_, v));
+  PetscCall(PetscObjectSetName((PetscObject)eps_, "eps"));
+  PetscCall(DMCreateLocalVector(da_s_, &Sloc_));
+  PetscCall(DMCreateLocalVector(da_s_, &epsloc_));
+  PetscCall(DMCreateLocalVector(da_s_, &betaloc_));
+  PetscCall(VecSet(eps_, 1.0));
+  PetscCall(VecSet(eps_old_, 1.0));
+  PetscCall(VecSet(beta_, 0.0));
+  PetscCall(VecSet(f_, 0.0));
+  PetscCall(VecSet(U_, 0.0));
+  PetscCall(VecSet(Pdyn_, 0.0));
+
+  PetscCall(classify());
+
+  PetscCall(DMSetMatType(da_m_, MATAIJ));
+  PetscCall(DMCreateMatrix(da_m_, &Am_));
+  PetscCall(MatSetOption(Am_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(DMSetMatType(da_p, MATAIJ));
+  PetscCall(DMCreateMatrix(da_p, &Ap_));
+  PetscCall(DMDestroy(&da_p));
+  PetscCall(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, &nullsp_));
+  PetscCall(MatSetNullSpace(Ap_, nullsp_));
+
+  PetscCall(KSPCreate(comm, &kspm_));
+  PetscCall(KSPSetOptionsPrefix(kspm_, "momentum_"));
+  PetscCall(KSPSetType(kspm_, KSPGMRES));
+  PetscCall(KSPSetTolerances(kspm_, 1e-10, 1e-50, PETSC_DEFAULT, 500));
+  PetscCall(KSPSetInitialGuessNonzero(kspm_, PETSC_TRUE));
+  PetscCall(KSPCreate(comm, &kspp_));
+  PetscCall(KSPSetOptionsPrefix(kspp_, "pressure_"));
+  PetscCall(KSPSetType(kspp_, KSPCG));
+  PC pc;
+  PetscCall(KSPGetPC(kspp_, &pc));
+  PetscCall(PCSetType(pc, PCGAMG)); // default: CG + smoothed-aggregation AMG (scales; options/ has others)
+  PetscCall(KSPSetTolerances(kspp_, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  momentum_dirty_ = pressure_dirty_ = true;
+  PetscCall(refresh_coefficients());
+  PetscCall(assemble_momentum());
+  PetscCall(assemble_pressure());
+  PetscCall(KSPSetFromOptions(kspm_));
+  PetscCall(KSPSetFromOptions(kspp_));
+  PetscCall(update_pressure_total());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::classify()
+{
+  PetscFunctionBeginUser;
+  const size_t npts = (size_t)xm_ * ym_ * zm_ * 3;
+  type_.assign(npts, FLUID);
+  forcing_of_.assign(npts, -1);
+  forcing_.clear();
+  const double Ro = drum_.radius, Ri = p_.core_radius;
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const PetscInt I[3] = {i, j, k};
+          const size_t   l    = lidx(c, i, j, k);
+          if (I[c] == n_[c] - 1) {
+            type_[l] = WALL;
+            continue;
+          }
+          if (!p_.immersed_boundary) continue;
+          double x[3];
+          position(c, i, j, k, x);
+          if (!in_fluid(x[0], x[1])) {
+            type_[l] = SOLID;
+            continue;
+          }
+          // a fluid point with an in-plane neighbour in the solid is a forcing point; its wall point
+          // is where the grid line to the nearest such neighbour crosses the cylinder
+          double best = 1e300;
+          Forcing fb{};
+          for (int d = 0; d < 2; ++d)
+            for (int s = -1; s <= 1; s += 2) {
+              double y[3] = {x[0], x[1], x[2]};
+              y[d] += s * h_[d];
+              if (in_fluid(y[0], y[1])) continue;
+              const double px = x[0] - drum_.cx, py = x[1] - drum_.cy;
+              const double pe = d == 0 ? s * px : s * py, p2 = px * px + py * py;
+              const double ry2   = (y[0] - drum_.cx) * (y[0] - drum_.cx) + (y[1] - drum_.cy) * (y[1] - drum_.cy);
+              const bool   outer = ry2 >= Ro * Ro;
+              double       delta = outer ? -pe + std::sqrt(std::max(0.0, pe * pe - p2 + Ro * Ro)) : -pe - std::sqrt(std::max(0.0, pe * pe - p2 + Ri * Ri));
+              delta              = std::min(std::max(delta, 0.0), h_[d]);
+              if (delta < best) {
+                best = delta;
+                for (int e = 0; e < 3; ++e) fb.di[e] = 0;
+                fb.di[d] = -s;
+                for (int e = 0; e < 3; ++e) fb.xw[e] = x[e];
+                fb.xw[d] += s * delta;
+                fb.outer = outer;
+                // partner F one step away from the wall: must be a fluid point inside the box
+                double       xf[3] = {x[0], x[1], x[2]};
+                const PetscInt Fi[3] = {i - (d == 0 ? s : 0), j - (d == 1 ? s : 0), k};
+                xf[d] -= s * h_[d];
+                const bool ok = Fi[d] >= 0 && Fi[d] < n_[d] - (c == d ? 1 : 0) && in_fluid(xf[0], xf[1]);
+                fb.w          = ok ? delta / (delta + h_[d]) : 0.0;
+              }
+            }
+          if (best < 1e299) {
+            type_[l]       = FORCING;
+            forcing_of_[l] = (PetscInt)forcing_.size();
+            forcing_.push_back(fb);
+          }
+        }
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// inputs
+
+PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
+{
+  PetscFunctionBeginUser;
+  PetscCall(VecCopy(eps, eps_));
+  if (p_.immersed_boundary) { // the solid outside the drum holds no grains: eps = 1 there keeps the wall fluxes balanced
+    PetscScalar ***e;
+    PetscCall(DMDAVecGetArray(da_s_, eps_, &e));
+    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+          double x[3];
+          cell_centre(i, j, k, x);
+          const double r2 = (x[0] - drum_.cx) * (x[0] - drum_.cx) + (x[1] - drum_.cy) * (x[1] - drum_.cy);
+          if (r2 >= drum_.radius * drum_.radius) e[k][j][i] = 1.0;
+        }
+    PetscCall(DMDAVecRestoreArray(da_s_, eps_, &e));
+  }
+  if (!stepped_) PetscCall(VecCopy(eps, eps_old_)); // before the first step there is no history: no d(eps)/dt
+  PetscReal mn, mx;
+  PetscCall(VecMin(eps_, nullptr, &mn));
+  PetscCall(VecMax(eps_, nullptr, &mx));
+  PetscCheck(mn > 0.0 && mx <= 1.0 + 1e-12, comm_, PETSC_ERR_ARG_OUTOFRANGE, "fluid fraction out of range: min %g, max %g (allowed (0, 1])", (double)mn, (double)mx);
+  PetscCall(refresh_coefficients());
+  momentum_dirty_ = pressure_dirty_ = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
+{
+  PetscFunctionBeginUser;
+  if (beta) PetscCall(VecCopy(beta, beta_));
+  else PetscCall(VecSet(beta_, 0.0));
+  if (f) PetscCall(VecCopy(f, f_));
+  else PetscCall(VecSet(f_, 0.0));
+  PetscCall(refresh_coefficients());
+  momentum_dirty_ = pressure_dirty_ = true; // the drag also weights the pressure correction
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::set_boundary_velocity(VelocityFn fn)
+{
+  PetscFunctionBeginUser;
+  boundary_fn_ = std::move(fn);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::set_velocity(VelocityFn fn, double t, double omega)
+{
+  PetscFunctionBeginUser;
+  PetscScalar ****u;
+  t_last_     = t;
+  omega_last_ = omega;
+  PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+        for (int c = 0; c < 3; ++c) {
+          double x[3], v[3];
+          position(c, i, j, k, x);
+          fn(t, omega, x, v);
+          u[k][j][i][c] = v[c];
+        }
+  PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));
+  PetscFunctionReturn(0);
+}
+
+// eps and beta change only through setup and the two setters: their ghosted copies are
+// refreshed there, once, for every assembly and step that reads them.
+PetscErrorCode FluidSolver::refresh_coefficients()
+{
+  PetscFunctionBeginUser;
+  PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
+  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// tear-down
+
+PetscErrorCode FluidSolver::destroy()
+{
+  PetscFunctionBeginUser;
+  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &betaloc_, &f_, &floc_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
+  PetscCall(MatDestroy(&Am_));
+  PetscCall(MatDestroy(&Ap_));
+  PetscCall(MatNullSpaceDestroy(&nullsp_));
+  PetscCall(KSPDestroy(&kspm_));
+  PetscCall(KSPDestroy(&kspp_));
+  PetscCall(DMDestroy(&da_s_));
+  PetscCall(DMDestroy(&da_v_));
+  PetscCall(DMDestroy(&da_m_));
+  type_.clear();
+  forcing_.clear();
+  forcing_of_.clear();
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::fluid

@@ -1,0 +1,292 @@
+// Fluid momentum: velocity ghosts on the box walls, the momentum operator and right-hand side, the predictor u*.
+// The schemes and their orders are stated in include/tumbler/fluid/fluid_solver.hpp.
+#include "fluid_stencil.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tumbler::fluid {
+
+using namespace detail;
+
+// ---------------------------------------------------------------------------------------------
+// ghosts: wall values and reflections outside the box
+
+PetscErrorCode FluidSolver::fill_ghosts(Vec Uloc, double t, double omega)
+{
+  PetscFunctionBeginUser;
+  PetscScalar ****a;
+  PetscInt        gs[3], gm[3];
+  PetscCall(DMDAGetGhostCorners(da_v_, &gs[0], &gs[1], &gs[2], &gm[0], &gm[1], &gm[2]));
+  PetscCall(DMDAVecGetArrayDOF(da_v_, Uloc, &a));
+  // pass d fills the ghosts outside the box along d; earlier passes' ghosts serve as mirrors
+  for (int d = 0; d < 3; ++d) {
+    PetscInt lo[3], hi[3];
+    for (int e = 0; e < 3; ++e) {
+      lo[e] = gs[e];
+      hi[e] = gs[e] + gm[e];
+      if (e > d) { // not yet filled: stay inside the box
+        lo[e] = std::max<PetscInt>(lo[e], 0);
+        hi[e] = std::min<PetscInt>(hi[e], n_[e]);
+      }
+    }
+    const PetscInt n = n_[d];
+    for (PetscInt k = lo[2]; k < hi[2]; ++k)
+      for (PetscInt j = lo[1]; j < hi[1]; ++j)
+        for (PetscInt i = lo[0]; i < hi[0]; ++i) {
+          PetscInt I[3] = {i, j, k};
+          if (I[d] >= 0 && I[d] < n) continue;
+          auto at = [&](PetscInt id, int c) -> PetscScalar & {
+            PetscInt J[3] = {i, j, k};
+            J[d]          = id;
+            return a[J[2]][J[1]][J[0]][c];
+          };
+          for (int c = 0; c < 3; ++c) {
+            double x[3], ub[3];
+            position(c, i, j, k, x);
+            if (c == d) {
+              if (I[d] == -1) {
+                boundary_value(t, omega, x, ub);
+                at(-1, c) = ub[c];
+              } else if (I[d] < -1) at(I[d], c) = 2.0 * at(-1, c) - at(-2 - I[d], c);
+              else at(I[d], c) = 2.0 * at(n - 1, c) - at(2 * (n - 1) - I[d], c);
+            } else {
+              const PetscInt mirror = I[d] < 0 ? -1 - I[d] : 2 * n - 1 - I[d];
+              if (d == 2 && p_.end_caps == EndCaps::slip) {
+                at(I[d], c) = at(mirror, c);
+              } else {
+                x[d] = I[d] < 0 ? x0_[d] : x0_[d] + n * h_[d];
+                boundary_value(t, omega, x, ub);
+                // first ghost: quadratic through the wall value and two interior points, so that
+                // the wall-adjacent Laplacian is consistent (a linear reflection would leave an
+                // O(1) truncation error there and a first-order pressure); further ghosts: reflection
+                if (mirror == 0 || mirror == n - 1) at(I[d], c) = (8.0 * ub[c] - 6.0 * at(mirror, c) + at(mirror == 0 ? 1 : n - 2, c)) / 3.0;
+                else at(I[d], c) = 2.0 * ub[c] - at(mirror, c);
+              }
+            }
+          }
+        }
+  }
+  PetscCall(DMDAVecRestoreArrayDOF(da_v_, Uloc, &a));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// the momentum operator (implicit: mass, drag, IB penalty, viscosity) and its right-hand side
+
+PetscErrorCode FluidSolver::assemble_momentum()
+{
+  PetscFunctionBeginUser;
+  const PetscScalar ***eps, ***beta;
+  PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(MatZeroEntries(Am_));
+  const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const size_t l  = lidx(c, i, j, k);
+          MatStencil   row = {k, j, i, c}, cols[13];
+          PetscScalar  vals[13];
+          PetscInt     nc = 0;
+          PetscInt     I2[3] = {i, j, k};
+          I2[c] += 1;
+          const double ef = 0.5 * (eps[k][j][i] + eps[I2[2]][I2[1]][I2[0]]);
+          const double bf = 0.5 * (beta[k][j][i] + beta[I2[2]][I2[1]][I2[0]]);
+          const double m  = rho * ef / dt;
+          cols[0] = row;
+          if (type_[l] == WALL) {
+            vals[0] = 1.0;
+            nc      = 1;
+          } else if (type_[l] == SOLID) {
+            vals[0] = m + bib;
+            nc      = 1;
+          } else if (type_[l] == FORCING) {
+            const Forcing &fo = forcing_[forcing_of_[l]];
+            vals[0]           = m + bib;
+            nc                = 1;
+            if (fo.w > 0.0) {
+              cols[1] = {k + fo.di[2], j + fo.di[1], i + fo.di[0], c};
+              vals[1] = -bib * fo.w;
+              nc      = 2;
+            }
+          } else {
+            ViscousNeighbour nbs[6];
+            viscous_neighbours(c, i, j, k, eps, nbs);
+            double diag = m + bf;
+            nc          = 1;
+            if (!p_.viscous_implicit) {
+              vals[0] = diag; // explicit viscosity: only the mass and the drag are implicit
+              PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES));
+              continue;
+            }
+            for (auto &nb : nbs) {
+              if (nb.kind == NB_UNKNOWN) {
+                diag += nb.a;
+                cols[nc] = {nb.J[2], nb.J[1], nb.J[0], c};
+                vals[nc] = -nb.a;
+                ++nc;
+              } else if (nb.kind == NB_KNOWN) diag += nb.a;
+              else if (nb.kind == NB_REFLECT) {
+                // quadratic ghost u_g = (8 u_b - 6 u_P + u_opp)/3, u_opp the neighbour away from the wall
+                diag += 3.0 * nb.a;
+                PetscInt O[3] = {i, j, k};
+                for (int e = 0; e < 3; ++e) O[e] += (O[e] - nb.J[e]);
+                cols[nc] = {O[2], O[1], O[0], c};
+                vals[nc] = -nb.a / 3.0;
+                ++nc;
+              }
+            }
+            vals[0] = diag;
+          }
+          PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
+        }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(MatAssemblyBegin(Am_, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(Am_, MAT_FINAL_ASSEMBLY));
+  PetscCall(KSPSetOperators(kspm_, Am_, Am_));
+  momentum_dirty_ = false;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
+{
+  PetscFunctionBeginUser;
+  // Uloc_ holds u^n with its ghosts filled; epsloc_, betaloc_ are current
+  PetscCall(scalar_to_local(da_s_, Pdyn_, Sloc_));
+  PetscCall(DMGlobalToLocal(da_v_, f_, INSERT_VALUES, floc_));
+  const PetscScalar ***eps, ***pd, ****u, ****f;
+  PetscScalar ****rhs;
+  PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &pd));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, Uloc_, &u));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, floc_, &f));
+  PetscCall(DMDAVecGetArrayDOF(da_v_, b, &rhs));
+  const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt, mu = p_.viscosity;
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const size_t   l    = lidx(c, i, j, k);
+          const PetscInt I[3] = {i, j, k};
+          PetscInt       I2[3] = {i, j, k};
+          I2[c] += 1;
+          double x[3];
+          position(c, i, j, k, x);
+          const double ef = 0.5 * (eps[k][j][i] + eps[I2[2]][I2[1]][I2[0]]);
+          const double m  = rho * ef / dt;
+          const double un = u[k][j][i][c];
+          if (type_[l] == WALL) {
+            double ub[3];
+            boundary_value(t + dt, omega, x, ub);
+            rhs[k][j][i][c] = ub[c];
+            continue;
+          }
+          if (type_[l] == SOLID) {
+            double us[3];
+            solid_velocity(omega, x, us);
+            rhs[k][j][i][c] = m * un + bib * us[c];
+            continue;
+          }
+          if (type_[l] == FORCING) {
+            const Forcing &fo = forcing_[forcing_of_[l]];
+            double         uw[3] = {0, 0, 0};
+            if (fo.outer) drum_.wall_velocity(omega, fo.xw[0], fo.xw[1], uw);
+            rhs[k][j][i][c] = m * un + bib * (1.0 - fo.w) * uw[c];
+            continue;
+          }
+          // fluid point
+          auto U = [&](int cc, PetscInt di, PetscInt dj, PetscInt dk) { return (double)u[k + dk][j + dj][i + di][cc]; };
+          auto E = [&](PetscInt di, PetscInt dj, PetscInt dk) { return (double)eps[k + dk][j + dj][i + di]; };
+          PetscInt ec[3] = {0, 0, 0};
+          ec[c]          = 1;
+          double r       = m * un - ef * (pd[I2[2]][I2[1]][I2[0]] - pd[k][j][i]) / h_[c];
+          r += 0.5 * (f[k][j][i][c] + f[I2[2]][I2[1]][I2[0]][c]);
+          double A = 0.0, T = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            PetscInt ed[3] = {0, 0, 0};
+            ed[d]          = 1;
+            double Vp, Vm;
+            if (d == c) {
+              Vp = 0.5 * (un + U(c, ec[0], ec[1], ec[2]));
+              Vm = 0.5 * (U(c, -ec[0], -ec[1], -ec[2]) + un);
+            } else {
+              Vp = 0.5 * (U(d, 0, 0, 0) + U(d, ec[0], ec[1], ec[2]));
+              Vm = 0.5 * (U(d, -ed[0], -ed[1], -ed[2]) + U(d, ec[0] - ed[0], ec[1] - ed[1], ec[2] - ed[2]));
+            }
+            if (p_.advection != Advection::none) {
+              const double um2 = U(c, -2 * ed[0], -2 * ed[1], -2 * ed[2]), um1 = U(c, -ed[0], -ed[1], -ed[2]);
+              const double up1 = U(c, ed[0], ed[1], ed[2]), up2 = U(c, 2 * ed[0], 2 * ed[1], 2 * ed[2]);
+              const double qp = face_value(p_.advection, um1, un, up1, up2, Vp);
+              const double qm = face_value(p_.advection, um2, um1, un, up1, Vm);
+              A += (Vp * qp - Vm * qm - un * (Vp - Vm)) / h_[d];
+            }
+            // explicit transpose part of div(eps tau): d/dx_d (eps mu du_d/dx_c)
+            if (d == c) {
+              T += (E(ec[0], ec[1], ec[2]) * (U(c, ec[0], ec[1], ec[2]) - un) - E(0, 0, 0) * (un - U(c, -ec[0], -ec[1], -ec[2]))) * mu / (h_[c] * h_[c]);
+            } else {
+              const double ep = 0.25 * (E(0, 0, 0) + E(ec[0], ec[1], ec[2]) + E(ed[0], ed[1], ed[2]) + E(ec[0] + ed[0], ec[1] + ed[1], ec[2] + ed[2]));
+              const double em = 0.25 * (E(0, 0, 0) + E(ec[0], ec[1], ec[2]) + E(-ed[0], -ed[1], -ed[2]) + E(ec[0] - ed[0], ec[1] - ed[1], ec[2] - ed[2]));
+              T += (ep * (U(d, ec[0], ec[1], ec[2]) - U(d, 0, 0, 0)) - em * (U(d, ec[0] - ed[0], ec[1] - ed[1], ec[2] - ed[2]) - U(d, -ed[0], -ed[1], -ed[2]))) * mu / (h_[c] * h_[d]);
+            }
+          }
+          r += -rho * ef * A + T;
+          if (!p_.viscous_implicit) {
+            // explicit viscosity on u^n; the ghosts already hold the wall values (same quadratic
+            // ghost as the implicit rows, so the steady states of the two schemes coincide)
+            ViscousNeighbour nbs[6];
+            viscous_neighbours(c, I[0], I[1], I[2], eps, nbs);
+            for (auto &nb : nbs) r += nb.a * (u[nb.J[2]][nb.J[1]][nb.J[0]][c] - un);
+            rhs[k][j][i][c] = r;
+            continue;
+          }
+          // known wall values enter only next to the box walls and the caps
+          const bool near_wall = I[0] == 0 || I[1] == 0 || I[2] == 0 || I[0] >= n_[0] - 2 || I[1] >= n_[1] - 2 || I[2] >= n_[2] - 2;
+          if (!near_wall) {
+            rhs[k][j][i][c] = r;
+            continue;
+          }
+          ViscousNeighbour nbs[6];
+          viscous_neighbours(c, I[0], I[1], I[2], eps, nbs);
+          for (auto &nb : nbs) {
+            if (nb.kind == NB_KNOWN || nb.kind == NB_REFLECT) {
+              double ub[3];
+              boundary_value(t + dt, omega, nb.xb, ub);
+              r += (nb.kind == NB_KNOWN ? 1.0 : 8.0 / 3.0) * nb.a * ub[c];
+            }
+          }
+          rhs[k][j][i][c] = r;
+        }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &pd));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Uloc_, &u));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, floc_, &f));
+  PetscCall(DMDAVecRestoreArrayDOF(da_v_, b, &rhs));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// the predictor
+
+PetscErrorCode FluidSolver::predict(double t, double omega)
+{
+  PetscFunctionBeginUser;
+  const double dt = p_.dt;
+  PetscCall(PetscLogStagePush(stage_momentum));
+  PetscCall(PetscLogEventBegin(event_momentum, 0, 0, 0, 0));
+  if (momentum_dirty_) PetscCall(assemble_momentum());
+  PetscCall(DMGlobalToLocal(da_v_, U_, INSERT_VALUES, Uloc_));
+  PetscCall(fill_ghosts(Uloc_, t + dt, omega));
+  PetscCall(momentum_rhs(t, omega, bm_));
+  PetscCall(VecCopy(U_, Ustar_));
+  PetscCall(KSPSolve(kspm_, bm_, Ustar_));
+  PetscCall(check_ksp(kspm_, "momentum"));
+  PetscCall(KSPGetIterationNumber(kspm_, &stats_.momentum_its));
+  PetscCall(PetscLogEventEnd(event_momentum, 0, 0, 0, 0));
+  PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::fluid

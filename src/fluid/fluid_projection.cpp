@@ -1,0 +1,219 @@
+// Fluid projection: the pressure operator, div(eps u), the pressure solve and velocity correction, and step().
+// The schemes and their orders are stated in include/tumbler/fluid/fluid_solver.hpp.
+#include "fluid_stencil.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tumbler::fluid {
+
+using namespace detail;
+
+PetscErrorCode FluidSolver::assemble_pressure()
+{
+  PetscFunctionBeginUser;
+  const PetscScalar ***eps, ***beta;
+  PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(MatZeroEntries(Ap_));
+  const double V = h_[0] * h_[1] * h_[2];
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+        MatStencil  row = {k, j, i, 0}, cols[7];
+        PetscScalar vals[7];
+        PetscInt    nc   = 1;
+        double      diag = 0.0;
+        for (int d = 0; d < 3; ++d)
+          for (int s = -1; s <= 1; s += 2) {
+            PetscInt J[3] = {i, j, k};
+            J[d] += s;
+            if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
+            const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = 0.5 * (beta[k][j][i] + beta[J[2]][J[1]][J[0]]);
+            const double c  = ef * drag_factor(ef, bf) * V / (h_[d] * h_[d]);
+            diag += c;
+            cols[nc] = {J[2], J[1], J[0], 0};
+            vals[nc] = -c;
+            ++nc;
+          }
+        cols[0] = row;
+        vals[0] = diag;
+        PetscCall(MatSetValuesStencil(Ap_, 1, &row, nc, cols, vals, INSERT_VALUES));
+      }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(MatAssemblyBegin(Ap_, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(Ap_, MAT_FINAL_ASSEMBLY));
+  PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
+  pressure_dirty_ = false;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::divergence(Vec U, Vec div, double t, double omega)
+{
+  PetscFunctionBeginUser;
+  PetscCall(DMGlobalToLocal(da_v_, U, INSERT_VALUES, Uloc_));
+  PetscCall(fill_ghosts(Uloc_, t, omega));
+  const PetscScalar ***eps, ****u;
+  PetscScalar ***dv;
+  PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, Uloc_, &u));
+  PetscCall(DMDAVecGetArray(da_s_, div, &dv));
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+        double s = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          PetscInt P[3] = {i, j, k}, M[3] = {i, j, k};
+          P[c] += 1;
+          M[c] -= 1;
+          const double e0 = eps[k][j][i], ep = eps[P[2]][P[1]][P[0]], em = eps[M[2]][M[1]][M[0]];
+          s += (0.5 * (e0 + ep) * u[k][j][i][c] - 0.5 * (e0 + em) * u[M[2]][M[1]][M[0]][c]) / h_[c];
+        }
+        dv[k][j][i] = s;
+      }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Uloc_, &u));
+  PetscCall(DMDAVecRestoreArray(da_s_, div, &dv));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::check_ksp(KSP ksp, const char *name)
+{
+  PetscFunctionBeginUser;
+  KSPConvergedReason reason;
+  PetscCall(KSPGetConvergedReason(ksp, &reason));
+  if (reason < 0) {
+    KSPType  kt;
+    PCType   pt;
+    PC       pc;
+    PetscInt its;
+    PetscCall(KSPGetType(ksp, &kt));
+    PetscCall(KSPGetPC(ksp, &pc));
+    PetscCall(PCGetType(pc, &pt));
+    PetscCall(KSPGetIterationNumber(ksp, &its));
+    SETERRQ(comm_, PETSC_ERR_NOT_CONVERGED, "fluid %s solve (KSP prefix %s_, %s + %s) diverged: %s after %" PetscInt_FMT " iterations", name, name, kt, pt, KSPConvergedReasons[reason], its);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::update_pressure_total()
+{
+  PetscFunctionBeginUser;
+  const PetscScalar ***pd;
+  PetscScalar ***pt;
+  PetscCall(DMDAVecGetArrayRead(da_s_, Pdyn_, &pd));
+  PetscCall(DMDAVecGetArray(da_s_, P_, &pt));
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+        double x[3];
+        cell_centre(i, j, k, x);
+        double hyd = 0.0;
+        for (int d = 0; d < 3; ++d) hyd += p_.density * g_[d] * (x[d] - xc_[d]);
+        pt[k][j][i] = pd[k][j][i] + hyd;
+      }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, Pdyn_, &pd));
+  PetscCall(DMDAVecRestoreArray(da_s_, P_, &pt));
+  PetscFunctionReturn(0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// the step
+
+// Pressure solve and velocity correction: u = u* - a dt/rho grad phi, p_dyn += phi; fills the step's
+// continuity stats and the CFL.
+PetscErrorCode FluidSolver::project(double t, double omega)
+{
+  PetscFunctionBeginUser;
+  const double rho = p_.density, dt = p_.dt, V = h_[0] * h_[1] * h_[2];
+  PetscCall(PetscLogStagePush(stage_pressure));
+  PetscCall(PetscLogEventBegin(event_pressure, 0, 0, 0, 0));
+  if (pressure_dirty_) PetscCall(assemble_pressure());
+  PetscCall(divergence(Ustar_, div_, t + dt, omega));
+  // rhs of -div(eps grad phi) V = -(rho/dt) V (div(eps u*) + d(eps)/dt)
+  PetscCall(VecCopy(div_, bp_));
+  if (p_.deps_dt) {
+    PetscCall(VecAXPY(bp_, 1.0 / dt, eps_));
+    PetscCall(VecAXPY(bp_, -1.0 / dt, eps_old_));
+  }
+  PetscCall(VecNorm(bp_, NORM_INFINITY, &stats_.div_star_max));
+  PetscCall(VecScale(bp_, -rho * V / dt));
+  PetscCall(MatNullSpaceRemove(nullsp_, bp_));
+  PetscCall(VecSet(phi_, 0.0));
+  PetscCall(KSPSolve(kspp_, bp_, phi_));
+  PetscCall(check_ksp(kspp_, "pressure"));
+  PetscCall(KSPGetIterationNumber(kspp_, &stats_.pressure_its));
+  PetscCall(MatNullSpaceRemove(nullsp_, phi_));
+  PetscCall(PetscLogEventEnd(event_pressure, 0, 0, 0, 0));
+
+  PetscCall(PetscLogEventBegin(event_project, 0, 0, 0, 0));
+  PetscCall(scalar_to_local(da_s_, phi_, Sloc_));
+  {
+    const PetscScalar ***ph, ****us, ***ep, ***be;
+    PetscScalar ****u;
+    PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &ep));
+    PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &be));
+    PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
+    PetscCall(DMDAVecGetArrayDOFRead(da_v_, Ustar_, &us));
+    PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
+    double cfl = 0.0;
+    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+          for (int c = 0; c < 3; ++c) {
+            PetscInt I2[3] = {i, j, k};
+            I2[c] += 1;
+            double v = us[k][j][i][c];
+            if (type_[lidx(c, i, j, k)] != WALL) {
+              const double ef = 0.5 * (ep[k][j][i] + ep[I2[2]][I2[1]][I2[0]]), bf = 0.5 * (be[k][j][i] + be[I2[2]][I2[1]][I2[0]]);
+              v -= dt / rho * drag_factor(ef, bf) * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
+            }
+            u[k][j][i][c] = v;
+            cfl           = std::max(cfl, std::fabs(v) * dt / h_[c]);
+          }
+    PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &ep));
+    PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &be));
+    PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
+    PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Ustar_, &us));
+    PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));
+    PetscCall(MPIU_Allreduce(&cfl, &stats_.cfl, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  }
+  PetscCall(VecAXPY(Pdyn_, 1.0, phi_));
+  PetscCall(update_pressure_total());
+  // divergence after projection, with the d(eps)/dt term: zero up to the KSP tolerance
+  PetscCall(divergence(U_, div_, t + dt, omega));
+  if (p_.deps_dt) {
+    PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
+    PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
+  }
+  PetscReal nmax, n2;
+  PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));
+  PetscCall(VecNorm(div_, NORM_2, &n2));
+  stats_.div_max = nmax;
+  stats_.div_l2  = n2 * std::sqrt(V / (2.0 * drum_.radius * 2.0 * drum_.radius * drum_.length));
+  PetscCall(VecCopy(eps_, eps_old_));
+  stepped_ = true;
+  PetscCall(PetscLogEventEnd(event_project, 0, 0, 0, 0));
+  PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(0);
+}
+
+// One step: the predictor (fluid_momentum.cpp), then the projection; each in its log stage.
+PetscErrorCode FluidSolver::step(double t, double omega)
+{
+  PetscFunctionBeginUser;
+  const double dt = p_.dt;
+  t_last_     = t + dt;
+  omega_last_ = omega;
+  double w0 = MPI_Wtime();
+  PetscCall(predict(t, omega));
+  double w1 = MPI_Wtime();
+  PetscCall(project(t, omega));
+  stats_.t_momentum = w1 - w0;
+  stats_.t_pressure = MPI_Wtime() - w1;
+  PetscCheck(std::isfinite(stats_.cfl) && stats_.cfl <= 1.0, comm_, PETSC_ERR_FP, "fluid step at t = %g s went unstable: CFL max|u| dt/h = %g > 1 (-fluid_dt = %g s); reduce -fluid_dt", t + dt, stats_.cfl, dt);
+  PetscFunctionReturn(0);
+}
+
+} // namespace tumbler::fluid

@@ -1,0 +1,136 @@
+// Private to src/fluid: the helpers the fluid_*.cpp files share (log stages, advected face values, ghost
+// filling of scalars, the viscous stencil of a velocity point). Not installed, not under include/.
+#pragma once
+#include "tumbler/fluid/fluid_solver.hpp"
+
+#include <petscdmda.h>
+
+namespace tumbler::fluid {
+
+namespace detail {
+
+// One set of log handles per process, registered by the first setup().
+inline PetscClassId  fluid_classid  = 0;
+inline PetscLogStage stage_momentum = -1, stage_pressure = -1;
+inline PetscLogEvent event_momentum = -1, event_pressure = -1, event_project = -1;
+
+inline PetscErrorCode register_logging()
+{
+  PetscFunctionBeginUser;
+  if (stage_momentum < 0) {
+    PetscCall(PetscClassIdRegister("Fluid", &fluid_classid));
+    PetscCall(PetscLogStageRegister("Fluid momentum", &stage_momentum));
+    PetscCall(PetscLogStageRegister("Pressure solve", &stage_pressure));
+    PetscCall(PetscLogEventRegister("FluidMomentum", fluid_classid, &event_momentum));
+    PetscCall(PetscLogEventRegister("FluidPressure", fluid_classid, &event_pressure));
+    PetscCall(PetscLogEventRegister("FluidProject", fluid_classid, &event_project));
+  }
+  PetscFunctionReturn(0);
+}
+
+/// van Leer limited slope from the differences on either side.
+inline double van_leer(double a, double b)
+{
+  return a * b > 0.0 ? 2.0 * a * b / (a + b) : 0.0;
+}
+
+/// Advected value on the face between u0 and u1 (um1, u2: the next values outward).
+inline double face_value(Advection s, double um1, double u0, double u1, double u2, double V)
+{
+  switch (s) {
+  case Advection::central:
+    return 0.5 * (u0 + u1);
+  case Advection::upwind:
+    return V >= 0.0 ? u0 : u1;
+  case Advection::vanleer:
+    return V >= 0.0 ? u0 + 0.5 * van_leer(u0 - um1, u1 - u0) : u1 - 0.5 * van_leer(u1 - u0, u2 - u1);
+  case Advection::none:
+    return 0.0;
+  }
+  return 0.0;
+}
+
+inline PetscInt clampi(PetscInt i, PetscInt n)
+{
+  return i < 0 ? 0 : (i >= n ? n - 1 : i);
+}
+
+/// Global to local, then the nearest interior value into the ghosts outside the box (zero-gradient scalars).
+inline PetscErrorCode scalar_to_local(DM da, Vec g, Vec l)
+{
+  PetscFunctionBeginUser;
+  PetscCall(DMGlobalToLocal(da, g, INSERT_VALUES, l));
+  PetscInt gs[3], gm[3], N[3];
+  PetscCall(DMDAGetInfo(da, nullptr, &N[0], &N[1], &N[2], nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
+  PetscCall(DMDAGetGhostCorners(da, &gs[0], &gs[1], &gs[2], &gm[0], &gm[1], &gm[2]));
+  PetscScalar ***a;
+  PetscCall(DMDAVecGetArray(da, l, &a));
+  for (PetscInt k = gs[2]; k < gs[2] + gm[2]; ++k)
+    for (PetscInt j = gs[1]; j < gs[1] + gm[1]; ++j)
+      for (PetscInt i = gs[0]; i < gs[0] + gm[0]; ++i)
+        if (i < 0 || j < 0 || k < 0 || i >= N[0] || j >= N[1] || k >= N[2])
+          a[k][j][i] = a[clampi(k, N[2])][clampi(j, N[1])][clampi(i, N[0])];
+  PetscCall(DMDAVecRestoreArray(da, l, &a));
+  PetscFunctionReturn(0);
+}
+
+/// How a viscous neighbour enters a fluid row.
+enum NbKind { NB_UNKNOWN, NB_KNOWN, NB_REFLECT, NB_NONE };
+
+} // namespace detail
+
+/// One of the six neighbours of a velocity point in the viscous stencil div(eps mu grad u_c).
+struct FluidSolver::ViscousNeighbour {
+  double         a; ///< coefficient mu eps / h^2 [kg/m3/s]
+  detail::NbKind kind;
+  PetscInt       J[3];  ///< neighbour index
+  double         xb[3]; ///< where the known / wall value is taken
+};
+
+// The six neighbours of velocity point (c; i, j, k), in the order -x, +x, -y, +y, -z, +z. eps is the
+// ghosted cell-centred fluid fraction; on the faces normal to d != c it is the mean of four cells.
+// Outside the box: along c the ghost face is a known wall value; across, a quadratic reflection
+// through the wall value (none for a slip end cap). The face on the upper box wall (index n-1
+// along c) is known too.
+inline void FluidSolver::viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar ***eps, ViscousNeighbour nbs[6]) const
+{
+  const PetscInt I[3] = {i, j, k};
+  int            q    = 0;
+  for (int d = 0; d < 3; ++d)
+    for (int s = -1; s <= 1; s += 2, ++q) {
+      ViscousNeighbour &nb = nbs[q];
+      for (int e = 0; e < 3; ++e)
+        nb.J[e] = I[e];
+      nb.J[d] += s;
+      PetscInt C[3] = {I[0], I[1], I[2]};
+      double   ef;
+      if (d == c) {
+        if (s > 0)
+          C[c] += 1;
+        ef = eps[C[2]][C[1]][C[0]];
+      } else {
+        PetscInt C2[3] = {I[0], I[1], I[2]};
+        C2[c] += 1;
+        PetscInt C3[3] = {C[0], C[1], C[2]}, C4[3] = {C2[0], C2[1], C2[2]};
+        C3[d] += s;
+        C4[d] += s;
+        ef = 0.25 * (eps[C[2]][C[1]][C[0]] + eps[C2[2]][C2[1]][C2[0]] + eps[C3[2]][C3[1]][C3[0]] + eps[C4[2]][C4[1]][C4[0]]);
+      }
+      nb.a = p_.viscosity * ef / (h_[d] * h_[d]);
+      if (nb.J[d] < 0 || nb.J[d] >= n_[d]) {
+        position(c, nb.J[0], nb.J[1], nb.J[2], nb.xb);
+        if (d == c)
+          nb.kind = detail::NB_KNOWN;
+        else {
+          nb.xb[d] = nb.J[d] < 0 ? x0_[d] : x0_[d] + n_[d] * h_[d];
+          nb.kind  = (d == 2 && p_.end_caps == EndCaps::slip) ? detail::NB_NONE : detail::NB_REFLECT;
+        }
+      } else if (d == c && nb.J[d] == n_[d] - 1) {
+        position(c, nb.J[0], nb.J[1], nb.J[2], nb.xb);
+        nb.kind = detail::NB_KNOWN;
+      } else
+        nb.kind = detail::NB_UNKNOWN;
+    }
+}
+
+} // namespace tumbler::fluid
