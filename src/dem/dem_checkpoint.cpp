@@ -30,6 +30,12 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
   PetscCall(w->add_array("dem_history_partner", s.history_partner, n, K));
   PetscCall(w->add_array("dem_history_stretch", s.history_stretch, n, 3 * K));
   PetscCall(swarm_restore_view(sw_, &s));
+  for (const auto &ef : p_.extra_fields) {
+    double *e;
+    PetscCall(DMSwarmGetField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+    PetscCall(w->add_array("dem_extra_" + ef.first, e, n, ef.second));
+    PetscCall(DMSwarmRestoreField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+  }
   PetscCall(w->add_attribute("dem_history_slots", (std::int64_t)K));
   PetscCall(w->add_attribute("dem_slab_cells", options::format_list(lx_)));
   PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
@@ -90,6 +96,16 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   copy(s.history_partner, partner.data(), K * sizeof(std::int64_t));
   copy(s.history_stretch, stretch.data(), 3 * K * sizeof(double));
   PetscCall(swarm_restore_view(sw_, &s));
+  for (const auto &ef : p_.extra_fields) {
+    std::vector<double> data;
+    PetscCall(r.read_array("dem_extra_" + ef.first, &data));
+    TUMBLER_CHECK_INPUT(data.size() == (size_t)n * ef.second, "-restart: the checkpoint's per-grain field %s has %zu values, expected %lld", ef.first.c_str(), data.size(),
+                        (long long)n * ef.second);
+    double *e;
+    PetscCall(DMSwarmGetField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+    copy(e, data.data(), ef.second * sizeof(double));
+    PetscCall(DMSwarmRestoreField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+  }
   n_local_  = n;
   rebuilds_ = rebuilds;
   pairs_    = PairList{};

@@ -111,6 +111,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(create_cell_dm(lx));
   PetscCall(DMSwarmInitializeFieldRegister(sw_));
   PetscCall(swarm_register_fields(sw_, p.history_slots));
+  for (const auto &ef : p.extra_fields) PetscCall(DMSwarmRegisterPetscDatatypeField(sw_, ef.first.c_str(), ef.second, PETSC_REAL));
   PetscCall(DMSwarmFinalizeFieldRegister(sw_));
   PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
   PetscCall(DMSetUp(sw_)); // sets the PIC migrate type; overridden below
@@ -307,6 +308,7 @@ PetscErrorCode DemSolver::initialize()
   if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega_now_);
   else forces<RollingNone>(s, omega_now_);
   PetscCall(log.contacts.end());
+  if (grain_force_) PetscCall(grain_force_->add(sw_, s, n_local_));
   PetscCall(swarm_restore_view(sw_, &s));
   PetscFunctionReturn(0);
 }
@@ -346,6 +348,7 @@ PetscErrorCode DemSolver::step(double omega)
   if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega);
   else forces<RollingNone>(s, omega);
   PetscCall(log.contacts.end());
+  if (grain_force_) PetscCall(grain_force_->add(sw_, s, n_local_));
   PetscCall(log.integrate.begin());
   for (PetscInt i = 0; i < n_local_; ++i) {
     const double im = hdt / s.mass[i], ii = hdt / (0.4 * s.mass[i] * s.radius[i] * s.radius[i]);
@@ -481,6 +484,12 @@ PetscErrorCode DemSolver::sort_local()
   apply(s.history_count, sizeof(PetscInt));
   apply(s.history_partner, K * sizeof(std::int64_t));
   apply(s.history_stretch, 3 * K * sizeof(double));
+  for (const auto &ef : p_.extra_fields) {
+    double *e;
+    PetscCall(DMSwarmGetField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+    apply(e, ef.second * sizeof(double));
+    PetscCall(DMSwarmRestoreField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
+  }
   PetscCall(swarm_restore_view(sw_, &s));
   PetscFunctionReturn(0);
 }

@@ -7,6 +7,7 @@
 
 #include <petscsys.h>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tumbler::dem {
@@ -36,6 +37,9 @@ struct DemParams {
   PetscInt             history_slots = 16; ///< contact-history slots per grain (partners remembered across rebuilds)
   PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
   double               rebalance_tolerance = 1.05; ///< rebalance when max/mean local count exceeds this
+  /// Extra real per-grain fields (name, components) kept for another module (the fluid
+  /// coupling's frozen fluid data): they migrate, sort and checkpoint with their grain.
+  std::vector<std::pair<std::string, PetscInt>> extra_fields;
 
   double max_radius() const
   {

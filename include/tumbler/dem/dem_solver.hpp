@@ -7,12 +7,13 @@
 /// the skin; each rebuild migrates grains between the x-slabs of the ranks (DMSwarmMigrate,
 /// basic type on the rank field), every few rebuilds sorts them by cell and id (memory
 /// locality), refreshes the ghosts and carries the
-/// contact history over. The fluid coupling slots in as an extra per-grain force field.
+/// contact history over. The fluid coupling adds its force through a GrainForce after the contacts.
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/dem_params.hpp"
+#include "tumbler/dem/grain_force.hpp"
 #include "tumbler/dem/neighbor_list.hpp"
 #include "tumbler/dem/slab_ghosts.hpp"
 #include "tumbler/dem/swarm_fields.hpp"
@@ -61,6 +62,9 @@ public:
   /// Marks the neighbour list stale so that the next step rebuilds it (checkpoints do this
   /// so that a restarted run follows the same path bit for bit).
   void request_rebuild() { force_rebuild_ = true; }
+  /// A force added to every local grain after the contacts of each step (nullptr: none).
+  /// The solver does not own it.
+  void set_grain_force(GrainForce *f) { grain_force_ = f; }
   /// Writes the pair contact history into the grains' history slots (before output of the swarm).
   PetscErrorCode pack_history();
 
@@ -120,6 +124,7 @@ private:
   bool                  history_in_slots_ = false; ///< slots hold the history (after add/read_state), not pairs_
   PetscInt64            rebuilds_ = 0;
   double                omega_now_ = 0;
+  GrainForce           *grain_force_ = nullptr;
 };
 
 } // namespace tumbler::dem
