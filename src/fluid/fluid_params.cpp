@@ -35,7 +35,6 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   using options::Range;
   PetscFunctionBeginUser;
   char      adv[64], caps[64];
-  PetscBool set;
   PetscCall(PetscStrncpy(adv, advection_name(p->advection), sizeof adv));
   PetscCall(PetscStrncpy(caps, p->end_caps == EndCaps::slip ? "slip" : "noslip", sizeof caps));
   p->d_p_max = d_p_max;
@@ -49,8 +48,10 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(PetscOptionsReal("-fluid_cfl_max", help("Start-up limit on the wall CFL number omega R dt / h", "-").c_str(), "", p->cfl_max, &p->cfl_max, nullptr));
   PetscCall(PetscOptionsString("-fluid_advection", ("Advection scheme: " + advection_registry().names()).c_str(), "", adv, adv, sizeof adv, nullptr));
   PetscCall(PetscOptionsString("-fluid_end_caps", "End caps: noslip (rotate with the drum) or slip", "", caps, caps, sizeof caps, nullptr));
-  PetscCall(PetscOptionsBool("-fluid_immersed_boundary", "Rotating-cylinder immersed boundary (false: plain box, for tests)", "", p->immersed_boundary ? PETSC_TRUE : PETSC_FALSE, &set, nullptr));
-  p->immersed_boundary = set == PETSC_TRUE;
+  // PetscOptionsBool leaves its value untouched when the option is absent: start it at the default
+  PetscBool ib = p->immersed_boundary ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-fluid_immersed_boundary", "Rotating-cylinder immersed boundary (false: plain box, for tests)", "", ib, &ib, nullptr));
+  p->immersed_boundary = ib == PETSC_TRUE;
   PetscCall(PetscOptionsReal("-fluid_ib_stiffness", help("Direct-forcing penalty K (IB rows carry K rho/dt)", "-").c_str(), "", p->ib_stiffness, &p->ib_stiffness, nullptr));
   PetscCall(PetscOptionsReal("-fluid_core_radius", help("Radius of a fixed immersed inner cylinder (0: none)", "m").c_str(), "", p->core_radius, &p->core_radius, nullptr));
   PetscBool deps = p->deps_dt ? PETSC_TRUE : PETSC_FALSE;
