@@ -245,7 +245,7 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
         }
     PetscCall(DMDAVecRestoreArray(da_s_, eps_, &e));
   }
-  if (!stepped_) PetscCall(VecCopy(eps, eps_old_)); // before the first step there is no history: no d(eps)/dt
+  if (!stepped_) PetscCall(VecCopy(eps_, eps_old_)); // before the first step there is no history: no d(eps)/dt (eps_: with the cells outside the drum at 1)
   PetscReal mn, mx;
   PetscCall(VecMin(eps_, nullptr, &mn));
   PetscCall(VecMax(eps_, nullptr, &mx));

@@ -2,7 +2,9 @@
 // with beta dt / rho = 10 (an explicit treatment is unstable above 2) couples the fluid of the
 // paper drum to "grains" in solid-body rotation with the drum, u_p = omega x r, handed in as
 // f = beta u_p, the fluid starting from rest. The drag must spin the fluid up in a few steps,
-// stably: after 5 steps the transient left is (1/11)^5 = 6e-6 of the wall speed.
+// stably: away from the wall the transient left after n steps is (1/11)^n of the wall speed. The
+// immersed-boundary rows carry no drag, so the fluid next to the wall follows more slowly (measured:
+// 2.3e-3 after 5 steps, 4.5e-4 after 10); after 20 steps everything is below 2e-5.
 #include <catch2/catch.hpp>
 #include "fluid_test_util.hpp"
 
@@ -40,7 +42,7 @@ PetscErrorCode run(MPI_Comm comm, double *err)
     PetscCall(DMDAVecRestoreArrayDOF(s.dm_vector(), f, &a));
   }
   PetscCall(s.set_momentum_source(beta, f));
-  for (int n = 0; n < 5; ++n) PetscCall(s.step(n * p.dt, omp));
+  for (int n = 0; n < 20; ++n) PetscCall(s.step(n * p.dt, omp));
   auto   up = [&](double, double, const double x[3], double u[3]) {
     u[0] = -omp * x[1];
     u[1] = omp * x[0];
