@@ -11,6 +11,13 @@ namespace tumbler::app {
 
 static double now() { return MPI_Wtime(); }
 
+void Simulation::set_fluid(const fluid::FluidParams &fp, const coupling::CouplingParams &cp)
+{
+  coupled_ = fp.enabled;
+  fp_      = fp;
+  cp_      = cp;
+}
+
 PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::DemParams &p)
 {
   PetscFunctionBeginUser;
@@ -24,7 +31,19 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   PetscCall(monitor_.setup(r_, p_));
   PetscCall(log_monitor_.registered("Analysis monitors", "Monitor"));
   PetscCall(log_output_.registered("Output", "Output"));
+  if (coupled_) {
+    TUMBLER_CHECK_INPUT(r_.restart.empty() && r_.checkpoint_interval == 0.0,
+                        "-restart / -checkpoint_interval with -fluid navier_stokes: checkpoints of the coupled state (fluid velocity, pressure, previous eps) are not "
+                        "written yet; run without them or dry");
+    coupling::Coupling::request_fields(&p_);
+  }
   PetscCall(dem_.setup(comm, p_, r_.drum));
+  if (coupled_) {
+    PetscCall(fluid_.setup(comm, r_.drum, fp_, r_.gravity));
+    PetscCall(coupling_.setup(comm, cp_, &fluid_, &dem_, r_.drum, r_.gravity));
+    n_sub_ = coupling_.derived().n_sub;
+    dem_.set_grain_force(&coupling_);
+  }
   if (rank_ == 0) PetscCall(io::ensure_directory(r_.output_dir));
   PetscCallMPI(MPI_Barrier(comm));
 
@@ -55,9 +74,18 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   } else {
     PetscCall(dem_.insert_random(r_.seed));
   }
+  if (coupled_) { // the grains see the fluid at rest (buoyancy included) from the first force evaluation on
+    PetscCall(coupling_.reset_grains());
+    PetscCall(coupling_.deposit());
+    PetscCall(coupling_.interpolate());
+    coupling_.set_accumulate(false);
+  }
   if (!resume) PetscCall(dem_.initialize()); // a restart takes forces and history from the file
-  const std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
-                                      "neighbor_rebuilds", "wall_seconds"};
+  coupling_.set_accumulate(true);
+  std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
+                                "neighbor_rebuilds", "wall_seconds"};
+  if (coupled_)
+    for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual", "solid_volume_error"}) cols.push_back(c);
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
   if (snapshot_every_) PetscCall(snapshots_.open(comm, r_.output_dir, "particles", resume, time_of(step_)));
   {
@@ -67,7 +95,32 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
                           (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, p_.material.restitution,
                           d.restitution_at_impact_speed, d.impact_speed, d.restitution_at_wall_speed));
   }
+  if (coupled_) {
+    const auto &c = coupling_.derived();
+    PetscInt    n[3];
+    fluid_.grid_size(n);
+    PetscCall(PetscPrintf(comm, "tumbler: fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", CFD step %g s = %" PetscInt_FMT " DEM sub-steps, drag %s, void fraction %s, "
+                          "interpolation %s; cell = %.3g grain volumes, particle CFL %.3g, DEM step / packed-bed relaxation time %.3g, acceleration number %.3g; D = %.4g, Re_g = %.4g\n",
+                          n[0], n[1], n[2], fp_.dt, c.n_sub, cp_.drag_name.c_str(), cp_.voidfrac_name.c_str(), cp_.interpolation_name.c_str(), c.cell_volume_ratio, c.particle_cfl,
+                          c.dt_over_relaxation, c.acceleration_number, c.D, c.Re_g));
+    for (size_t k = 0; k < c.terminal_velocity.size(); ++k)
+      PetscCall(PetscPrintf(comm, "tumbler: species %zu: terminal velocity %.4g m/s, Stokes relaxation time %.4g s (Stokes number %.3g), packed-bed relaxation time %.3g s, Archimedes %.4g\n",
+                            k, c.terminal_velocity[k], c.relaxation_stokes[k], c.stokes_number[k], c.relaxation_dense[k], c.archimedes[k]));
+  }
   times_.setup = now() - t0;
+  PetscFunctionReturn(0);
+}
+
+// One CFD step before the n_sub DEM sub-steps it spans (DESIGN.md section 3): the grains'
+// volume and drag reaction go to the fluid, the fluid steps, its fields reach the grains.
+PetscErrorCode Simulation::cfd_step()
+{
+  PetscFunctionBeginUser;
+  const double t0 = now(), t = time_of(step_);
+  PetscCall(coupling_.deposit());
+  PetscCall(fluid_.step(t, omega_at(t + fp_.dt)));
+  PetscCall(coupling_.interpolate());
+  times_.cfd += now() - t0;
   PetscFunctionReturn(0);
 }
 
@@ -90,8 +143,18 @@ PetscErrorCode Simulation::monitor_row()
                       (long long)last_.max_overlap_grain, last_.max_overlap_ratio, time_of(step_), (long long)step_, r_.max_overlap);
   const double t = time_of(step_);
   const double rev = t > 0 ? t * std::fabs(r_.drum.rpm) / 60.0 : 0.0; // ramp-free count; exact for no spin-up
-  PetscCall(series_.append({t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
-                            omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_}));
+  std::vector<double> row{t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
+                          omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_};
+  if (coupled_) {
+    coupling::CouplingStats cs;
+    double                  ke, vg;
+    PetscCall(coupling_.take_stats(&cs));
+    PetscCall(fluid_.kinetic_energy(&ke));
+    PetscCall(coupling_.grain_volume(&vg));
+    const auto &fs = fluid_.stats();
+    for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, (cs.solid_volume - vg) / vg}) row.push_back(v);
+  }
+  PetscCall(series_.append(row));
   PetscCall(log_monitor_.end());
   PetscFunctionReturn(0);
 }
@@ -109,6 +172,7 @@ PetscErrorCode Simulation::run()
   const double   run_t0 = now();
   const PetscInt64 step0 = step_;
   while (step_ < n_total_) {
+    if (coupled_ && step_ % n_sub_ == 0) PetscCall(cfd_step());
     const double t0 = now();
     PetscCall(dem_.step(omega_at(time_of(step_ + 1))));
     ++step_;
@@ -174,6 +238,13 @@ PetscErrorCode Simulation::write_summary()
     j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid);
     j.field("lacey_cell", monitor_.lacey_cell()).field("lacey_layer", monitor_.lacey_layer()).field("lacey_min_count", (std::int64_t)r_.lacey.min_count);
     j.field("mpi_ranks", size);
+    if (coupled_) {
+      j.field("fluid_density", fp_.density).field("fluid_viscosity", fp_.viscosity).field("fluid_cell", fp_.cell).field("fluid_dt", fp_.dt);
+      j.field("fluid_deps_dt", fp_.deps_dt ? "true" : "false").field("drag_type", cp_.drag_name).field("voidfrac_type", cp_.voidfrac_name);
+      j.field("voidfrac_smooth_length", cp_.smooth_length).field("voidfrac_min", cp_.eps_min).field("coupling_interpolation", cp_.interpolation_name);
+      j.field("coupling_drag_implicit", cp_.drag_implicit ? "true" : "false").field("coupling_viscous_force", cp_.viscous_force ? "true" : "false");
+      j.field("coupling_added_mass", "off");
+    }
     j.end_object();
     j.key("derived").begin_object();
     j.field("grains", (std::int64_t)N).field("grain_mass", d.grain_mass).field("heavy_species", monitor_.heavy_species());
@@ -184,6 +255,16 @@ PetscErrorCode Simulation::write_summary()
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
     j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
     j.field("omega", r_.drum.omega()).field("wall_speed", r_.drum.omega() * r_.drum.radius);
+    if (coupled_) {
+      const auto &c = coupling_.derived();
+      j.key("coupling").begin_object();
+      j.field("dem_substeps", (std::int64_t)c.n_sub).field("effective_density_ratio_D", c.D).field("Re_g", c.Re_g);
+      j.field("cell_volume_over_grain_volume", c.cell_volume_ratio).field("particle_cfl", c.particle_cfl);
+      j.field("dem_dt_over_packed_relaxation_time", c.dt_over_relaxation).field("acceleration_number", c.acceleration_number);
+      j.field("terminal_velocity", c.terminal_velocity).field("relaxation_time_stokes", c.relaxation_stokes).field("relaxation_time_packed", c.relaxation_dense);
+      j.field("stokes_number", c.stokes_number).field("archimedes_number", c.archimedes);
+      j.end_object();
+    }
     j.end_object();
     j.key("final").begin_object();
     j.field("t", time_of(step_)).field("steps", (std::int64_t)step_).field("lacey_3d", last_.lacey_3d).field("lacey_visible", last_.lacey_visible);
@@ -193,6 +274,7 @@ PetscErrorCode Simulation::write_summary()
     j.key("timing").begin_object();
     j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", phase_max[5]).field("output_seconds", phase_max[6]);
     j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_);
+    if (coupled_) j.field("cfd_seconds", times_.cfd);
     const double ps = steps_timed_ > 0 && dem_max > 0 ? (double)N * steps_timed_ / dem_max : 0.0;
     j.field("particle_steps_per_second", ps).field("particle_steps_per_second_per_core", ps / size);
     j.key("phase_seconds_max_over_ranks").begin_object();
@@ -212,6 +294,8 @@ PetscErrorCode Simulation::write_snapshot()
   PetscCall(log_output_.begin());
   PetscCall(dem_.local_table(&t));
   PetscCall(snapshots_.write(time_of(step_), (PetscInt)step_, t));
+  if (coupled_) PetscCall(fluid_.write_hdf5(r_.output_dir, (PetscInt)snapshots_written_, time_of(step_)));
+  ++snapshots_written_;
   PetscCall(log_output_.end());
   PetscFunctionReturn(0);
 }
@@ -257,6 +341,10 @@ PetscErrorCode Simulation::destroy()
 {
   PetscFunctionBeginUser;
   PetscCall(series_.close());
+  if (coupled_) {
+    PetscCall(coupling_.destroy());
+    PetscCall(fluid_.destroy());
+  }
   PetscCall(dem_.destroy());
   PetscFunctionReturn(0);
 }

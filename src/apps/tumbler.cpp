@@ -4,6 +4,7 @@
 #include "tumbler/app/simulation.hpp"
 #include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/config/error.hpp"
+#include "tumbler/coupling/coupling_params.hpp"
 #include "tumbler/dem/dem_params.hpp"
 #include "tumbler/fluid/fluid_params.hpp"
 #include "tumbler/io/atomic_file.hpp"
@@ -25,6 +26,8 @@ int main(int argc, char **argv)
   tumbler::fluid::FluidParams fp;
   if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius()));
   fp.enabled = r.fluid != "none";
+  tumbler::coupling::CouplingParams cp;
+  if ((r.fluid != "none" && r.particles != "none") || help_only) PetscCall(tumbler::coupling::coupling_params_from_options(&cp));
   if (help_only) {
   } else if (r.particles == "none") {
     int rank;
@@ -33,8 +36,8 @@ int main(int argc, char **argv)
     PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
     PetscCall(tumbler::app::run_fluid_only(PETSC_COMM_WORLD, r.drum, fp, r.gravity, r.t_end, r.spinup_time, r.output_dir));
   } else {
-    TUMBLER_CHECK_INPUT(r.fluid == "none", "-fluid %s with -particles dem: the coupled CFD-DEM step is not built yet (coupling module); run dry (-fluid none) or the fluid alone (-particles none)", r.fluid.c_str());
     tumbler::app::Simulation sim;
+    if (fp.enabled) sim.set_fluid(fp, cp);
     PetscCall(sim.setup(PETSC_COMM_WORLD, r, p));
     PetscCall(sim.run());
     PetscCall(sim.destroy());

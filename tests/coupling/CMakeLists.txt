@@ -3,3 +3,11 @@
 set(DRAG_LAW_SOURCES drag_gidaspow drag_gidaspow_cfdem drag_schiller_naumann drag_di_felice drag_beetstra drag_registry)
 list(TRANSFORM DRAG_LAW_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/coupling/)
 list(TRANSFORM DRAG_LAW_SOURCES APPEND .cpp)
+tumbler_test(NAME coupling_drag SOURCES test_drag.cpp ${DRAG_LAW_SOURCES} LABELS unit MODULES config)
+
+tumbler_test(NAME coupling_kernels SOURCES test_kernels.cpp LABELS unit MODULES config coupling dem fluid io)
+foreach(n 1 2 3)
+  tumbler_test(NAME coupling_deposition SOURCES test_deposition.cpp LABELS verification RANKS ${n} ARGS -- -options_left)
+endforeach()
+tumbler_test(NAME coupling_settling SOURCES test_settling.cpp LABELS verification ARGS -- -options_left)
+tumbler_test(NAME coupling_settling SOURCES test_settling.cpp LABELS verification RANKS 2 ARGS -- -options_left)

@@ -8,22 +8,29 @@
 #include "tumbler/app/monitor.hpp"
 #include "tumbler/app/run_params.hpp"
 #include "tumbler/config/log_phase.hpp"
+#include "tumbler/coupling/coupling.hpp"
 #include "tumbler/dem/dem_solver.hpp"
+#include "tumbler/fluid/fluid_solver.hpp"
 #include "tumbler/io/particle_snapshot.hpp"
 #include "tumbler/io/timeseries_csv.hpp"
 
 namespace tumbler::app {
 
 struct StageTimes {
-  double dem = 0, setup = 0, total = 0; ///< monitors and output: their log phases
+  double dem = 0, cfd = 0, setup = 0, total = 0; ///< monitors and output: their log phases
 };
 
 class Simulation {
 public:
+  /// A submerged run: the fluid and the coupling to build in setup() (call before it; without it the run is dry).
+  void           set_fluid(const fluid::FluidParams &fp, const coupling::CouplingParams &cp);
   PetscErrorCode setup(MPI_Comm comm, const RunParams &r, const dem::DemParams &p);
   PetscErrorCode run();
   PetscErrorCode destroy();
   dem::DemSolver &dem() { return dem_; }
+  fluid::FluidSolver &fluid() { return fluid_; }
+  coupling::Coupling &coupling() { return coupling_; }
+  bool            coupled() const { return coupled_; }
   PetscInt64      step() const { return step_; }
   /// simulated time of DEM step s (t = 0 at the end of settling) [s]
   double time_of(PetscInt64 s) const { return (double)(s - n_settle_) * p_.dt; }
@@ -35,12 +42,19 @@ private:
   PetscErrorCode read_checkpoint(const std::string &path);
   PetscErrorCode write_snapshot();
   double         omega_at(double t) const;
+  PetscErrorCode cfd_step();
 
   MPI_Comm           comm_ = MPI_COMM_NULL;
   int                rank_ = 0;
   RunParams          r_;
   dem::DemParams     p_;
   dem::DemSolver     dem_;
+  bool               coupled_ = false;
+  fluid::FluidParams fp_;
+  coupling::CouplingParams cp_;
+  fluid::FluidSolver fluid_;
+  coupling::Coupling coupling_;
+  PetscInt64         n_sub_ = 1, snapshots_written_ = 0;
   Monitor            monitor_;
   MonitorRow         last_{};
   io::TimeSeriesCsv  series_;

@@ -1,0 +1,34 @@
+/// @file
+/// @brief Parameters of the fluid-grain coupling and the one options block that reads them
+/// (-voidfrac_*, -coupling_*, -drag_*).
+#pragma once
+#include "tumbler/coupling/deposition_kernel.hpp"
+
+#include <petscsys.h>
+#include <string>
+
+namespace tumbler::coupling {
+
+struct CouplingParams {
+  VoidfracKernel voidfrac      = VoidfracKernel::divided; ///< how a grain's volume is spread over cells
+  std::string    voidfrac_name = "divided";
+  double         smooth_length = 0.0;  ///< implicit diffusion length of the solid fraction [m]; 0 = off
+  double         eps_min       = 0.3;  ///< fluid fraction bound [eps_min, 1]; the volume cut off is given to the other cells [-]
+  Interpolation  interpolation = Interpolation::cell; ///< fluid fields at a grain; also the kernel of the drag reaction
+  std::string    interpolation_name = "cell";
+  std::string    drag_name     = "gidaspow";
+  bool           drag_implicit = true; ///< the fluid's -beta u part implicit (exact exchange at the frozen field)
+  bool           viscous_force = true; ///< grains feel V div(tau) besides -V grad p
+  /// start-up limits (CFDEM's checkCouplingInterval): DEM step over the particle relaxation time,
+  /// particle CFL v_p dt_CFD / h and cell volume over grain volume
+  double         max_dt_over_relaxation = 0.1;
+  double         max_particle_cfl       = 0.5;
+  double         min_cell_volume_ratio  = 1.0;
+};
+
+/// Reads the coupling options into @p p (its values are the defaults) and checks them:
+/// unknown kernel, interpolation or drag names list the valid ones, -voidfrac_smooth_length
+/// must be >= 0 and -voidfrac_min in (0, 1).
+PetscErrorCode coupling_params_from_options(CouplingParams *p);
+
+} // namespace tumbler::coupling
