@@ -1,4 +1,5 @@
 #include "tumbler/app/simulation.hpp"
+#include "tumbler/app/fluid_checkpoint.hpp"
 #include "tumbler/config/error.hpp"
 #include "tumbler/io/atomic_file.hpp"
 #include "tumbler/io/checkpoint.hpp"
@@ -31,12 +32,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   PetscCall(monitor_.setup(r_, p_));
   PetscCall(log_monitor_.registered("Analysis monitors", "Monitor"));
   PetscCall(log_output_.registered("Output", "Output"));
-  if (coupled_) {
-    TUMBLER_CHECK_INPUT(r_.restart.empty() && r_.checkpoint_interval == 0.0,
-                        "-restart / -checkpoint_interval with -fluid navier_stokes: checkpoints of the coupled state (fluid velocity, pressure, previous eps) are not "
-                        "written yet; run without them or dry");
-    coupling::Coupling::request_fields(&p_);
-  }
+  if (coupled_) coupling::Coupling::request_fields(&p_);
   PetscCall(dem_.setup(comm, p_, r_.drum));
   if (coupled_) {
     PetscCall(fluid_.setup(comm, r_.drum, fp_, r_.gravity));
@@ -55,7 +51,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
 
   bool resume = false;
   if (!r_.restart.empty()) {
-    PetscCall(read_checkpoint(r_.restart));
+    PetscCall(read_checkpoint(r_.restart)); // with the fluid on, also its state and the grains' frozen fluid fields
     resume = true;
   } else if (!r_.particles_init.empty()) {
     io::ParticleTable t;
@@ -74,7 +70,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   } else {
     PetscCall(dem_.insert_random(r_.seed));
   }
-  if (coupled_) { // the grains see the fluid at rest (buoyancy included) from the first force evaluation on
+  if (coupled_ && !resume) { // the grains see the fluid at rest (buoyancy included) from the first force evaluation on
     PetscCall(coupling_.reset_grains());
     PetscCall(coupling_.deposit());
     PetscCall(coupling_.interpolate());
@@ -311,6 +307,10 @@ PetscErrorCode Simulation::write_checkpoint()
   PetscCall(w.add_attribute("run_dem_dt", p_.dt));
   PetscCall(w.add_attribute("run_time", time_of(step_)));
   PetscCall(dem_.write_state(&w));
+  if (coupled_) {
+    PetscCall(write_fluid_state(fluid_, &w));
+    PetscCall(fluid_.reset_preconditioners()); // the run restarted from here builds them afresh: so does this one
+  }
   PetscCall(w.write(comm_, r_.output_dir + "/checkpoint.h5"));
   PetscCall(log_output_.end());
   PetscFunctionReturn(0);
@@ -328,6 +328,8 @@ PetscErrorCode Simulation::read_checkpoint(const std::string &path)
   PetscCall(rd.read_attribute("run_dem_dt", &dt));
   TUMBLER_CHECK_INPUT(dt == p_.dt, "-restart: the checkpoint was written with -dem_dt %g s, this run has %g s", dt, p_.dt);
   PetscCall(dem_.read_state(rd));
+  if (coupled_) PetscCall(read_fluid_state(&fluid_, rd));
+  else TUMBLER_CHECK_INPUT(!rd.has_array("fluid_velocity_faces"), "-restart: the checkpoint holds a fluid state (written by a submerged run); this run is dry (-fluid none)");
   PetscCall(rd.close());
   step_     = step;
   // the settling phase of the original run fixes t = 0; the end time is counted from it

@@ -139,12 +139,21 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, &nullsp_));
   PetscCall(MatSetNullSpace(Ap_, nullsp_));
 
-  PetscCall(KSPCreate(comm, &kspm_));
+  PetscCall(create_solvers());
+  PetscCall(update_pressure_total());
+  PetscFunctionReturn(0);
+}
+
+// The two KSPs, configured from their prefixes; the operators are (re)assembled and handed to them.
+PetscErrorCode FluidSolver::create_solvers()
+{
+  PetscFunctionBeginUser;
+  PetscCall(KSPCreate(comm_, &kspm_));
   PetscCall(KSPSetOptionsPrefix(kspm_, "momentum_"));
   PetscCall(KSPSetType(kspm_, KSPGMRES));
   PetscCall(KSPSetTolerances(kspm_, 1e-10, 1e-50, PETSC_DEFAULT, 500));
   PetscCall(KSPSetInitialGuessNonzero(kspm_, PETSC_TRUE));
-  PetscCall(KSPCreate(comm, &kspp_));
+  PetscCall(KSPCreate(comm_, &kspp_));
   PetscCall(KSPSetOptionsPrefix(kspp_, "pressure_"));
   PetscCall(KSPSetType(kspp_, KSPCG));
   PC pc;
@@ -157,7 +166,6 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(assemble_pressure());
   PetscCall(KSPSetFromOptions(kspm_));
   PetscCall(KSPSetFromOptions(kspp_));
-  PetscCall(update_pressure_total());
   PetscFunctionReturn(0);
 }
 
@@ -252,6 +260,33 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
   PetscCheck(mn > 0.0 && mx <= 1.0 + 1e-12, comm_, PETSC_ERR_ARG_OUTOFRANGE, "fluid fraction out of range: min %g, max %g (allowed (0, 1])", (double)mn, (double)mx);
   PetscCall(refresh_coefficients());
   momentum_dirty_ = pressure_dirty_ = true;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode FluidSolver::restore_state(const State &st)
+{
+  PetscFunctionBeginUser;
+  PetscCall(VecCopy(st.velocity, U_));
+  PetscCall(VecCopy(st.dynamic_pressure, Pdyn_));
+  PetscCall(VecCopy(st.fluid_fraction, eps_old_));
+  PetscCall(VecCopy(st.fluid_fraction, eps_));
+  t_last_     = st.time;
+  omega_last_ = st.omega;
+  stepped_    = st.stepped;
+  PetscCall(refresh_coefficients());
+  momentum_dirty_ = pressure_dirty_ = true;
+  PetscCall(update_pressure_total());
+  PetscFunctionReturn(0);
+}
+
+// GAMG keeps its interpolation (and the state of its random eigenvalue estimates) across
+// set-ups; only new solvers are built exactly as those of a fresh run.
+PetscErrorCode FluidSolver::reset_preconditioners()
+{
+  PetscFunctionBeginUser;
+  PetscCall(KSPDestroy(&kspm_));
+  PetscCall(KSPDestroy(&kspp_));
+  PetscCall(create_solvers());
   PetscFunctionReturn(0);
 }
 

@@ -13,3 +13,8 @@ add_test(NAME app_solver_vs_analyze COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sol
 set_tests_properties(app_solver_vs_analyze PROPERTIES LABELS "regression" TIMEOUT 300)
 add_test(NAME app_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_check.sh $<TARGET_FILE:tumbler>)
 set_tests_properties(app_help PROPERTIES LABELS "regression" TIMEOUT 120)
+# submerged runs: restart bit for bit with the fluid on
+add_test(NAME app_coupled_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_restart_check.sh $<TARGET_FILE:tumbler> 1)
+add_test(NAME app_coupled_restart_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_restart_check.sh $<TARGET_FILE:tumbler> 2 ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+set_tests_properties(app_coupled_restart PROPERTIES LABELS "regression" TIMEOUT 300)
+set_tests_properties(app_coupled_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)

@@ -114,6 +114,24 @@ public:
   PetscErrorCode viscous_stress_divergence(Vec *out);
 
   const StepStats &stats() const { return stats_; }
+
+  /// What a restart needs to continue exactly: the staggered velocity, the dynamic pressure
+  /// p - rho g.(x - x_c) the projection increments, the fluid fraction of the last step (the
+  /// d(eps)/dt history) and the time and wall speed of the velocity field. The vectors are the
+  /// solver's own (read them, do not keep them).
+  struct State {
+    Vec    velocity = nullptr, dynamic_pressure = nullptr, fluid_fraction = nullptr;
+    double time = 0.0, omega = 0.0;
+    bool   stepped = false;
+  };
+  State state() const { return {U_, Pdyn_, eps_old_, t_last_, omega_last_, stepped_}; }
+  /// Sets the state (vectors copied, on dm_vector() / dm() / dm()); the next step continues as if
+  /// this solver had computed it.
+  PetscErrorCode restore_state(const State &s);
+  /// Drops what the solvers' preconditioners kept from earlier set-ups (GAMG reuses its
+  /// interpolation while the pressure matrix changes), so that the next step builds them afresh,
+  /// as a run restarted here does: a checkpoint calls it to make the restart exact.
+  PetscErrorCode reset_preconditioners();
   /// Continuity residual div(eps u) + d(eps)/dt per cell after the last step (on dm()) [1/s].
   Vec continuity_residual() const { return div_; }
   /// L2 (RMS over points) and max error of the velocity against @p exact over the velocity points that
@@ -153,6 +171,7 @@ private:
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
+  PetscErrorCode create_solvers();
   PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
   PetscErrorCode refresh_coefficients(); ///< ghosted eps and beta from the global vectors
   PetscErrorCode assemble_momentum();
