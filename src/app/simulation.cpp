@@ -7,6 +7,7 @@
 #include "tumbler/io/particle_csv.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace tumbler::app {
 
@@ -116,7 +117,7 @@ PetscErrorCode Simulation::cfd_step()
   PetscCall(coupling_.deposit());
   PetscCall(fluid_.step(t, omega_at(t + fp_.dt)));
   PetscCall(coupling_.interpolate());
-  times_.cfd += now() - t0;
+  if (step_ - step0_ >= r_.timing_warmup_steps) times_.cfd += now() - t0; // the CFD steps before the timed DEM steps
   PetscFunctionReturn(0);
 }
 
@@ -167,6 +168,7 @@ PetscErrorCode Simulation::run()
   }
   const double   run_t0 = now();
   const PetscInt64 step0 = step_;
+  step0_                 = step_;
   while (step_ < n_total_) {
     if (coupled_ && step_ % n_sub_ == 0) PetscCall(cfd_step());
     const double t0 = now();
@@ -290,11 +292,34 @@ PetscErrorCode Simulation::write_snapshot()
   PetscCall(log_output_.begin());
   PetscCall(dem_.local_table(&t));
   PetscCall(snapshots_.write(time_of(step_), (PetscInt)step_, t));
-  if (coupled_) PetscCall(fluid_.write_hdf5(r_.output_dir, (PetscInt)snapshots_written_, time_of(step_)));
-  ++snapshots_written_;
+  if (coupled_) PetscCall(write_fluid_snapshot());
   PetscCall(log_output_.end());
   PetscFunctionReturn(0);
 }
+// The fluid beside each particle snapshot (same number, same time), and run.xdmf: one temporal
+// collection whose every step holds both grids, so that ParaView opens grains and fluid as one series.
+PetscErrorCode Simulation::write_fluid_snapshot()
+{
+  PetscFunctionBeginUser;
+  const std::size_t last = snapshots_.count() - 1;
+  PetscCall(fluid_.write_hdf5(r_.output_dir, (PetscInt)snapshots_.file_number(last), time_of(step_)));
+  if (rank_ == 0) {
+    std::string x = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
+    x += "    <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < snapshots_.count(); ++k) {
+      char t[64];
+      std::snprintf(t, sizeof t, "%.17g", snapshots_.time_of(k));
+      x += "    <Grid Name=\"step\" GridType=\"Collection\" CollectionType=\"Spatial\">\n      <Time Value=\"" + std::string(t) + "\"/>\n";
+      x += snapshots_.grid_xml(k);
+      x += fluid_.xdmf_grid((PetscInt)snapshots_.file_number(k), snapshots_.time_of(k));
+      x += "    </Grid>\n";
+    }
+    x += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+    PetscCall(io::write_text_atomically(r_.output_dir + "/run.xdmf", x));
+  }
+  PetscFunctionReturn(0);
+}
+
 // A checkpoint holds the DEM state and where the run is; the time series and snapshots on
 // disk are resumed from the checkpoint's time (later rows are dropped).
 PetscErrorCode Simulation::write_checkpoint()

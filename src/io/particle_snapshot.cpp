@@ -74,38 +74,43 @@ std::string ParticleSnapshotWriter::xdmf_path() const
   return dir_ + "/" + base_ + ".xdmf";
 }
 
+std::string ParticleSnapshotWriter::grid_xml(std::size_t k) const
+{
+  const Entry &e = entries_[k];
+  std::string  x;
+  // Readers stumble on empty HDF5 datasets: a snapshot without grains stays out of the index.
+  if (e.n == 0) return x;
+  const std::string file = snapshot_name(e.index);
+  const std::string n    = std::to_string(e.n);
+  x += "      <Grid Name=\"" + xml_escape(file.substr(0, file.size() - 3)) + "\" GridType=\"Uniform\">\n";
+  x += "        <Time Value=\"" + format_double(e.time) + "\"/>\n";
+  x += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"/>\n";
+  x += "        <Geometry GeometryType=\"XYZ\">\n";
+  data_item(&x, file, "position", e.n, 3, "Float", 8);
+  x += "        </Geometry>\n";
+  struct {
+    const char *name, *kind, *type;
+    int         comps, precision;
+  } const attrs[] = {{"species", "Scalar", "Int", 1, 4},
+                     {"radius", "Scalar", "Float", 1, 8},
+                     {"id", "Scalar", "Int", 1, 8},
+                     {"velocity", "Vector", "Float", 3, 8},
+                     {"omega", "Vector", "Float", 3, 8}};
+  for (const auto &a : attrs) {
+    x += "        <Attribute Name=\"" + std::string(a.name) + "\" AttributeType=\"" + a.kind + "\" Center=\"Node\">\n";
+    data_item(&x, file, a.name, e.n, a.comps, a.type, a.precision);
+    x += "        </Attribute>\n";
+  }
+  x += "      </Grid>\n";
+  return x;
+}
+
 PetscErrorCode ParticleSnapshotWriter::write_xdmf() const
 {
   PetscFunctionBeginUser;
   std::string x = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
   x += "    <Grid Name=\"" + xml_escape(base_) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const Entry &e : entries_) {
-    // Readers stumble on empty HDF5 datasets: a snapshot without grains stays out of the index.
-    if (e.n == 0)
-      continue;
-    const std::string file = snapshot_name(e.index);
-    const std::string n    = std::to_string(e.n);
-    x += "      <Grid Name=\"" + xml_escape(file.substr(0, file.size() - 3)) + "\" GridType=\"Uniform\">\n";
-    x += "        <Time Value=\"" + format_double(e.time) + "\"/>\n";
-    x += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"/>\n";
-    x += "        <Geometry GeometryType=\"XYZ\">\n";
-    data_item(&x, file, "position", e.n, 3, "Float", 8);
-    x += "        </Geometry>\n";
-    struct {
-      const char *name, *kind, *type;
-      int         comps, precision;
-    } const attrs[] = {{"species", "Scalar", "Int", 1, 4},
-                       {"radius", "Scalar", "Float", 1, 8},
-                       {"id", "Scalar", "Int", 1, 8},
-                       {"velocity", "Vector", "Float", 3, 8},
-                       {"omega", "Vector", "Float", 3, 8}};
-    for (const auto &a : attrs) {
-      x += "        <Attribute Name=\"" + std::string(a.name) + "\" AttributeType=\"" + a.kind + "\" Center=\"Node\">\n";
-      data_item(&x, file, a.name, e.n, a.comps, a.type, a.precision);
-      x += "        </Attribute>\n";
-    }
-    x += "      </Grid>\n";
-  }
+  for (std::size_t k = 0; k < entries_.size(); ++k) x += grid_xml(k);
   x += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   PetscCall(write_text_atomically(xdmf_path(), x));
   PetscFunctionReturn(0);

@@ -18,3 +18,5 @@ add_test(NAME app_coupled_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupl
 add_test(NAME app_coupled_restart_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_restart_check.sh $<TARGET_FILE:tumbler> 2 ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_coupled_restart PROPERTIES LABELS "regression" TIMEOUT 300)
 set_tests_properties(app_coupled_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
+add_test(NAME app_coupled_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_outputs_check.sh $<TARGET_FILE:tumbler> ${Python3_EXECUTABLE})
+set_tests_properties(app_coupled_outputs PROPERTIES LABELS "regression" TIMEOUT 300)

@@ -17,7 +17,7 @@
 namespace tumbler::app {
 
 struct StageTimes {
-  double dem = 0, cfd = 0, setup = 0, total = 0; ///< monitors and output: their log phases
+  double dem = 0, cfd = 0, setup = 0, total = 0; ///< DEM steps and CFD steps after the warm-up; monitors and output: their log phases
 };
 
 class Simulation {
@@ -41,6 +41,7 @@ private:
   PetscErrorCode write_checkpoint();
   PetscErrorCode read_checkpoint(const std::string &path);
   PetscErrorCode write_snapshot();
+  PetscErrorCode write_fluid_snapshot();
   double         omega_at(double t) const;
   PetscErrorCode cfd_step();
 
@@ -54,7 +55,7 @@ private:
   coupling::CouplingParams cp_;
   fluid::FluidSolver fluid_;
   coupling::Coupling coupling_;
-  PetscInt64         n_sub_ = 1, snapshots_written_ = 0;
+  PetscInt64         n_sub_ = 1;
   Monitor            monitor_;
   MonitorRow         last_{};
   io::TimeSeriesCsv  series_;
@@ -63,7 +64,7 @@ private:
   StageTimes         times_;
   LogPhase           log_monitor_, log_output_;
   double             wall0_ = 0;
-  PetscInt64         steps_timed_ = 0;
+  PetscInt64         steps_timed_ = 0, step0_ = 0;
 };
 
 } // namespace tumbler::app

@@ -152,6 +152,8 @@ public:
   /// HDF5 snapshot dir/fluid_<index>.h5 (eps, u at cell centres, p) with fluid_<index>.xmf beside it;
   /// both written to a temporary name and renamed.
   PetscErrorCode write_hdf5(const std::string &dir, PetscInt index, double time);
+  /// The XDMF Grid element of snapshot @p index (what fluid_<index>.xmf wraps), for indices that list it.
+  std::string xdmf_grid(PetscInt index, double time) const;
   PetscErrorCode destroy();
 
 private:

@@ -41,6 +41,12 @@ public:
   std::string xdmf_path() const;
   /// Path of snapshot number @p index.
   std::string snapshot_path(std::size_t index) const;
+  /// File number and time of the k-th snapshot of the index (k < count()).
+  std::size_t file_number(std::size_t k) const { return entries_[k].index; }
+  double      time_of(std::size_t k) const { return entries_[k].time; }
+  /// The XDMF Grid element of the k-th snapshot ("" for a snapshot without grains), for
+  /// indices that list it beside other grids (a run's fluid).
+  std::string grid_xml(std::size_t k) const;
 
 private:
   struct Entry {
