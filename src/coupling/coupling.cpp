@@ -268,23 +268,37 @@ PetscErrorCode Coupling::smooth(Vec phi)
   PetscFunctionReturn(0);
 }
 
-// Every cell the local grains' stencils touch must lie in the window; if some rank's do not,
-// every rank rebuilds its window (collective), grown by a margin so that this stays rare.
-PetscErrorCode Coupling::check_window(const std::vector<PetscInt> &bbox)
+// Collective: every rank's window becomes its box of touched cells grown by a margin of two
+// cells (so that grains drift for many steps before the next rebuild).
+PetscErrorCode Coupling::rebuild_window(const std::vector<PetscInt> &bbox)
 {
   PetscFunctionBeginUser;
-  int need = !window_.contains(bbox.data(), bbox.data() + 3);
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_LOR, comm_));
-  if (need) {
-    PetscInt lo[3], hi[3];
-    for (int d = 0; d < 3; ++d) {
-      const bool empty = bbox[3 + d] <= bbox[d];
-      lo[d]            = empty ? 0 : bbox[d] - 2;
-      hi[d]            = empty ? 0 : bbox[3 + d] + 2;
-    }
-    PetscCall(window_.build(fluid_->dm(), fluid_->dm_vector(), lo, hi));
+  PetscInt lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    const bool empty = bbox[3 + d] <= bbox[d];
+    lo[d]            = empty ? 0 : bbox[d] - 2;
+    hi[d]            = empty ? 0 : bbox[3 + d] + 2;
   }
+  PetscCall(window_.build(fluid_->dm(), fluid_->dm_vector(), lo, hi));
   PetscFunctionReturn(0);
+}
+
+bool Coupling::in_window(const Stencil &st) const
+{
+  const PetscInt *lo = window_.lo(), *hi = window_.hi();
+  for (int a = 0; a < st.count; ++a)
+    for (int d = 0; d < 3; ++d)
+      if (st.ijk[a][d] < lo[d] || st.ijk[a][d] >= hi[d]) return false;
+  return true;
+}
+
+void Coupling::grow_box(const Stencil &st, std::vector<PetscInt> *bbox)
+{
+  for (int a = 0; a < st.count; ++a)
+    for (int d = 0; d < 3; ++d) {
+      (*bbox)[d]     = std::min((*bbox)[d], st.ijk[a][d]);
+      (*bbox)[3 + d] = std::max((*bbox)[3 + d], st.ijk[a][d] + 1);
+    }
 }
 
 // eps = 1 - phi with phi the solid fraction: cells above the packing bound 1 - eps_min are cut
@@ -334,50 +348,51 @@ PetscErrorCode Coupling::deposit()
   PetscCall(dem::swarm_get_view(sw, &s));
   PetscCall(get_extra(sw, &e));
   const PetscInt n = dem_->local_count();
-  // pass 1: the cells touched
-  std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
-  Stencil               sv, si;
-  auto                  grow = [&](const Stencil &st) {
-    for (int a = 0; a < st.count; ++a)
-      for (int d = 0; d < 3; ++d) {
-        bbox[d]     = std::min(bbox[d], st.ijk[a][d]);
-        bbox[3 + d] = std::max(bbox[3 + d], st.ijk[a][d] + 1);
-      }
-  };
-  for (PetscInt i = 0; i < n; ++i) {
-    stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
-    stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
-    remap(&sv);
-    remap(&si);
-    grow(sv);
-    grow(si);
-  }
-  if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
-  PetscCall(check_window(bbox));
-  // pass 2: volume and drag reaction into the window
-  const PetscInt      m = window_.size();
-  std::vector<double> wv((size_t)m, 0.0), wb((size_t)m, 0.0), wf((size_t)(3 * m), 0.0);
-  const double        T = (double)derived_.n_sub * dt_dem_;
-  for (PetscInt i = 0; i < n; ++i) {
-    stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
-    remap(&sv);
-    const double V = sphere_volume(s.radius[i]);
-    for (int a = 0; a < sv.count; ++a) wv[(size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2])] += sv.w[a] * V;
-    const double Kbar = e.A[i] / T;
-    if (Kbar > 0.0) {
+  const double   T = (double)derived_.n_sub * dt_dem_;
+  // One pass deposits into the window; a grain whose stencil leaves it (grains moved far since
+  // the window was built) only widens the box, and every rank then rebuilds and deposits again.
+  for (int attempt = 0;; ++attempt) {
+    const PetscInt m = window_.size();
+    wv_.assign((size_t)m, 0.0);
+    wb_.assign((size_t)m, 0.0);
+    wf_.assign((size_t)(3 * m), 0.0);
+    std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
+    int                   miss = !window_.built();
+    Stencil               sv, si;
+    for (PetscInt i = 0; i < n; ++i) {
+      stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
       stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
+      remap(&sv);
       remap(&si);
-      double src[3];
-      for (int d = 0; d < 3; ++d) {
-        const double Fbar = e.J[3 * i + d] / T;
-        src[d]            = p_.drag_implicit ? Kbar * e.u[3 * i + d] - Fbar : -Fbar;
+      grow_box(sv, &bbox);
+      grow_box(si, &bbox);
+      if (miss || !in_window(sv) || !in_window(si)) {
+        miss = 1;
+        continue;
       }
-      for (int a = 0; a < si.count; ++a) {
-        const size_t c = (size_t)window_.index(si.ijk[a][0], si.ijk[a][1], si.ijk[a][2]);
-        if (p_.drag_implicit) wb[c] += si.w[a] * Kbar;
-        for (int d = 0; d < 3; ++d) wf[3 * c + d] += si.w[a] * src[d];
+      const double V = sphere_volume(s.radius[i]);
+      for (int a = 0; a < sv.count; ++a) wv_[(size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2])] += sv.w[a] * V;
+      const double Kbar = e.A[i] / T;
+      if (Kbar > 0.0) {
+        double src[3];
+        for (int d = 0; d < 3; ++d) {
+          const double Fbar = e.J[3 * i + d] / T;
+          src[d]            = p_.drag_implicit ? Kbar * e.u[3 * i + d] - Fbar : -Fbar;
+        }
+        for (int a = 0; a < si.count; ++a) {
+          const size_t c = (size_t)window_.index(si.ijk[a][0], si.ijk[a][1], si.ijk[a][2]);
+          if (p_.drag_implicit) wb_[c] += si.w[a] * Kbar;
+          for (int d = 0; d < 3; ++d) wf_[3 * c + d] += si.w[a] * src[d];
+        }
       }
     }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &miss, 1, MPI_INT, MPI_LOR, comm_));
+    if (!miss) break;
+    PetscCheck(attempt == 0, comm_, PETSC_ERR_PLIB, "coupling window rebuilt but still missed cells");
+    if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
+    PetscCall(rebuild_window(bbox));
+  }
+  for (PetscInt i = 0; i < n; ++i) {
     e.A[i] = 0.0;
     for (int d = 0; d < 3; ++d) e.J[3 * i + d] = 0.0;
   }
@@ -385,9 +400,9 @@ PetscErrorCode Coupling::deposit()
   PetscCall(dem::swarm_restore_view(sw, &s));
   const double Vc = grid_.volume();
   for (Vec v : {vs_, beta_, f_}) PetscCall(VecSet(v, 0.0));
-  PetscCall(window_.add_to(wv, 1, vs_));
-  PetscCall(window_.add_to(wb, 1, beta_));
-  PetscCall(window_.add_to(wf, 3, f_));
+  PetscCall(window_.add_to(wv_, 1, vs_));
+  PetscCall(window_.add_to(wb_, 1, beta_));
+  PetscCall(window_.add_to(wf_, 3, f_));
   PetscCall(VecScale(beta_, 1.0 / Vc));
   PetscCall(VecScale(f_, 1.0 / Vc));
   // fluid fraction: 1 - solid fraction (smoothed), clamped to [eps_min, 1]
@@ -419,22 +434,21 @@ PetscErrorCode Coupling::interpolate()
   dem::SwarmView      s;
   PetscCall(dem::swarm_get_view(sw, &s));
   const PetscInt n = dem_->local_count();
-  { // the window of the last deposit holds these cells unless grains moved since: check
+  { // the window of the last deposit holds these cells unless grains moved since
     std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
+    int                   miss = !window_.built();
     Stencil               si;
     for (PetscInt i = 0; i < n; ++i) {
       stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
       remap(&si);
-      for (int a = 0; a < si.count; ++a)
-        for (int d = 0; d < 3; ++d) {
-          bbox[d]     = std::min(bbox[d], si.ijk[a][d]);
-          bbox[3 + d] = std::max(bbox[3 + d], si.ijk[a][d] + 1);
-        }
+      grow_box(si, &bbox);
+      miss = miss || !in_window(si);
     }
-    if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
-    PetscCall(dem::swarm_restore_view(sw, &s));
-    PetscCall(check_window(bbox));
-    PetscCall(dem::swarm_get_view(sw, &s));
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &miss, 1, MPI_INT, MPI_LOR, comm_));
+    if (miss) {
+      if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
+      PetscCall(rebuild_window(bbox));
+    }
   }
   PetscCall(window_.read_from(u, 3, &wu));
   PetscCall(window_.read_from(gp, 3, &wg));

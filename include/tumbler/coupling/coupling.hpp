@@ -119,7 +119,9 @@ private:
   PetscErrorCode build_smoother();
   PetscErrorCode smooth(Vec phi);
   PetscErrorCode clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped);
-  PetscErrorCode check_window(const std::vector<PetscInt> &bbox);
+  PetscErrorCode rebuild_window(const std::vector<PetscInt> &bbox);
+  bool           in_window(const Stencil &st) const;
+  static void    grow_box(const Stencil &st, std::vector<PetscInt> *bbox);
   void           remap(Stencil *s) const;
   PetscErrorCode checks(const DrumGeometry &drum, const double gravity[3]);
 
@@ -140,6 +142,7 @@ private:
   double                dt_dem_ = 0, rho_f_ = 0, mu_f_ = 0;
   CouplingStats         stats_;
   double                max_re_local_ = 0;
+  std::vector<double>   wv_, wb_, wf_; ///< window buffers of the deposit (kept: no allocation per step)
 };
 
 } // namespace tumbler::coupling
