@@ -20,3 +20,5 @@ set_tests_properties(app_coupled_restart PROPERTIES LABELS "regression" TIMEOUT 
 set_tests_properties(app_coupled_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_coupled_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_outputs_check.sh $<TARGET_FILE:tumbler> ${Python3_EXECUTABLE})
 set_tests_properties(app_coupled_outputs PROPERTIES LABELS "regression" TIMEOUT 300)
+add_test(NAME app_module_order COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/module_order.cmake)
+set_tests_properties(app_module_order PROPERTIES LABELS "unit")
