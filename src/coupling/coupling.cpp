@@ -12,7 +12,7 @@ namespace tumbler::coupling {
 namespace {
 
 struct ExtraFields {
-  double *u = nullptr, *fixed = nullptr, *eps = nullptr, *J = nullptr, *A = nullptr;
+  double *u = nullptr, *fixed = nullptr, *eps = nullptr, *J = nullptr, *A = nullptr, *xf = nullptr;
 };
 
 PetscErrorCode get_extra(DM sw, ExtraFields *e)
@@ -23,6 +23,7 @@ PetscErrorCode get_extra(DM sw, ExtraFields *e)
   PetscCall(DMSwarmGetField(sw, field::eps, nullptr, nullptr, (void **)&e->eps));
   PetscCall(DMSwarmGetField(sw, field::drag_impulse, nullptr, nullptr, (void **)&e->J));
   PetscCall(DMSwarmGetField(sw, field::drag_kdt, nullptr, nullptr, (void **)&e->A));
+  PetscCall(DMSwarmGetField(sw, field::frozen_at, nullptr, nullptr, (void **)&e->xf));
   PetscFunctionReturn(0);
 }
 
@@ -34,6 +35,7 @@ PetscErrorCode restore_extra(DM sw, ExtraFields *e)
   PetscCall(DMSwarmRestoreField(sw, field::eps, nullptr, nullptr, (void **)&e->eps));
   PetscCall(DMSwarmRestoreField(sw, field::drag_impulse, nullptr, nullptr, (void **)&e->J));
   PetscCall(DMSwarmRestoreField(sw, field::drag_kdt, nullptr, nullptr, (void **)&e->A));
+  PetscCall(DMSwarmRestoreField(sw, field::frozen_at, nullptr, nullptr, (void **)&e->xf));
   PetscFunctionReturn(0);
 }
 
@@ -58,7 +60,7 @@ double terminal_velocity(DragFn fn, double d, double rho_p, double rho_f, double
 void Coupling::request_fields(dem::DemParams *p)
 {
   for (auto f : {std::make_pair(field::fluid_velocity, 3), std::make_pair(field::fixed_force, 3), std::make_pair(field::eps, 1), std::make_pair(field::drag_impulse, 3),
-                 std::make_pair(field::drag_kdt, 1)}) {
+                 std::make_pair(field::drag_kdt, 1), std::make_pair(field::frozen_at, 3)}) {
     bool have = false;
     for (auto &e : p->extra_fields) have = have || e.first == f.first;
     if (!have) p->extra_fields.emplace_back(f.first, (PetscInt)f.second);
@@ -361,7 +363,7 @@ PetscErrorCode Coupling::deposit()
     Stencil               sv, si;
     for (PetscInt i = 0; i < n; ++i) {
       stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
-      stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
+      stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si); // where the grain read u_f: the exchange is exact
       remap(&sv);
       remap(&si);
       grow_box(sv, &bbox);
@@ -472,6 +474,7 @@ PetscErrorCode Coupling::interpolate()
     }
     const double V = sphere_volume(s.radius[i]);
     e.eps[i]       = std::max(p_.eps_min, std::min(1.0, ep));
+    for (int d = 0; d < 3; ++d) e.xf[3 * i + d] = s.x[3 * i + d];
     for (int d = 0; d < 3; ++d) {
       e.u[3 * i + d]     = uf[d];
       e.fixed[3 * i + d] = V * (-g[d] + t[d]);
@@ -518,11 +521,17 @@ PetscErrorCode Coupling::reset_grains()
   PetscInt    n;
   PetscCall(DMSwarmGetLocalSize(dem_->swarm(), &n));
   PetscCall(get_extra(dem_->swarm(), &e));
+  dem::SwarmView s;
+  PetscCall(dem::swarm_get_view(dem_->swarm(), &s));
   for (PetscInt i = 0; i < n; ++i) {
     e.eps[i] = 1.0;
     e.A[i]   = 0.0;
-    for (int d = 0; d < 3; ++d) e.u[3 * i + d] = e.fixed[3 * i + d] = e.J[3 * i + d] = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      e.u[3 * i + d] = e.fixed[3 * i + d] = e.J[3 * i + d] = 0.0;
+      e.xf[3 * i + d] = s.x[3 * i + d];
+    }
   }
+  PetscCall(dem::swarm_restore_view(dem_->swarm(), &s));
   PetscCall(restore_extra(dem_->swarm(), &e));
   PetscFunctionReturn(0);
 }

@@ -14,7 +14,8 @@
 ///
 /// Exchange over one CFD step of length T (N DEM sub-steps of dt): each grain accumulates its
 /// drag impulse J = sum K (u_f - v) dt and A = sum K dt. With Kbar = A/T and Fbar = J/T the
-/// fluid receives, spread with the interpolation weights w_c of the grain,
+/// fluid receives, spread with the interpolation weights w_c of the grain where it read u_f
+/// (the position at the last interpolate(), kept with the grain),
 ///   explicit: f_c = -sum w_c Fbar / V_c                         (exactly -J over the step)
 ///   implicit: beta_c = sum w_c Kbar / V_c, f_c = sum w_c (Kbar u_f - Fbar) / V_c,
 /// so that the fluid's source f - beta u equals -Fbar at the frozen field u_f and its -beta u
@@ -50,6 +51,7 @@ inline constexpr const char *fixed_force    = "cpl_fixed_force";    ///< real, 3
 inline constexpr const char *eps            = "cpl_eps";            ///< real, 1: fluid fraction at the grain [-]
 inline constexpr const char *drag_impulse   = "cpl_drag_impulse";   ///< real, 3: sum K (u_f - v) dt since the last deposit [N s]
 inline constexpr const char *drag_kdt       = "cpl_drag_kdt";       ///< real, 1: sum K dt since the last deposit [kg]
+inline constexpr const char *frozen_at      = "cpl_frozen_at";      ///< real, 3: where the grain was when u_f was read [m]
 } // namespace field
 
 /// Start-up numbers of the coupling (printed and written to summary.json).
