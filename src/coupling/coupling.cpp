@@ -162,48 +162,52 @@ PetscErrorCode Coupling::checks(const DrumGeometry &drum, const double gravity[3
   PetscFunctionReturn(0);
 }
 
+// Two maps of the section's cells. Volume (remap_vf_): a cell that may hold grains keeps its
+// share, even if the wall cuts it (the fluid keeps eps there); only cells wholly outside the drum,
+// where the fluid holds eps = 1, would give theirs to the nearest cell that may (no grain reaches them). Reading the
+// fluid (remap_, also where the drag reaction goes): from cells whose centre is inside the drum,
+// so that a grain at the wall reads the fluid next to it, not the inside of the wall.
 PetscErrorCode Coupling::build_remap()
 {
   PetscFunctionBeginUser;
   const PetscInt nx = grid_.n[0], ny = grid_.n[1];
   remap_.resize((size_t)(nx * ny));
+  remap_vf_.resize((size_t)(nx * ny));
   const bool   ib = fluid_->params().immersed_boundary;
   // the drum centre is the middle of the grid's box, the radius its half width
   const double cx = grid_.x0[0] + 0.5 * nx * grid_.h[0], cy = grid_.x0[1] + 0.5 * ny * grid_.h[1];
   const double R = 0.5 * nx * grid_.h[0], step = 0.25 * std::min(grid_.h[0], grid_.h[1]);
-  // a cell takes grains if its centre is inside the drum (the fluid keeps eps = 1 where r >= R)
-  // and it does not touch the box's side walls: where the drum touches the box, the rigid wall
-  // velocity crosses the box face, in on one cell and out on the next; with eps = 1 on both the
-  // two fluxes cancel, with different eps they would not, and the pure-Neumann pressure problem
-  // would lose its compatibility (a uniform divergence left everywhere after the projection)
-  auto inside = [&](PetscInt i, PetscInt j) {
-    if (i == 0 || j == 0 || i == nx - 1 || j == ny - 1) return false;
+  auto centre_inside = [&](PetscInt i, PetscInt j) {
+    if (!fluid_->holds_grains(i, j)) return false;
     const double x = grid_.x0[0] + (i + 0.5) * grid_.h[0] - cx, y = grid_.x0[1] + (j + 0.5) * grid_.h[1] - cy;
     return x * x + y * y < R * R;
   };
+  auto may_hold = [&](PetscInt i, PetscInt j) { return fluid_->holds_grains(i, j); };
+  auto walk = [&](PetscInt i, PetscInt j, auto ok) {
+    PetscInt ti = i, tj = j;
+    double   x = grid_.x0[0] + (i + 0.5) * grid_.h[0], y = grid_.x0[1] + (j + 0.5) * grid_.h[1];
+    for (int it = 0; it < 100000 && !ok(ti, tj); ++it) {
+      const double dx = x - cx, dy = y - cy, r = std::sqrt(dx * dx + dy * dy);
+      x -= step * dx / r;
+      y -= step * dy / r;
+      ti = grid_.cell_of(0, x);
+      tj = grid_.cell_of(1, y);
+    }
+    return ti + nx * tj;
+  };
   for (PetscInt j = 0; j < ny; ++j)
     for (PetscInt i = 0; i < nx; ++i) {
-      PetscInt ti = i, tj = j;
-      if (ib) {
-        double x = grid_.x0[0] + (i + 0.5) * grid_.h[0], y = grid_.x0[1] + (j + 0.5) * grid_.h[1];
-        for (int it = 0; it < 100000 && !inside(ti, tj); ++it) {
-          const double dx = x - cx, dy = y - cy, r = std::sqrt(dx * dx + dy * dy);
-          x -= step * dx / r;
-          y -= step * dy / r;
-          ti = grid_.cell_of(0, x);
-          tj = grid_.cell_of(1, y);
-        }
-      }
-      remap_[(size_t)(i + nx * j)] = ti + nx * tj;
+      remap_[(size_t)(i + nx * j)]    = ib ? walk(i, j, centre_inside) : i + nx * j;
+      remap_vf_[(size_t)(i + nx * j)] = ib ? walk(i, j, may_hold) : i + nx * j;
     }
   PetscFunctionReturn(0);
 }
 
-void Coupling::remap(Stencil *s) const
+void Coupling::remap(Stencil *s, const std::vector<PetscInt> &table) const
 {
   const PetscInt nx = grid_.n[0];
   for (int a = 0; a < s->count; ++a) {
-    const PetscInt t = remap_[(size_t)(s->ijk[a][0] + nx * s->ijk[a][1])];
+    const PetscInt t = table[(size_t)(s->ijk[a][0] + nx * s->ijk[a][1])];
     s->ijk[a][0]     = t % nx;
     s->ijk[a][1]     = t / nx;
   }
@@ -221,7 +225,7 @@ PetscErrorCode Coupling::build_smoother()
   PetscCall(DMDAGetCorners(da, &xs, &ys, &zs, &xm, &ym, &zm));
   const PetscInt nx = grid_.n[0], ny = grid_.n[1], nz = grid_.n[2];
   const double   L2 = p_.smooth_length * p_.smooth_length;
-  auto           in = [&](PetscInt i, PetscInt j) { return remap_[(size_t)(i + nx * j)] == i + nx * j; };
+  auto           in = [&](PetscInt i, PetscInt j) { return remap_vf_[(size_t)(i + nx * j)] == i + nx * j; };
   for (PetscInt k = zs; k < zs + zm; ++k)
     for (PetscInt j = ys; j < ys + ym; ++j)
       for (PetscInt i = xs; i < xs + xm; ++i) {
@@ -364,8 +368,8 @@ PetscErrorCode Coupling::deposit()
     for (PetscInt i = 0; i < n; ++i) {
       stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
       stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si); // where the grain read u_f: the exchange is exact
-      remap(&sv);
-      remap(&si);
+      remap(&sv, remap_vf_);
+      remap(&si, remap_);
       grow_box(sv, &bbox);
       grow_box(si, &bbox);
       if (miss || !in_window(sv) || !in_window(si)) {
@@ -442,7 +446,7 @@ PetscErrorCode Coupling::interpolate()
     Stencil               si;
     for (PetscInt i = 0; i < n; ++i) {
       stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
-      remap(&si);
+      remap(&si, remap_);
       grow_box(si, &bbox);
       miss = miss || !in_window(si);
     }
@@ -461,7 +465,7 @@ PetscErrorCode Coupling::interpolate()
   Stencil si;
   for (PetscInt i = 0; i < n; ++i) {
     stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
-    remap(&si);
+    remap(&si, remap_);
     double uf[3] = {0, 0, 0}, g[3] = {0, 0, 0}, t[3] = {0, 0, 0}, ep = 0.0;
     for (int a = 0; a < si.count; ++a) {
       const size_t c = (size_t)window_.index(si.ijk[a][0], si.ijk[a][1], si.ijk[a][2]);

@@ -21,6 +21,15 @@ void FluidSolver::position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3
 
 void FluidSolver::cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const { position(-1, i, j, k, x); }
 
+bool FluidSolver::holds_grains(PetscInt i, PetscInt j) const
+{
+  if (!p_.immersed_boundary) return true;
+  // the point of the cell's section nearest the axis
+  const double xl = x0_[0] + i * h_[0], yl = x0_[1] + j * h_[1];
+  const double px = std::min(std::max(drum_.cx, xl), xl + h_[0]), py = std::min(std::max(drum_.cy, yl), yl + h_[1]);
+  return (px - drum_.cx) * (px - drum_.cx) + (py - drum_.cy) * (py - drum_.cy) < drum_.radius * drum_.radius;
+}
+
 bool FluidSolver::in_fluid(double x, double y) const
 {
   if (!p_.immersed_boundary) return true;
@@ -240,17 +249,16 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
 {
   PetscFunctionBeginUser;
   PetscCall(VecCopy(eps, eps_));
-  if (p_.immersed_boundary) { // the solid outside the drum holds no grains: eps = 1 there keeps the wall fluxes balanced
+  if (p_.immersed_boundary) {
+    // eps = 1 where no grain can be: cells wholly outside the drum. Cells cut by the wall keep the
+    // grains' share: grains there move with the wall, so their d(eps)/dt is what the solid velocity
+    // carries and the projection stays consistent.
     PetscScalar ***e;
     PetscCall(DMDAVecGetArray(da_s_, eps_, &e));
     for (PetscInt k = zs_; k < zs_ + zm_; ++k)
       for (PetscInt j = ys_; j < ys_ + ym_; ++j)
-        for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
-          double x[3];
-          cell_centre(i, j, k, x);
-          const double r2 = (x[0] - drum_.cx) * (x[0] - drum_.cx) + (x[1] - drum_.cy) * (x[1] - drum_.cy);
-          if (r2 >= drum_.radius * drum_.radius) e[k][j][i] = 1.0;
-        }
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+          if (!holds_grains(i, j)) e[k][j][i] = 1.0;
     PetscCall(DMDAVecRestoreArray(da_s_, eps_, &e));
   }
   if (!stepped_) PetscCall(VecCopy(eps_, eps_old_)); // before the first step there is no history: no d(eps)/dt (eps_: with the cells outside the drum at 1)

@@ -68,7 +68,12 @@ PetscErrorCode FluidSolver::divergence(Vec U, Vec div, double t, double omega)
           P[c] += 1;
           M[c] -= 1;
           const double e0 = eps[k][j][i], ep = eps[P[2]][P[1]][P[0]], em = eps[M[2]][M[1]][M[0]];
-          s += (0.5 * (e0 + ep) * u[k][j][i][c] - 0.5 * (e0 + em) * u[M[2]][M[1]][M[0]][c]) / h_[c];
+          // The box's side walls lie in the rotating solid (the drum touches them at four points):
+          // its rigid velocity crosses them in on one cell and out on the next, which cancels only
+          // with one fluid fraction along the wall, so the wall faces take eps = 1.
+          const bool   side = p_.immersed_boundary && c < 2;
+          const double fp = side && P[c] >= n_[c] ? 1.0 : 0.5 * (e0 + ep), fm = side && M[c] < 0 ? 1.0 : 0.5 * (e0 + em);
+          s += (fp * u[k][j][i][c] - fm * u[M[2]][M[1]][M[0]][c]) / h_[c];
         }
         dv[k][j][i] = s;
       }

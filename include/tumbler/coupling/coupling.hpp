@@ -25,9 +25,10 @@
 /// Ranks: each rank deposits and interpolates its own grains through a GridWindow (a box of
 /// fluid cells around its grains with a VecScatter to the DMDA global vectors), so the DEM's
 /// slabs and the fluid's section split need not agree, and the result does not depend on how
-/// many ranks there are beyond the order of the sums. Cells whose centre lies outside the drum
-/// hold no fluid unknowns (the fluid keeps eps = 1 there): a grain's share of such a cell is
-/// moved to the nearest cell inside, so that no volume or momentum is lost at the wall.
+/// many ranks there are beyond the order of the sums. Cells cut by the wall keep the grains'
+/// volume (moving with the wall, it is carried consistently with the solid velocity), so no
+/// volume is moved or lost. The fluid is read, and the drag reaction
+/// given back, at cells whose centre is inside the drum.
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
@@ -124,7 +125,7 @@ private:
   PetscErrorCode rebuild_window(const std::vector<PetscInt> &bbox);
   bool           in_window(const Stencil &st) const;
   static void    grow_box(const Stencil &st, std::vector<PetscInt> *bbox);
-  void           remap(Stencil *s) const;
+  void           remap(Stencil *s, const std::vector<PetscInt> &table) const;
   PetscErrorCode checks(const DrumGeometry &drum, const double gravity[3]);
 
   MPI_Comm              comm_ = MPI_COMM_NULL;
@@ -134,7 +135,8 @@ private:
   dem::DemSolver       *dem_   = nullptr;
   DragLaw               law_;
   CellGrid              grid_;
-  std::vector<PetscInt> remap_; ///< per section cell (i + nx j): the section cell that takes its share (itself inside the drum)
+  std::vector<PetscInt> remap_;    ///< per section cell (i + nx j): the cell read instead (itself if its centre is inside the drum)
+  std::vector<PetscInt> remap_vf_; ///< per section cell: the cell that takes its grain volume (itself if it may hold grains)
   GridWindow            window_;
   Vec                   vs_ = nullptr, eps_ = nullptr, beta_ = nullptr, f_ = nullptr;
   Mat                   Asmooth_ = nullptr;

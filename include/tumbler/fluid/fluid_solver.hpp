@@ -38,8 +38,10 @@
 ///   symmetric field) and pressure 2.2-2.4; Taylor-Couette between two immersed cylinders 1.4-2.0
 ///   pairwise, 1.7 over a factor 4 in h. Solid-body rotation is reproduced exactly.
 ///   viscous_stress_divergence: 1.94-1.98 (max norm, off the box walls) on three plane waves.
-/// - Cells outside the drum hold eps = 1 (set_fluid_fraction enforces it) so that the fluxes of
-///   the moving solid through the box walls balance.
+/// - Cells wholly outside the drum hold eps = 1 (set_fluid_fraction enforces it: no grain reaches
+///   them); cells cut by the wall keep the fluid fraction they are given. The box's side walls lie
+///   in the rotating solid: their faces take eps = 1 in div(eps u), so that the rigid velocity's
+///   fluxes through them balance whatever the grains in the cells beside them.
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/fluid/fluid_params.hpp"
@@ -143,6 +145,9 @@ public:
   PetscErrorCode fluid_volume(double *vol);
   /// True if the point (x, y) lies in the fluid region (inside the drum, outside the core).
   bool in_fluid(double x, double y) const;
+  /// True if section cell (i, j) may hold grains (its fluid fraction is kept): part of it lies
+  /// inside the drum. Always true without the wall.
+  bool holds_grains(PetscInt i, PetscInt j) const;
   /// Cell centre of global cell (i, j, k) [m].
   void cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
   void grid_size(PetscInt n[3]) const { n[0] = n_[0]; n[1] = n_[1]; n[2] = n_[2]; }
