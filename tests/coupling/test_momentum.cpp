@@ -1,0 +1,219 @@
+// The drag exchange conserves momentum. Grains (18, 1 mm glass) are launched at ~2 cm/s through
+// water at rest, gravity 0, immersed boundary off and the cluster far from the box walls (no
+// wall, no remap, no clamp in the way). Over one CFD step of length T = n_sub dt_DEM the grains
+// receive the drag impulse sum_i J_i (coupling::field::drag_impulse, summed over grains and
+// ranks and read before the next deposit resets it); the next deposit hands the fluid
+// (Coupling::reaction_force f and reaction_beta beta, per cell, on the fluid's DMDAs):
+//   explicit (CouplingParams::drag_implicit = false): f_c = -sum_i w_ci J_i / (T V_c), so
+//     sum_c f_c V_c T = -sum_i J_i                                 (exactly, to round-off)
+//   implicit: beta_c = sum_i w_ci Kbar_i / V_c, f_c = sum_i w_ci (Kbar_i u_f,i - J_i/T) / V_c,
+//     and with u_c the frozen cell velocity the grains saw (u_f,i = sum_c w_ci u_c: the cell
+//     value, or its trilinear interpolation),
+//     sum_c (f_c - beta_c u_c) V_c T = -sum_i J_i                  (exactly, to round-off)
+// Both are asserted to 1e-12 relative (round-off of a few hundred additions; measured ~1e-16),
+// at the first four exchanges: explicit with the cell and the trilinear interpolation kernels,
+// implicit with the cell kernel. Implicit with the trilinear kernel is a test case of its own: it
+// fails at the time of writing (see there).
+// This is the exchange at the level of cells. The fluid applies f and beta on its faces, each
+// face taking the mean of its two cells, so what the fluid's momentum finally receives is the
+// same total only up to the faces lost on the box walls (none here: the cluster is far inside).
+//
+// The implicit fluid sees f - beta u^{n+1}, not f - beta u_c: the exchange it actually makes
+// differs from -sum J by sum_c beta_c (u_c - u_c^{n+1}) V_c T, first order in T (coupling.hpp) as
+// long as u^{n+1} - u_c is the fluid's response to the step's forcing. The test measures that
+// defect e = |sum_c (f_c - beta_c u^{n+1}_c) V_c T + sum J| / |sum J| at the first exchange (fluid
+// at rest, grains at their launch speed: the same physical state whatever T) for T = 1, 0.5 and
+// 0.25 ms (dt_DEM = 50 us fixed, n_sub 20, 10, 5) and asserts the observed order
+// log(e1/e2)/log 2 > 0.8 for both halvings with the fluid's d(eps)/dt term off (measured 0.99,
+// e = 7.9e-3, 4.0e-3, 2.0e-3). With the defaults (divided kernel, d(eps)/dt on) it reports, not
+// asserts: at the first exchange e = 0.48, 0.96, 1.9 (order -1), because a part of the divided
+// kernel that crosses a cell face moves its volume at once, d(eps)/dt ~ 1/T drives a fluid
+// velocity ~ 1/T that the grains never saw (the sharp-kernel d(eps)/dt problem of DESIGN.md,
+// section 2); at t = 4 ms, where no part crosses in that step, e is first order again.
+#include <catch2/catch.hpp>
+
+#include "coupling_test_util.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace tumbler;
+
+namespace {
+
+constexpr double d = 1e-3;
+
+struct Exchange {
+  double J[3];       ///< sum of the grains' impulses over the sub-cycle [N s]
+  double frozen[3];  ///< sum_c (f_c [- beta_c u_c]) V_c T with the frozen u_c
+  double next[3];    ///< sum_c (f_c - beta_c u^{n+1}_c) V_c T (implicit only)
+};
+
+double rel(const double a[3], const double J[3])
+{
+  const double e = std::sqrt((a[0] + J[0]) * (a[0] + J[0]) + (a[1] + J[1]) * (a[1] + J[1]) + (a[2] + J[2]) * (a[2] + J[2]));
+  return e / std::sqrt(J[0] * J[0] + J[1] * J[1] + J[2] * J[2]);
+}
+
+/// Runs @p steps CFD steps and returns the exchange of each step after the first sub-cycle.
+std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double dt_cfd, int steps, bool deps_dt = true)
+{
+  DrumGeometry drum;
+  drum.radius = 0.008;
+  drum.length = 0.008;
+  drum.rpm    = 0.0;
+  dem::DemParams dp;
+  dp.species        = {dem::Species{2500.0, d, 0}};
+  dp.material.young = 5e6;
+  dp.dt             = 5e-5;
+  dp.gravity[0] = dp.gravity[1] = dp.gravity[2] = 0.0;
+  fluid::FluidParams fp;
+  fp.density           = 1000.0;
+  fp.viscosity         = 1e-3;
+  fp.cell              = 2e-3;
+  fp.dt                = dt_cfd;
+  fp.immersed_boundary = false;
+  fp.deps_dt           = deps_dt;
+  coupling::CouplingParams cp;
+  cp.drag_name          = "gidaspow";
+  cp.drag_implicit      = implicit;
+  cp.interpolation      = interp;
+  cp.interpolation_name = interp == coupling::Interpolation::cell ? "cell" : "trilinear";
+  cpltest::Rig rig;
+  REQUIRE(rig.setup(PETSC_COMM_WORLD, dp, fp, cp, drum) == 0);
+  io::ParticleTable t;
+  int               rank;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (rank == 0) { // a 3 x 3 x 2 cluster, 1.3 d apart, off the cell faces, launched at ~(2, -1, 0.5) cm/s
+    std::int64_t id = 0;
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) {
+          const double x[3] = {0.00031 + 1.3 * d * (i - 1), -0.00023 + 1.3 * d * (j - 1), 0.5 * drum.length + 0.00017 + 1.3 * d * (k - 0.5)};
+          const double v[3] = {0.02 + 1e-3 * std::sin(1.0 + id), -0.01 + 1e-3 * std::cos(2.0 * id), 0.005 + 1e-3 * std::sin(3.0 * id)};
+          t.id.push_back(id++);
+          t.species.push_back(0);
+          t.radius.push_back(0.5 * d);
+          for (int c = 0; c < 3; ++c) {
+            t.x.push_back(x[c]);
+            t.v.push_back(v[c]);
+            t.w.push_back(0.0);
+          }
+        }
+  }
+  REQUIRE(rig.dem.add(t) == 0);
+  REQUIRE(rig.start() == 0);
+  double h[3];
+  rig.fluid.spacing(h);
+  const double Vc = h[0] * h[1] * h[2], T = rig.cpl.derived().n_sub * dp.dt;
+  Vec          uc, tmp;
+  REQUIRE(DMCreateGlobalVector(rig.fluid.dm_vector(), &uc) == 0);
+  REQUIRE(VecDuplicate(uc, &tmp) == 0);
+  // sum_c (f_c - beta_c u_c) V_c T per component (beta = nullptr: the explicit sum_c f_c V_c T)
+  auto exchange = [&](Vec beta, Vec u, double out[3]) {
+    REQUIRE(VecCopy(rig.cpl.reaction_force(), tmp) == 0);
+    if (beta) {
+      PetscInt           n;
+      PetscScalar       *a;
+      const PetscScalar *b, *uu;
+      REQUIRE(VecGetLocalSize(tmp, &n) == 0);
+      REQUIRE(VecGetArray(tmp, &a) == 0);
+      REQUIRE(VecGetArrayRead(beta, &b) == 0);
+      REQUIRE(VecGetArrayRead(u, &uu) == 0);
+      for (PetscInt q = 0; q < n; ++q) a[q] -= b[q / 3] * uu[q]; // same cells, 3 components per cell on dm_vector()
+      REQUIRE(VecRestoreArrayRead(u, &uu) == 0);
+      REQUIRE(VecRestoreArrayRead(beta, &b) == 0);
+      REQUIRE(VecRestoreArray(tmp, &a) == 0);
+    }
+    REQUIRE(cpltest::sum_components(tmp, 3, out) == 0);
+    for (int c = 0; c < 3; ++c) out[c] *= Vc * T;
+  };
+  std::vector<Exchange> ex;
+  for (int s = 0; s <= steps; ++s) {
+    Exchange e{};
+    REQUIRE(cpltest::sum_grain_field(rig, coupling::field::drag_impulse, 3, e.J) == 0); // before the deposit resets it
+    Vec u;
+    REQUIRE(rig.fluid.cell_velocity(&u) == 0); // the field the grains saw (interpolated after the last step)
+    REQUIRE(VecCopy(u, uc) == 0);
+    REQUIRE(rig.cpl.deposit() == 0);
+    if (s > 0) exchange(implicit ? rig.cpl.reaction_beta() : nullptr, uc, e.frozen);
+    REQUIRE(rig.fluid.step(s * fp.dt, 0.0) == 0);
+    if (s > 0 && implicit) {
+      REQUIRE(rig.fluid.cell_velocity(&u) == 0);
+      exchange(rig.cpl.reaction_beta(), u, e.next);
+    }
+    if (s > 0) ex.push_back(e);
+    REQUIRE(rig.cpl.interpolate() == 0);
+    for (PetscInt k = 0; k < rig.cpl.derived().n_sub; ++k) REQUIRE(rig.dem.step(0.0) == 0);
+  }
+  REQUIRE(VecDestroy(&uc) == 0);
+  REQUIRE(VecDestroy(&tmp) == 0);
+  REQUIRE(rig.destroy() == 0);
+  return ex;
+}
+
+} // namespace
+
+static void conservation(bool implicit, coupling::Interpolation interp)
+{
+  int size;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  const auto ex = run(implicit, interp, 1e-3, 4);
+  for (size_t s = 0; s < ex.size(); ++s) {
+    const double e = rel(ex[s].frozen, ex[s].J);
+    PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s exchange, %-9s interpolation, exchange %zu: sum J = (%.6e, %.6e, %.6e) N s, |sum_c (f_c%s) V_c T + sum J| / |sum J| = %.2e\n", size,
+                implicit ? "implicit" : "explicit", interp == coupling::Interpolation::cell ? "cell" : "trilinear", s + 1, ex[s].J[0], ex[s].J[1], ex[s].J[2],
+                implicit ? " - beta_c u_c" : "", e);
+    CHECK(std::sqrt(ex[s].J[0] * ex[s].J[0] + ex[s].J[1] * ex[s].J[1]) > 1e-9); // the grains did feel a drag
+    CHECK(e < 1e-12);
+  }
+}
+
+TEST_CASE("the drag exchange conserves momentum to round-off", "[verification]")
+{
+  conservation(false, coupling::Interpolation::cell);
+  conservation(false, coupling::Interpolation::trilinear);
+  conservation(true, coupling::Interpolation::cell);
+}
+
+// Fails at the time of writing (reported): deposit() spreads the implicit reaction with the
+// interpolation weights of the grain's position after the sub-steps, while u_f was interpolated
+// with the weights of its position before them, so sum_c (f_c - beta_c u_c) V_c T + sum J =
+// sum_i Kbar_i (u(x_i at interpolate) - u(x_i at deposit)) T: 2.9e-4, 3.5e-6, 5.2e-6 of |sum J| at
+// exchanges 2-4 here (exchange 1 is exact because u_c = 0 then). Grains held in place through
+// the same sub-cycles (cpltest::hold_grains_subcycle) give 7e-17 to 3e-16. The cell kernel has the
+// same defect whenever a grain changes cell within a sub-cycle (none does in this scene).
+TEST_CASE("the implicit exchange with trilinear interpolation is exact at the frozen field", "[verification]")
+{
+  conservation(true, coupling::Interpolation::trilinear);
+}
+
+TEST_CASE("the implicit exchange's defect at the new velocity is first order in the CFD step", "[verification]")
+{
+  int size;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  // asserted: the exchange's own lag, d(eps)/dt off, first exchange; reported: the defaults
+  // (divided kernel, d(eps)/dt on), at the first exchange and at t = 4 ms
+  struct Case {
+    const char *what;
+    bool        deps;
+    double      t0;
+    bool        assert_order;
+  };
+  for (const Case &c : {Case{"d(eps)/dt off, first exchange", false, 0.0, true}, Case{"defaults, first exchange", true, 0.0, false}, Case{"defaults, exchange at t = 4 ms", true, 4e-3, false}}) {
+    std::vector<double> e;
+    for (double dt : {1e-3, 5e-4, 2.5e-4}) {
+      const int  n  = c.t0 > 0 ? (int)std::lround(c.t0 / dt) : 1;
+      const auto ex = run(true, coupling::Interpolation::cell, dt, n, c.deps);
+      e.push_back(rel(ex.back().next, ex.back().J));
+      PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s, CFD step %.2e s: defect |sum_c (f_c - beta_c u^{n+1}_c) V_c T + sum J| / |sum J| = %.4e (at the frozen u_c: %.1e)\n", size, c.what, dt,
+                  e.back(), rel(ex.back().frozen, ex.back().J));
+      CHECK(rel(ex.back().frozen, ex.back().J) < 1e-12);
+    }
+    for (size_t k = 1; k < e.size(); ++k) {
+      const double order = std::log(e[k - 1] / e[k]) / std::log(2.0);
+      PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s: observed order of the defect, halving %zu: %.3f%s\n", size, c.what, k, order, c.assert_order ? "" : " (reported, not asserted)");
+      if (c.assert_order) CHECK(order > 0.8);
+    }
+  }
+}
