@@ -20,5 +20,8 @@ set_tests_properties(app_coupled_restart PROPERTIES LABELS "regression" TIMEOUT 
 set_tests_properties(app_coupled_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_coupled_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_outputs_check.sh $<TARGET_FILE:tumbler> ${Python3_EXECUTABLE})
 set_tests_properties(app_coupled_outputs PROPERTIES LABELS "regression" TIMEOUT 300)
+# submerged runs: the demo submerged drum agrees on 1 and 2 ranks within chaos-grown round-off
+add_test(NAME app_coupled_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_ranks_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE} ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+set_tests_properties(app_coupled_ranks PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 600)
 add_test(NAME app_module_order COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/module_order.cmake)
 set_tests_properties(app_module_order PROPERTIES LABELS "unit")

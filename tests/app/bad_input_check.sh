@@ -31,5 +31,18 @@ expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,1,0.001,0.05,0,0.005,0,0,0\n' > "$d/outside.csv"
 expect "grain in data row 2 has its centre outside the drum" -particles_init "$d/outside.csv"
+# Submerged runs (-fluid navier_stokes, the default small drum): the coupling's options, read in
+# src/coupling/coupling_params.cpp, and its start-up checks in Coupling::checks (src/coupling/coupling.cpp).
+fl=(-fluid navier_stokes)
+expect "-drag_type: unknown drag law 'stokes'; valid choices: gidaspow, gidaspow_cfdem, schiller_naumann, di_felice, beetstra" "${fl[@]}" -drag_type stokes
+expect "-voidfrac_type: unknown void-fraction kernel 'gauss'; valid choices: centre, trilinear, divided" "${fl[@]}" -voidfrac_type gauss
+expect "-coupling_interpolation: unknown interpolation 'spline'; valid choices: cell, trilinear" "${fl[@]}" -coupling_interpolation spline
+expect "-fluid_dt = 0.00101 s is not an integer multiple of -dem_dt = 5e-05 s (ratio 20.2)" "${fl[@]}" -fluid_dt 1.01e-3
+expect "use -fluid_dt = 20 x -dem_dt = 0.001 s" "${fl[@]}" -fluid_dt 1.01e-3
+expect "-fluid_dt = 2e-05 s is not an integer multiple of -dem_dt = 5e-05 s" "${fl[@]}" -fluid_dt 2e-5
+expect "-fluid_cell: the CFD cell (0.00125 m along its shortest side) is smaller than the largest grain (d = 0.002 m)" "${fl[@]}" -fluid_cell 0.00125
+expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${fl[@]}" -voidfrac_smooth_length -1
+expect "-voidfrac_min = 0. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 0
+expect "-voidfrac_min = 1. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 1
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
