@@ -2,7 +2,10 @@
 // own lone-sphere terminal velocity, (rho_p - rho_f) V g = K(v) v. The fluid the grain drags
 // along (the undisturbed-velocity error of unresolved CFD-DEM) makes it fall faster than that
 // on coarse-enough grids too; the test measures by how much for cells of 2, 3 and 4 d, with and
-// without smoothing, and asserts 3 % at 3 d and more (1 mm glass in water, Re_p ~ 150).
+// without smoothing, for the cell and trilinear interpolations, and asserts 3 % at 3 d and more
+// (1 mm glass in water, Re_p ~ 150). Measured (Schiller-Naumann): cell 3.3 / 1.6 / 0.9 % at 2 / 3 / 4 d,
+// trilinear 0.6 / 0.3 / 0.3 %: the trilinear read averages over the grain's neighbours, which it
+// disturbs less than its own cell.
 #include <catch2/catch.hpp>
 
 #include "coupling_test_util.hpp"
@@ -18,7 +21,7 @@ struct Result {
   double v_end, v_law, eps_at_grain;
 };
 
-Result settle(double cell_over_d, double smooth_over_d, const char *drag)
+Result settle(double cell_over_d, double smooth_over_d, const char *drag, coupling::Interpolation interp)
 {
   const double d = 1e-3, rho_p = 2500, rho_f = 1000, mu = 1e-3, g = 9.81;
   DrumGeometry drum;
@@ -36,6 +39,7 @@ Result settle(double cell_over_d, double smooth_over_d, const char *drag)
   fp.dt        = 1e-3;
   coupling::CouplingParams cp;
   cp.drag_name     = drag;
+  cp.interpolation = interp;
   cp.smooth_length = smooth_over_d * d;
   cpltest::Rig rig;
   REQUIRE(rig.setup(PETSC_COMM_WORLD, dp, fp, cp, drum) == 0);
@@ -86,13 +90,20 @@ Result settle(double cell_over_d, double smooth_over_d, const char *drag)
 
 TEST_CASE("a lone sphere settles at the drag law's terminal velocity", "[verification]")
 {
-  for (const char *drag : {"schiller_naumann", "gidaspow_cfdem"})
+  using coupling::Interpolation;
+  struct Run {
+    const char   *drag;
+    Interpolation interp;
+    const char   *name;
+  };
+  for (const Run &run : {Run{"schiller_naumann", Interpolation::cell, "cell"}, Run{"schiller_naumann", Interpolation::trilinear, "trilinear"},
+                         Run{"gidaspow_cfdem", Interpolation::trilinear, "trilinear"}})
     for (double c : {2.0, 3.0, 4.0})
       for (double sm : {0.0, 1.0}) {
-        const Result r   = settle(c, sm, drag);
+        const Result r   = settle(c, sm, run.drag, run.interp);
         const double err = r.v_end / r.v_law - 1.0;
-        PetscPrintf(PETSC_COMM_WORLD, "%-16s cell %.0f d, smoothing %.0f d: v = %.5f m/s, law's lone sphere %.5f m/s, error %+.2f %%, eps at the grain %.4f\n", drag, c, sm,
-                    r.v_end, r.v_law, 100 * err, r.eps_at_grain);
+        PetscPrintf(PETSC_COMM_WORLD, "%-16s %-9s cell %.0f d, smoothing %.0f d: v = %.5f m/s, law's lone sphere %.5f m/s, error %+.2f %%, eps at the grain %.4f\n", run.drag,
+                    run.name, c, sm, r.v_end, r.v_law, 100 * err, r.eps_at_grain);
         if (c >= 3.0) CHECK(std::fabs(err) < 0.03);
         else CHECK(std::fabs(err) < 0.15); // 2 d: reported, bounded
       }

@@ -14,8 +14,8 @@ struct CouplingParams {
   std::string    voidfrac_name = "divided";
   double         smooth_length = 0.0;  ///< implicit diffusion length of the solid fraction [m]; 0 = off
   double         eps_min       = 0.3;  ///< fluid fraction bound [eps_min, 1]; the volume cut off is given to the other cells [-]
-  Interpolation  interpolation = Interpolation::cell; ///< fluid fields at a grain; also the kernel of the drag reaction
-  std::string    interpolation_name = "cell";
+  Interpolation  interpolation = Interpolation::trilinear; ///< fluid fields at a grain; also the kernel of the drag reaction
+  std::string    interpolation_name = "trilinear";
   std::string    drag_name     = "gidaspow";
   bool           drag_implicit = true; ///< the fluid's -beta u part implicit (exact exchange at the frozen field)
   bool           viscous_force = true; ///< grains feel V div(tau) besides -V grad p
