@@ -51,8 +51,8 @@ rows = []
 rows.append("# Cost of the coupling: the paper drum dry and submerged in water\n")
 rows.append(f"Measured {day} on this machine with `bash tests/bench/coupled_drum/run.sh` (median of {reps} runs each, dry and wet")
 rows.append("alternating). Scene: the shared bed (28,548 grains of 2 mm, steel-POM, R = 75 mm, W = 30 mm, 5 rpm), DEM step 5e-5 s;")
-rows.append("wet: water, CFD cell 4 mm (38 x 38 x 8 cells), CFD step 1e-3 s = 20 DEM sub-steps, gidaspow_cfdem, divided void fraction,")
-rows.append("cell interpolation, implicit drag. Figure: wall seconds per DEM sub-step of 2,000 steps after a 400-step warm-up, CFD steps included.\n")
+rows.append("wet: water, CFD cell 4 mm (38 x 38 x 8 cells), CFD step 1e-3 s = 20 DEM sub-steps (tests/bench/coupled_drum/water.opts: gidaspow_cfdem,")
+rows.append("divided void fraction, trilinear interpolation, implicit drag). Figure: wall seconds per DEM sub-step of 2,000 steps after a 400-step warm-up, CFD steps included.\n")
 rows.append("| ranks | dry [ms/sub-step] | wet [ms/sub-step] | wet / dry |")
 rows.append("|---|---|---|---|")
 for n, d, w in ((1, d1, w1), (2, d2, w2)):
