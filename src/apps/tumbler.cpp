@@ -24,6 +24,9 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsHasHelp(nullptr, &help_only));
   // Skip what a scene doesn't need: a dry run builds no fluid objects, a fluid-only run no swarm.
   tumbler::fluid::FluidParams fp;
+  // with grains in it the wall rows are closed to the projection by default: the whole-box
+  // projection lets the pressure next to the wall drift, and grains there read it (README)
+  fp.ib_closed_projection = r.particles != "none";
   if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius()));
   fp.enabled = r.fluid != "none";
   tumbler::coupling::CouplingParams cp;

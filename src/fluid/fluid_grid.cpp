@@ -145,8 +145,7 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(DMSetMatType(da_p, MATAIJ));
   PetscCall(DMCreateMatrix(da_p, &Ap_));
   PetscCall(DMDestroy(&da_p));
-  PetscCall(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, &nullsp_));
-  PetscCall(MatSetNullSpace(Ap_, nullsp_));
+  PetscCall(build_pressure_nullspace());
 
   PetscCall(create_solvers());
   PetscCall(update_pressure_total());
@@ -175,6 +174,61 @@ PetscErrorCode FluidSolver::create_solvers()
   PetscCall(assemble_pressure());
   PetscCall(KSPSetFromOptions(kspm_));
   PetscCall(KSPSetFromOptions(kspp_));
+  PetscFunctionReturn(0);
+}
+
+bool FluidSolver::penalised(int c, PetscInt i, PetscInt j, PetscInt k) const
+{
+  const PetscInt I[3] = {i, j, k};
+  if (!p_.immersed_boundary || I[c] < 0 || I[c] >= n_[c] - 1) return false; // box walls: given velocities, not penalised
+  double x[3];
+  position(c, i, j, k, x);
+  if (!in_fluid(x[0], x[1])) return true;
+  for (int d = 0; d < 2; ++d)
+    for (int s = -1; s <= 1; s += 2) {
+      double y[2] = {x[0], x[1]};
+      y[d] += s * h_[d];
+      if (!in_fluid(y[0], y[1])) return true;
+    }
+  return false;
+}
+
+bool FluidSolver::decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const
+{
+  if (!p_.ib_closed_projection) return false;
+  for (int d = 0; d < 3; ++d)
+    for (int s = -1; s <= 1; s += 2) {
+      PetscInt J[3] = {i, j, k};
+      J[d] += s;
+      if (J[d] < 0 || J[d] >= n_[d]) continue;
+      PetscInt F[3] = {i, j, k};
+      if (s < 0) F[d] -= 1;
+      if (!penalised(d, F[0], F[1], F[2])) return false;
+    }
+  return true;
+}
+
+// The pressure problem is pure Neumann: its null space is the constant over the cells it couples
+// (all of them, or in the closed projection those the wall rows do not cut off).
+PetscErrorCode FluidSolver::build_pressure_nullspace()
+{
+  PetscFunctionBeginUser;
+  if (!p_.ib_closed_projection) {
+    PetscCall(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &nullsp_));
+  } else {
+    Vec          z;
+    PetscScalar ***a;
+    PetscCall(DMCreateGlobalVector(da_s_, &z));
+    PetscCall(DMDAVecGetArray(da_s_, z, &a));
+    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i) a[k][j][i] = decoupled_cell(i, j, k) ? 0.0 : 1.0;
+    PetscCall(DMDAVecRestoreArray(da_s_, z, &a));
+    PetscCall(VecNormalize(z, nullptr));
+    PetscCall(MatNullSpaceCreate(comm_, PETSC_FALSE, 1, &z, &nullsp_));
+    PetscCall(VecDestroy(&z));
+  }
+  PetscCall(MatSetNullSpace(Ap_, nullsp_));
   PetscFunctionReturn(0);
 }
 

@@ -52,6 +52,15 @@ PetscErrorCode FluidSolver::pressure_gradient(Vec *out)
           const PetscInt I[3] = {i, j, k};
           P[c] += 1;
           M[c] -= 1;
+          if (p_.ib_closed_projection) { // the mean of the face gradients phi crosses (not the wall rows)
+            const bool up = P[c] < n_[c] && !penalised(c, i, j, k), down = M[c] >= 0 && !penalised(c, M[0], M[1], M[2]);
+            double     gsum = 0.0;
+            int        nf   = 0;
+            if (up) gsum += (pd[P[2]][P[1]][P[0]] - pd[k][j][i]) / h_[c], ++nf;
+            if (down) gsum += (pd[k][j][i] - pd[M[2]][M[1]][M[0]]) / h_[c], ++nf;
+            gp[k][j][i][c] = (nf ? gsum / nf : 0.0) + p_.density * g_[c];
+            continue;
+          }
           // central inside, one-sided on the box walls
           const double span = (I[c] == 0 || I[c] == n_[c] - 1) ? h_[c] : 2.0 * h_[c];
           gp[k][j][i][c]    = (pd[P[2]][P[1]][P[0]] - pd[M[2]][M[1]][M[0]]) / span + p_.density * g_[c];

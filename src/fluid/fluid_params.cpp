@@ -38,7 +38,8 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(PetscStrncpy(adv, advection_name(p->advection), sizeof adv));
   PetscCall(PetscStrncpy(caps, p->end_caps == EndCaps::slip ? "slip" : "noslip", sizeof caps));
   p->d_p_max = d_p_max;
-  char visc[32];
+  char visc[32], ibp[32];
+  PetscCall(PetscStrncpy(ibp, p->ib_closed_projection ? "closed" : "whole", sizeof ibp));
   PetscCall(PetscStrncpy(visc, p->viscous_implicit ? "implicit" : "explicit", sizeof visc));
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid phase (locally averaged Navier-Stokes, projection method)", "fluid");
   PetscCall(PetscOptionsReal("-fluid_density", help("Fluid density rho_f", "kg/m3").c_str(), "", p->density, &p->density, nullptr));
@@ -57,10 +58,14 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscBool deps = p->deps_dt ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-fluid_deps_dt", "Keep d(eps)/dt in the continuity equation", "", deps, &deps, nullptr));
   p->deps_dt = deps == PETSC_TRUE;
+  PetscCall(PetscOptionsString("-fluid_ib_projection", "Projection at the immersed boundary: whole (the whole box, the penalty resets the wall rows) or closed (wall rows fixed, phi does not cross them)", "", ibp, ibp, sizeof ibp, nullptr));
   PetscCall(PetscOptionsString("-fluid_viscous_scheme", "Viscous term: implicit (backward Euler, no step limit) or explicit (limit nu dt sum 1/h^2 <= 1/2)", "", visc, visc, sizeof visc, nullptr));
   PetscOptionsEnd();
   std::string vs(visc);
   TUMBLER_CHECK_INPUT(vs == "implicit" || vs == "explicit", "-fluid_viscous_scheme = '%s' is not valid: allowed implicit, explicit", visc);
+  const std::string ipj = ibp;
+  TUMBLER_CHECK_INPUT(ipj == "whole" || ipj == "closed", "-fluid_ib_projection = '%s' is not valid: allowed whole, closed", ibp);
+  p->ib_closed_projection = ipj == "closed";
   p->viscous_implicit = vs == "implicit";
 
   const Advection *a = nullptr;

@@ -29,6 +29,11 @@ PetscErrorCode FluidSolver::assemble_pressure()
             PetscInt J[3] = {i, j, k};
             J[d] += s;
             if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
+            if (p_.ib_closed_projection) {               // wall rows: fixed, phi does not cross them
+              PetscInt F[3] = {i, j, k};
+              if (s < 0) F[d] -= 1;
+              if (penalised(d, F[0], F[1], F[2])) continue;
+            }
             const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = 0.5 * (beta[k][j][i] + beta[J[2]][J[1]][J[0]]);
             const double c  = ef * drag_factor(ef, bf) * V / (h_[d] * h_[d]);
             diag += c;
@@ -37,7 +42,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
             ++nc;
           }
         cols[0] = row;
-        vals[0] = diag;
+        vals[0] = nc == 1 ? 1.0 : diag; // a cell the wall rows cut off: phi = 0 there
         PetscCall(MatSetValuesStencil(Ap_, 1, &row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
@@ -144,6 +149,15 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   }
   PetscCall(VecNorm(bp_, NORM_INFINITY, &stats_.div_star_max));
   PetscCall(VecScale(bp_, -rho * V / dt));
+  if (p_.ib_closed_projection) {
+    PetscScalar ***b;
+    PetscCall(DMDAVecGetArray(da_s_, bp_, &b));
+    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+          if (decoupled_cell(i, j, k)) b[k][j][i] = 0.0;
+    PetscCall(DMDAVecRestoreArray(da_s_, bp_, &b));
+  }
   PetscCall(MatNullSpaceRemove(nullsp_, bp_));
   PetscCall(VecSet(phi_, 0.0));
   PetscCall(KSPSolve(kspp_, bp_, phi_));
@@ -170,7 +184,8 @@ PetscErrorCode FluidSolver::project(double t, double omega)
             PetscInt I2[3] = {i, j, k};
             I2[c] += 1;
             double v = us[k][j][i][c];
-            if (type_[lidx(c, i, j, k)] != WALL) {
+            const unsigned char ty = type_[lidx(c, i, j, k)];
+            if (ty != WALL && !(p_.ib_closed_projection && (ty == SOLID || ty == FORCING))) {
               const double ef = 0.5 * (ep[k][j][i] + ep[I2[2]][I2[1]][I2[0]]), bf = 0.5 * (be[k][j][i] + be[I2[2]][I2[1]][I2[0]]);
               v -= dt / rho * drag_factor(ef, bf) * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
             }
@@ -191,6 +206,15 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   if (p_.deps_dt) {
     PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
     PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
+  }
+  if (p_.ib_closed_projection) { // the cells the wall rows cut off are not the liquid's: not counted
+    PetscScalar ***dv;
+    PetscCall(DMDAVecGetArray(da_s_, div_, &dv));
+    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+          if (decoupled_cell(i, j, k)) dv[k][j][i] = 0.0;
+    PetscCall(DMDAVecRestoreArray(da_s_, div_, &dv));
   }
   PetscReal nmax, n2;
   PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));

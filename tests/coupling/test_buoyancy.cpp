@@ -14,9 +14,11 @@
 // current far above the bound within a step; a 1 % density mismatch would
 // settle at ~5e-3 m/s. A control run with rho_p = rho_f + 1e-3 kg/m3 (a 1e-6 mismatch) must
 // exceed the bound (asserted > 1e-8 m/s). Measured (see the printout): exactly 0 for the grains and
-// the fluid. The control reaches 2.2e-4 m/s after 0.2 s, far above the 1e-6 mismatch's own
-// hindered Stokes speed (< 5e-7 m/s): reported as suspect (grains next to the curved wall speed up
-// about exponentially; not seen with the immersed boundary off), not asserted here.
+// the fluid. With the whole-box projection (-fluid_ib_projection whole) the control reaches
+// 1.9e-4 m/s after 0.2 s, far above the 1e-6 mismatch's own hindered Stokes speed (< 5e-7 m/s):
+// the pressure next to the wall drifts (the wall rows' corrections, reset by the penalty, pile up
+// in p) and the grains there read it; reported, not asserted. With the closed projection (the
+// submerged runs' default) it stays at 3.0e-7 m/s: asserted below 2e-6 m/s.
 // Grains are placed without overlaps (1.1 d apart) and 0.1 d clear of every wall, so contacts
 // cannot move them either.
 //
@@ -105,8 +107,10 @@ TEST_CASE("neutrally buoyant grains in fluid at rest stay at rest", "[verificati
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   // drho = 0: the test; drho = 1e-3 kg/m3 (one part in 10^6 of the buoyancy): the control, which
   // must break the bound (Stokes settling (drho g d^2 / (18 mu)) = 5e-7 m/s, hindered: less)
+  for (int closed = 0; closed < 2; ++closed)
   for (double drho : {0.0, 1e-3}) {
     Scene        s = scene(rho_f + drho);
+    s.fp.ib_closed_projection = closed;
     cpltest::Rig rig;
     REQUIRE(rig.setup(PETSC_COMM_WORLD, s.dp, s.fp, s.cp, s.drum) == 0);
     REQUIRE(rig.dem.add(lattice(s.drum, 1.1 * d, 0.1 * d)) == 0);
@@ -127,14 +131,19 @@ TEST_CASE("neutrally buoyant grains in fluid at rest stay at rest", "[verificati
     std::int64_t where;
     REQUIRE(rig.dem.max_overlap(&ratio, &where) == 0);
     PetscPrintf(PETSC_COMM_WORLD,
-                "%d ranks, %lld grains of rho_f + %g kg/m3, eps min %.3f, %d CFD steps (%d DEM steps): max grain speed %.3e m/s, max fluid speed %.3e m/s (bound 1e-9), max overlap / d %.2e\n",
-                size, (long long)n, drho, (double)emin, steps, steps * (int)rig.cpl.derived().n_sub, vg, vf, ratio);
+                "%d ranks, %s projection, %lld grains of rho_f + %g kg/m3, eps min %.3f, %d CFD steps (%d DEM steps): max grain speed %.3e m/s, max fluid speed %.3e m/s (bound 1e-9), max overlap / d %.2e\n",
+                size, closed ? "closed" : "whole", (long long)n, drho, (double)emin, steps, steps * (int)rig.cpl.derived().n_sub, vg, vf, ratio);
     CHECK(n > 300);
     CHECK(ratio == 0.0);
     if (drho == 0.0) {
       CHECK(vg < 1e-9);
       CHECK(vf < 1e-9);
-    } else CHECK(vg > 1e-8); // the bound sees a 1e-6 buoyancy mismatch
+    } else {
+      CHECK(vg > 1e-8); // the bound sees a 1e-6 buoyancy mismatch
+      // with the closed projection the wall pressure no longer drifts: the grains stay below the
+      // mismatch's own Stokes speed (5e-7 m/s, hindered: less) with a factor 4 of margin
+      if (closed) CHECK(vg < 2e-6);
+    }
     REQUIRE(rig.destroy() == 0);
   }
 }

@@ -30,6 +30,7 @@ Scene scene(coupling::VoidfracKernel k, double smooth)
   s.dp.material.young = 5e6;
   s.dp.dt       = 5e-5;
   s.fp.cell     = 4e-3;
+  s.fp.ib_closed_projection = true; // as the submerged runs
   s.fp.dt       = 1e-3;
   s.cp.voidfrac = k;
   s.cp.smooth_length = smooth;

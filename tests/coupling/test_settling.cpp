@@ -36,6 +36,7 @@ Result settle(double cell_over_d, double smooth_over_d, const char *drag, coupli
   fp.density   = rho_f;
   fp.viscosity = mu;
   fp.cell      = cell_over_d * d;
+  fp.ib_closed_projection = true; // as the submerged runs
   fp.dt        = 1e-3;
   coupling::CouplingParams cp;
   cp.drag_name     = drag;

@@ -40,6 +40,11 @@ struct FluidParams {
   double      core_radius  = 0.0;       ///< fixed (non-rotating) immersed inner cylinder radius [m]; 0: none
   bool        deps_dt      = true;      ///< keep d(eps)/dt in the continuity equation
   bool        viscous_implicit = true;  ///< backward Euler viscosity (no limit); false: explicit, nu dt sum(1/h^2) <= 1/2
+  /// The projection at the immersed boundary's rows (solid and forcing points). false ("whole"):
+  /// the whole box is projected and the next predictor's penalty resets those rows; true
+  /// ("closed"): they are fixed velocities the projection neither corrects nor lets phi through,
+  /// so the pressure next to the wall does not accumulate the corrections the penalty discards.
+  bool        ib_closed_projection = false;
   double      d_p_max      = 0.0;       ///< largest grain diameter the default cell was derived from [m]
 };
 

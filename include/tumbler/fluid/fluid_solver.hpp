@@ -179,6 +179,12 @@ private:
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
   PetscErrorCode create_solvers();
+  PetscErrorCode build_pressure_nullspace();
+  /// True if the velocity point (component c, cell (i, j, k)) is an immersed-boundary row (solid or
+  /// forcing), from the geometry as classify() decides it (also for points other ranks own).
+  bool penalised(int c, PetscInt i, PetscInt j, PetscInt k) const;
+  /// In the closed projection: the pressure unknowns the wall rows cut off (identity rows, phi = 0).
+  bool decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const;
   PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
   PetscErrorCode refresh_coefficients(); ///< ghosted eps and beta from the global vectors
   PetscErrorCode assemble_momentum();
