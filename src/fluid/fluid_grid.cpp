@@ -167,6 +167,10 @@ PetscErrorCode FluidSolver::create_solvers()
   PC pc;
   PetscCall(KSPGetPC(kspp_, &pc));
   PetscCall(PCSetType(pc, PCGAMG)); // default: CG + smoothed-aggregation AMG (scales; options/ has others)
+  if (p_.ib_closed_projection) {      // the wall rows cut off cells (identity rows): measured 33 -> 13 iterations
+    PetscReal threshold = 0.02;
+    PetscCall(PCGAMGSetThreshold(pc, &threshold, 1));
+  }
   PetscCall(KSPSetTolerances(kspp_, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
   momentum_dirty_ = pressure_dirty_ = true;
   PetscCall(refresh_coefficients());
