@@ -220,14 +220,17 @@ PetscErrorCode FluidSolver::build_pressure_nullspace()
   if (!p_.ib_closed_projection) {
     PetscCall(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &nullsp_));
   } else {
+    // coupled_ is kept: the projection masks its right-hand side and its residual with it
     Vec          z;
     PetscScalar ***a;
-    PetscCall(DMCreateGlobalVector(da_s_, &z));
-    PetscCall(DMDAVecGetArray(da_s_, z, &a));
+    PetscCall(DMCreateGlobalVector(da_s_, &coupled_));
+    PetscCall(DMDAVecGetArray(da_s_, coupled_, &a));
     for (PetscInt k = zs_; k < zs_ + zm_; ++k)
       for (PetscInt j = ys_; j < ys_ + ym_; ++j)
         for (PetscInt i = xs_; i < xs_ + xm_; ++i) a[k][j][i] = decoupled_cell(i, j, k) ? 0.0 : 1.0;
-    PetscCall(DMDAVecRestoreArray(da_s_, z, &a));
+    PetscCall(DMDAVecRestoreArray(da_s_, coupled_, &a));
+    PetscCall(VecDuplicate(coupled_, &z));
+    PetscCall(VecCopy(coupled_, z));
     PetscCall(VecNormalize(z, nullptr));
     PetscCall(MatNullSpaceCreate(comm_, PETSC_FALSE, 1, &z, &nullsp_));
     PetscCall(VecDestroy(&z));
@@ -415,6 +418,7 @@ PetscErrorCode FluidSolver::destroy()
   PetscCall(MatDestroy(&Am_));
   PetscCall(MatDestroy(&Ap_));
   PetscCall(MatNullSpaceDestroy(&nullsp_));
+  PetscCall(VecDestroy(&coupled_));
   PetscCall(KSPDestroy(&kspm_));
   PetscCall(KSPDestroy(&kspp_));
   PetscCall(DMDestroy(&da_s_));

@@ -149,15 +149,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   }
   PetscCall(VecNorm(bp_, NORM_INFINITY, &stats_.div_star_max));
   PetscCall(VecScale(bp_, -rho * V / dt));
-  if (p_.ib_closed_projection) {
-    PetscScalar ***b;
-    PetscCall(DMDAVecGetArray(da_s_, bp_, &b));
-    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
-      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
-        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
-          if (decoupled_cell(i, j, k)) b[k][j][i] = 0.0;
-    PetscCall(DMDAVecRestoreArray(da_s_, bp_, &b));
-  }
+  if (coupled_) PetscCall(VecPointwiseMult(bp_, bp_, coupled_)); // cells the wall rows cut off: phi = 0
   PetscCall(MatNullSpaceRemove(nullsp_, bp_));
   PetscCall(VecSet(phi_, 0.0));
   PetscCall(KSPSolve(kspp_, bp_, phi_));
@@ -207,15 +199,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
     PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
     PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
   }
-  if (p_.ib_closed_projection) { // the cells the wall rows cut off are not the liquid's: not counted
-    PetscScalar ***dv;
-    PetscCall(DMDAVecGetArray(da_s_, div_, &dv));
-    for (PetscInt k = zs_; k < zs_ + zm_; ++k)
-      for (PetscInt j = ys_; j < ys_ + ym_; ++j)
-        for (PetscInt i = xs_; i < xs_ + xm_; ++i)
-          if (decoupled_cell(i, j, k)) dv[k][j][i] = 0.0;
-    PetscCall(DMDAVecRestoreArray(da_s_, div_, &dv));
-  }
+  if (coupled_) PetscCall(VecPointwiseMult(div_, div_, coupled_)); // the cells the wall rows cut off are not the liquid's
   PetscReal nmax, n2;
   PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));
   PetscCall(VecNorm(div_, NORM_2, &n2));

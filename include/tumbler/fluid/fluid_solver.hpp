@@ -215,6 +215,7 @@ private:
   Vec         cellu_ = nullptr, gradp_ = nullptr, divtau_ = nullptr;
   Mat         Am_ = nullptr, Ap_ = nullptr;
   MatNullSpace nullsp_ = nullptr;
+  Vec          coupled_ = nullptr; ///< closed projection: 1 on the cells the pressure problem couples, 0 on those the wall rows cut off
   KSP         kspm_ = nullptr, kspp_ = nullptr;
   bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
   std::vector<unsigned char> type_;
