@@ -3,7 +3,7 @@
 # steel-glass, POM-steel in water and the dry steel-POM drum, at 5 and 30 rpm, each for
 # REVS revolutions from the same start (the shared bed, shared/bench/lammps-drum/bed.csv: 28,548
 # grains after 2 s at 5 rpm; the fluid starts at rest). Resumable: a finished run (summary.json)
-# is skipped, an interrupted one continues from its checkpoint (written every 2 s simulated),
+# (here or in runs/) is skipped, an interrupted one continues from its checkpoint (written every 2 s simulated),
 # so the study can span several sittings. Runs JOBS at a time, one rank each.
 #   bash tests/bench/submerged_paper/run.sh [REVS] [JOBS]        # runs, then plots
 #   bash tests/bench/submerged_paper/run.sh plot                 # plots what has finished
@@ -19,10 +19,11 @@ mode=${1:-2}
 jobs=${2:-2}
 py=python3
 $py -c "import matplotlib" 2>/dev/null || py=/usr/bin/python3
-cases=("dry_steel_pom:paper_dry_steel_pom" "water_pom_glass:paper_water_pom_glass" "water_steel_glass:paper_water_steel_glass" "water_pom_steel:paper_water_pom_steel")
+cases=("water_pom_steel:paper_water_pom_steel" "water_steel_glass:paper_water_steel_glass" "water_pom_glass:paper_water_pom_glass" "dry_steel_pom:paper_dry_steel_pom")
 one() { # name case rpm revs
   local name=$1 case=$2 rpm=$3 revs=$4 d=$study/$1_rpm$3
   [ -e "$d/summary.json" ] && return 0
+  [ -e "$here/runs/$1_rpm$3.json" ] && return 0   # finished in an earlier sitting, results committed
   mkdir -p "$d"
   local t_end
   t_end=$(python3 -c "print($revs * 60.0 / $rpm)")
