@@ -33,7 +33,7 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   PetscCall(monitor_.setup(r_, p_));
   PetscCall(log_monitor_.registered("Analysis monitors", "Monitor"));
   PetscCall(log_output_.registered("Output", "Output"));
-  if (coupled_) coupling::Coupling::request_fields(&p_);
+  if (coupled_) coupling::Coupling::request_fields(&p_, cp_);
   PetscCall(dem_.setup(comm, p_, r_.drum));
   if (coupled_) {
     PetscCall(fluid_.setup(comm, r_.drum, fp_, r_.gravity));
@@ -241,7 +241,7 @@ PetscErrorCode Simulation::write_summary()
       j.field("fluid_deps_dt", fp_.deps_dt ? "true" : "false").field("drag_type", cp_.drag_name).field("voidfrac_type", cp_.voidfrac_name);
       j.field("voidfrac_smooth_length", cp_.smooth_length).field("voidfrac_min", cp_.eps_min).field("coupling_interpolation", cp_.interpolation_name);
       j.field("coupling_drag_implicit", cp_.drag_implicit ? "true" : "false").field("coupling_viscous_force", cp_.viscous_force ? "true" : "false");
-      j.field("coupling_added_mass", "off").field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
+      j.field("coupling_added_mass", cp_.added_mass ? "on" : "off").field("coupling_added_mass_coefficient", cp_.added_mass_coefficient).field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
     }
     j.end_object();
     j.key("derived").begin_object();

@@ -13,11 +13,16 @@ namespace {
 
 struct ExtraFields {
   double *u = nullptr, *fixed = nullptr, *eps = nullptr, *J = nullptr, *A = nullptr, *xf = nullptr;
+  double *af = nullptr, *reads = nullptr; // added mass only
 };
 
-PetscErrorCode get_extra(DM sw, ExtraFields *e)
+PetscErrorCode get_extra(DM sw, bool added_mass, ExtraFields *e)
 {
   PetscFunctionBeginUser;
+  if (added_mass) {
+    PetscCall(DMSwarmGetField(sw, field::fluid_accel, nullptr, nullptr, (void **)&e->af));
+    PetscCall(DMSwarmGetField(sw, field::fluid_reads, nullptr, nullptr, (void **)&e->reads));
+  }
   PetscCall(DMSwarmGetField(sw, field::fluid_velocity, nullptr, nullptr, (void **)&e->u));
   PetscCall(DMSwarmGetField(sw, field::fixed_force, nullptr, nullptr, (void **)&e->fixed));
   PetscCall(DMSwarmGetField(sw, field::eps, nullptr, nullptr, (void **)&e->eps));
@@ -30,6 +35,10 @@ PetscErrorCode get_extra(DM sw, ExtraFields *e)
 PetscErrorCode restore_extra(DM sw, ExtraFields *e)
 {
   PetscFunctionBeginUser;
+  if (e->af) {
+    PetscCall(DMSwarmRestoreField(sw, field::fluid_accel, nullptr, nullptr, (void **)&e->af));
+    PetscCall(DMSwarmRestoreField(sw, field::fluid_reads, nullptr, nullptr, (void **)&e->reads));
+  }
   PetscCall(DMSwarmRestoreField(sw, field::fluid_velocity, nullptr, nullptr, (void **)&e->u));
   PetscCall(DMSwarmRestoreField(sw, field::fixed_force, nullptr, nullptr, (void **)&e->fixed));
   PetscCall(DMSwarmRestoreField(sw, field::eps, nullptr, nullptr, (void **)&e->eps));
@@ -57,10 +66,15 @@ double terminal_velocity(DragFn fn, double d, double rho_p, double rho_f, double
   return 0.5 * (lo + hi);
 }
 
-void Coupling::request_fields(dem::DemParams *p)
+void Coupling::request_fields(dem::DemParams *p, const CouplingParams &cp)
 {
-  for (auto f : {std::make_pair(field::fluid_velocity, 3), std::make_pair(field::fixed_force, 3), std::make_pair(field::eps, 1), std::make_pair(field::drag_impulse, 3),
-                 std::make_pair(field::drag_kdt, 1), std::make_pair(field::frozen_at, 3)}) {
+  std::vector<std::pair<const char *, int>> want{{field::fluid_velocity, 3}, {field::fixed_force, 3}, {field::eps, 1},
+                                                 {field::drag_impulse, 3},   {field::drag_kdt, 1},    {field::frozen_at, 3}};
+  if (cp.added_mass) {
+    want.emplace_back(field::fluid_accel, 3);
+    want.emplace_back(field::fluid_reads, 1);
+  }
+  for (auto f : want) {
     bool have = false;
     for (auto &e : p->extra_fields) have = have || e.first == f.first;
     if (!have) p->extra_fields.emplace_back(f.first, (PetscInt)f.second);
@@ -352,7 +366,7 @@ PetscErrorCode Coupling::deposit()
   dem::SwarmView s;
   ExtraFields   e;
   PetscCall(dem::swarm_get_view(sw, &s));
-  PetscCall(get_extra(sw, &e));
+  PetscCall(get_extra(sw, p_.added_mass, &e));
   const PetscInt n = dem_->local_count();
   const double   T = (double)derived_.n_sub * dt_dem_;
   // One pass deposits into the window; a grain whose stencil leaves it (grains moved far since
@@ -461,7 +475,8 @@ PetscErrorCode Coupling::interpolate()
   if (dtau) PetscCall(window_.read_from(dtau, 3, &wt));
   PetscCall(window_.read_from(fluid_->fluid_fraction(), 1, &we));
   ExtraFields e;
-  PetscCall(get_extra(sw, &e));
+  PetscCall(get_extra(sw, p_.added_mass, &e));
+  const double T = dt_dem_ * derived_.n_sub;
   Stencil si;
   for (PetscInt i = 0; i < n; ++i) {
     stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
@@ -477,6 +492,11 @@ PetscErrorCode Coupling::interpolate()
       }
     }
     const double V = sphere_volume(s.radius[i]);
+    if (e.af) { // the fluid acceleration along the grain's path, from its last two reads
+      const bool two = e.reads[i] >= 1.0;
+      for (int d = 0; d < 3; ++d) e.af[3 * i + d] = two ? (uf[d] - e.u[3 * i + d]) / T : 0.0;
+      e.reads[i] = std::min(2.0, e.reads[i] + 1.0);
+    }
     e.eps[i]       = std::max(p_.eps_min, std::min(1.0, ep));
     for (int d = 0; d < 3; ++d) e.xf[3 * i + d] = s.x[3 * i + d];
     for (int d = 0; d < 3; ++d) {
@@ -495,8 +515,8 @@ PetscErrorCode Coupling::add(DM sw, dem::SwarmView &s, PetscInt n)
   PetscFunctionBeginUser;
   PetscCall(log_drag.begin());
   ExtraFields e;
-  PetscCall(get_extra(sw, &e));
-  const double dt = dt_dem_, rho = rho_f_, mu = mu_f_;
+  PetscCall(get_extra(sw, p_.added_mass, &e));
+  const double dt = dt_dem_, rho = rho_f_, mu = mu_f_, C_am = p_.added_mass_coefficient;
   double       remax = max_re_local_;
   for (PetscInt i = 0; i < n; ++i) {
     const double d = 2.0 * s.radius[i];
@@ -510,6 +530,10 @@ PetscErrorCode Coupling::add(DM sw, dem::SwarmView &s, PetscInt n)
       if (accumulate_) e.J[3 * i + c] += F * dt;
     }
     if (accumulate_) e.A[i] += K * dt;
+    if (e.af) { // (m + m_a) dv/dt = F + m_a a_f, handed to the DEM as the force on a grain of mass m
+      const double m = s.mass[i], ma = C_am * rho * sphere_volume(s.radius[i]), scale = m / (m + ma);
+      for (int c = 0; c < 3; ++c) s.f[3 * i + c] = scale * (s.f[3 * i + c] + ma * e.af[3 * i + c]);
+    }
     remax = std::max(remax, rho * e.eps[i] * d * us / mu);
   }
   max_re_local_ = remax;
@@ -524,12 +548,16 @@ PetscErrorCode Coupling::reset_grains()
   ExtraFields e;
   PetscInt    n;
   PetscCall(DMSwarmGetLocalSize(dem_->swarm(), &n));
-  PetscCall(get_extra(dem_->swarm(), &e));
+  PetscCall(get_extra(dem_->swarm(), p_.added_mass, &e));
   dem::SwarmView s;
   PetscCall(dem::swarm_get_view(dem_->swarm(), &s));
   for (PetscInt i = 0; i < n; ++i) {
     e.eps[i] = 1.0;
     e.A[i]   = 0.0;
+    if (e.af) {
+      e.reads[i] = 0.0;
+      for (int d = 0; d < 3; ++d) e.af[3 * i + d] = 0.0;
+    }
     for (int d = 0; d < 3; ++d) {
       e.u[3 * i + d] = e.fixed[3 * i + d] = e.J[3 * i + d] = 0.0;
       e.xf[3 * i + d] = s.x[3 * i + d];

@@ -12,8 +12,8 @@ endforeach()
 tumbler_test(NAME coupling_settling SOURCES test_settling.cpp LABELS verification ARGS -- -options_left)
 tumbler_test(NAME coupling_settling SOURCES test_settling.cpp LABELS verification RANKS 2 ARGS -- -options_left)
 # verification of the coupling against analytic answers (Ergun, Richardson-Zaki, buoyancy, momentum
-# conservation of the exchange); linked to the module object libraries they need, not to libtumbler
-foreach(t ergun fluidization buoyancy momentum)
+# conservation of the exchange, added mass); linked to the module object libraries they need, not to libtumbler
+foreach(t ergun fluidization buoyancy momentum added_mass)
   tumbler_test(NAME coupling_${t} SOURCES test_${t}.cpp LABELS verification MODULES config coupling dem fluid io ARGS -- -options_left)
   tumbler_test(NAME coupling_${t} SOURCES test_${t}.cpp LABELS verification MODULES config coupling dem fluid io RANKS 2 ARGS -- -options_left)
 endforeach()

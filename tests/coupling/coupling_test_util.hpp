@@ -23,7 +23,7 @@ struct Rig {
   {
     PetscFunctionBeginUser;
     drum = d;
-    coupling::Coupling::request_fields(&dp);
+    coupling::Coupling::request_fields(&dp, cp);
     PetscCall(dem.setup(comm, dp, d));
     PetscCall(fluid.setup(comm, d, fp, dp.gravity));
     PetscCall(cpl.setup(comm, cp, &fluid, &dem, d, dp.gravity));

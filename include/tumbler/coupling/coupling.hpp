@@ -10,7 +10,19 @@
 /// bed then gives Ergun's pressure drop), u_f, grad p (hydrostatic part included, so the
 /// buoyancy is in it) and div tau interpolated to the grain once per CFD step and frozen over
 /// the DEM sub-steps; K (u_f - v) is recomputed at every sub-step from the grain's current
-/// velocity. Added mass and lift are not modelled.
+/// velocity. Lift is not modelled.
+///
+/// Added mass (-coupling_added_mass, coefficient C = -coupling_added_mass_coefficient, 0.5 for a
+/// sphere): f_am = C rho_f V (a_f - dv/dt), with m_a = C rho_f V. It is implicit in dv/dt: the
+/// grain's equation (m + m_a) dv/dt = F + m_a a_f, F every other force on it (contacts, gravity,
+/// drag, frozen force), is integrated by handing the DEM the force m (F + m_a a_f) / (m + m_a), so
+/// that light grains (m_a > m) stay stable at any step where the explicit form (dv/dt lagged one
+/// step) blows up. The fluid acceleration a_f is the rate of change of the fluid velocity along
+/// the grain's path, (u_f^n - u_f^(n-1)) / T from the grain's last two reads (0 until it has two),
+/// which equals Du_f/Dt to first order in the slip; in a drum in solid-body rotation it is the
+/// centripetal acceleration. Like the pressure-gradient and viscous forces (model A) it is not fed
+/// back to the fluid. The start-up relaxation and collision-time checks use m alone: with m_a
+/// the grain responds more slowly, so they stay conservative.
 ///
 /// Exchange over one CFD step of length T (N DEM sub-steps of dt): each grain accumulates its
 /// drag impulse J = sum K (u_f - v) dt and A = sum K dt. With Kbar = A/T and Fbar = J/T the
@@ -53,6 +65,8 @@ inline constexpr const char *eps            = "cpl_eps";            ///< real, 1
 inline constexpr const char *drag_impulse   = "cpl_drag_impulse";   ///< real, 3: sum K (u_f - v) dt since the last deposit [N s]
 inline constexpr const char *drag_kdt       = "cpl_drag_kdt";       ///< real, 1: sum K dt since the last deposit [kg]
 inline constexpr const char *frozen_at      = "cpl_frozen_at";      ///< real, 3: where the grain was when u_f was read [m]
+inline constexpr const char *fluid_accel    = "cpl_fluid_accel";    ///< real, 3: a_f, fluid acceleration along the grain's path (added mass only) [m/s2]
+inline constexpr const char *fluid_reads    = "cpl_fluid_reads";    ///< real, 1: reads of u_f since the grain was reset, up to 2 (added mass only) [-]
 } // namespace field
 
 /// Start-up numbers of the coupling (printed and written to summary.json).
@@ -82,8 +96,8 @@ double terminal_velocity(DragFn fn, double d, double rho_p, double rho_f, double
 
 class Coupling : public dem::GrainForce {
 public:
-  /// Adds the coupling's per-grain fields to @p p (before DemSolver::setup).
-  static void request_fields(dem::DemParams *p);
+  /// Adds the per-grain fields the coupling @p cp needs to @p p (before DemSolver::setup).
+  static void request_fields(dem::DemParams *p, const CouplingParams &cp);
   /// Checks the coupling against the grains and the grid (errors name option, value, range) and
   /// builds the smoothing solver. The solvers are not owned.
   PetscErrorCode setup(MPI_Comm comm, const CouplingParams &p, fluid::FluidSolver *fluid, dem::DemSolver *dem, const DrumGeometry &drum, const double gravity[3]);

@@ -19,6 +19,8 @@ struct CouplingParams {
   std::string    drag_name     = "gidaspow";
   bool           drag_implicit = true; ///< the fluid's -beta u part implicit (exact exchange at the frozen field)
   bool           viscous_force = true; ///< grains feel V div(tau) besides -V grad p
+  bool           added_mass    = false; ///< added-mass force C rho_f V (Du_f/Dt - dv/dt), implicit in dv/dt
+  double         added_mass_coefficient = 0.5; ///< C (0.5: a sphere in inviscid flow) [-]
   /// start-up limits (CFDEM's checkCouplingInterval): DEM step over the particle relaxation time,
   /// particle CFL v_p dt_CFD / h and cell volume over grain volume
   double         max_dt_over_relaxation = 0.1;
@@ -28,7 +30,7 @@ struct CouplingParams {
 
 /// Reads the coupling options into @p p (its values are the defaults) and checks them:
 /// unknown kernel, interpolation or drag names list the valid ones, -voidfrac_smooth_length
-/// must be >= 0 and -voidfrac_min in (0, 1).
+/// must be >= 0, -voidfrac_min in (0, 1) and -coupling_added_mass_coefficient in [0, 10].
 PetscErrorCode coupling_params_from_options(CouplingParams *p);
 
 } // namespace tumbler::coupling
