@@ -24,10 +24,24 @@ void FluidSolver::cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) c
 bool FluidSolver::holds_grains(PetscInt i, PetscInt j) const
 {
   if (!p_.immersed_boundary) return true;
-  // the point of the cell's section nearest the axis
-  const double xl = x0_[0] + i * h_[0], yl = x0_[1] + j * h_[1];
-  const double px = std::min(std::max(drum_.cx, xl), xl + h_[0]), py = std::min(std::max(drum_.cy, yl), yl + h_[1]);
-  return (px - drum_.cx) * (px - drum_.cx) + (py - drum_.cy) * (py - drum_.cy) < drum_.radius * drum_.radius;
+  return holds_[(size_t)(i + n_[0] * j)] != 0;
+}
+
+// Which section cells keep the grains' volume: those part of which lies inside the drum, less, in
+// the closed projection, the cells the wall rows cut off (they are the wall's: a d(eps)/dt there
+// would be masked out of the projection and make its right-hand side incompatible).
+void FluidSolver::classify_grain_cells()
+{
+  holds_.assign((size_t)(n_[0] * n_[1]), 1);
+  if (!p_.immersed_boundary) return;
+  for (PetscInt j = 0; j < n_[1]; ++j)
+    for (PetscInt i = 0; i < n_[0]; ++i) {
+      // the point of the cell's section nearest the axis
+      const double xl = x0_[0] + i * h_[0], yl = x0_[1] + j * h_[1];
+      const double px = std::min(std::max(drum_.cx, xl), xl + h_[0]), py = std::min(std::max(drum_.cy, yl), yl + h_[1]);
+      const bool   part_inside = (px - drum_.cx) * (px - drum_.cx) + (py - drum_.cy) * (py - drum_.cy) < drum_.radius * drum_.radius;
+      holds_[(size_t)(i + n_[0] * j)] = part_inside && !decoupled_cell(i, j, 0); // the cut-off pattern is the same in every layer k
+    }
 }
 
 bool FluidSolver::in_fluid(double x, double y) const
@@ -138,6 +152,7 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(VecSet(Pdyn_, 0.0));
 
   PetscCall(classify());
+  classify_grain_cells();
 
   PetscCall(DMSetMatType(da_m_, MATAIJ));
   PetscCall(DMCreateMatrix(da_m_, &Am_));
@@ -311,9 +326,10 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
   PetscFunctionBeginUser;
   PetscCall(VecCopy(eps, eps_));
   if (p_.immersed_boundary) {
-    // eps = 1 where no grain can be: cells wholly outside the drum. Cells cut by the wall keep the
-    // grains' share: grains there move with the wall, so their d(eps)/dt is what the solid velocity
-    // carries and the projection stays consistent.
+    // eps = 1 where no grain's volume is kept (holds_grains): cells wholly outside the drum and, in
+    // the closed projection, the cells the wall rows cut off. Other cells cut by the wall keep the
+    // grains' share: grains there move with the wall, so their d(eps)/dt is what the solid
+    // velocity carries and the projection stays consistent.
     PetscScalar ***e;
     PetscCall(DMDAVecGetArray(da_s_, eps_, &e));
     for (PetscInt k = zs_; k < zs_ + zm_; ++k)

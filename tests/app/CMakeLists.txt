@@ -25,3 +25,6 @@ add_test(NAME app_coupled_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled
 set_tests_properties(app_coupled_ranks PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 600)
 add_test(NAME app_module_order COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/module_order.cmake)
 set_tests_properties(app_module_order PROPERTIES LABELS "unit")
+# submerged runs: stable with and without d(eps)/dt, the projection's right-hand side compatible
+add_test(NAME app_coupled_deps_dt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_deps_dt_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+set_tests_properties(app_coupled_deps_dt PROPERTIES LABELS "regression" TIMEOUT 300)

@@ -44,5 +44,6 @@ expect "-fluid_cell: the CFD cell (0.00125 m along its shortest side) is smaller
 expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${fl[@]}" -voidfrac_smooth_length -1
 expect "-voidfrac_min = 0. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 0
 expect "-voidfrac_min = 1. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 1
+expect "-coupling_added_mass_coefficient = -0.5 - is out of range: allowed \[0, 10\]" "${fl[@]}" -coupling_added_mass true -coupling_added_mass_coefficient -0.5
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

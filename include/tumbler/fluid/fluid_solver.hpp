@@ -145,8 +145,10 @@ public:
   PetscErrorCode fluid_volume(double *vol);
   /// True if the point (x, y) lies in the fluid region (inside the drum, outside the core).
   bool in_fluid(double x, double y) const;
-  /// True if section cell (i, j) may hold grains (its fluid fraction is kept): part of it lies
-  /// inside the drum. Always true without the wall.
+  /// True if section cell (i, j) keeps the grains' volume (its fluid fraction is kept): part of it
+  /// lies inside the drum and, in the closed projection, the wall rows do not cut it off (the
+  /// coupling gives the volume of the others to the nearest cell that keeps it). Always true
+  /// without the wall.
   bool holds_grains(PetscInt i, PetscInt j) const;
   /// Cell centre of global cell (i, j, k) [m].
   void cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
@@ -178,6 +180,7 @@ private:
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
+  void           classify_grain_cells(); ///< fills holds_ (after classify: needs the wall rows)
   PetscErrorCode create_solvers();
   PetscErrorCode build_pressure_nullspace();
   /// True if the velocity point (component c, cell (i, j, k)) is an immersed-boundary row (solid or
@@ -219,6 +222,7 @@ private:
   KSP         kspm_ = nullptr, kspp_ = nullptr;
   bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
   std::vector<unsigned char> type_;
+  std::vector<unsigned char> holds_; ///< per section cell i + nx j: holds_grains()
   std::vector<Forcing>       forcing_;
   std::vector<PetscInt>      forcing_of_; // index into forcing_ per owned point, -1 if none
   VelocityFn  boundary_fn_;
