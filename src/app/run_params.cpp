@@ -41,7 +41,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   if (set) r->fluid = buf;
   PetscCall(PetscOptionsString("-restart", "continue from this checkpoint file", "", "", buf, sizeof buf, &set));
   if (set) r->restart = buf;
-  PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints, 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
+  PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints (and one at the end of the run), 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
   PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval, nullptr));
   PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval, &r->snapshot_interval, nullptr));
   PetscCall(PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));

@@ -190,6 +190,9 @@ PetscErrorCode Simulation::run()
       next_progress = now() + r_.progress_interval;
     }
   }
+  // the end of a run is a checkpoint too (when checkpoints are on): a finished run can be continued
+  // for longer with -restart and a larger -t_end
+  if (checkpoint_every_ && step_ % checkpoint_every_ != 0 && step_ > step0) PetscCall(write_checkpoint());
   if (!r_.particles_final_csv.empty()) {
     io::ParticleTable t;
     PetscCall(dem_.local_table(&t));
