@@ -47,7 +47,7 @@ function(tumbler_test)
   endif()
 endfunction()
 
-foreach(d config analysis io dem fluid coupling app)
+foreach(d config analysis io dem fluid coupling app tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

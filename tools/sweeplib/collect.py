@@ -1,0 +1,106 @@
+"""One table per sweep (CSV and JSON) from the finished points.
+
+Per point: its parameters from the set-up summary (densities, viscosity, rpm, D, Re_g), the
+revolutions run and why it stopped (steady or max_revolutions), the means and standard deviations
+over the steady window of M_3d, M_visible, z_hh, z_ll, z_hl from its time series, and the vortices
+of the steady window from tumbler-analyze (the grains' velocity averaged over the window's
+snapshots in the drum frame, visible layer, Gamma2 cores: their number N and their areas over
+pi d^2 / 4, largest first), the wall time and the rank count.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import re
+import subprocess
+
+from . import steady
+from .runner import read_timeseries
+
+COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "window_start", "M_visible", "M_visible_std",
+           "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "wall_seconds", "ranks", "grains"]
+
+
+def point_parameters(setup):
+    inp, der = setup["inputs"], setup["derived"]
+    dens = inp["species_density"]
+    rho_h, rho_l = max(dens), min(dens)
+    coupled = "coupling" in der
+    rho_f = inp.get("fluid_density", 0.0) if coupled else 0.0
+    return {
+        "rho_h": rho_h, "rho_l": rho_l, "rho_f": rho_f, "mu_f": inp.get("fluid_viscosity", 0.0) if coupled else 0.0, "rpm": inp["drum_rpm"],
+        "D": der["coupling"]["effective_density_ratio_D"] if coupled else der.get("density_ratio_D", rho_h / rho_l),
+        "Re_g": der["coupling"]["Re_g"] if coupled else float("nan"), "grains": der.get("grains", 0),
+    }
+
+
+def vortices(study, p, window_start, t_rev):
+    """(N, [area over pi d^2/4, ...]) over the snapshots of the steady window, or (nan, [])."""
+    run = os.path.join(study.point_dir(p), "run")
+    snaps = sorted(glob.glob(os.path.join(run, "particles_*.h5")))
+    if not snaps or not os.path.isfile(study.analyze):
+        return float("nan"), []
+    out = os.path.join(study.point_dir(p), "vortices.json")
+    if not os.path.isfile(out) or os.path.getmtime(out) < max(os.path.getmtime(s) for s in snaps):
+        # snapshot k is at t = k * interval - settle_time: pass those of the window (and say where the average starts)
+        setup = study.setup_summary(p)
+        settle = float(setup["inputs"].get("settle_time", 0.0))
+        interval = t_rev / study.sweep.snapshots_per_revolution
+        t0 = window_start * t_rev
+        pick = []
+        for s in snaps:
+            m = re.search(r"particles_(\d+)\.h5$", s)
+            if m and int(m.group(1)) * interval - settle >= t0 - 1e-6 * t_rev:
+                pick.append(s)
+        if len(pick) < 2:
+            return float("nan"), []
+        cmd = [study.analyze, "-vortex_frame", "drum", "-vortex_depth", "visible", "-analysis_average_from", repr(t0), "-o", out] + pick
+        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"tumbler-analyze failed on point {p.index}: {r.stdout[-2000:]}")
+    with open(out) as f:
+        rep = json.load(f)
+    areas = sorted((v["area_over_grain"] for v in rep["vortices"]), reverse=True)
+    return int(rep["n_vortices"]), areas
+
+
+def collect(study, with_vortices=True):
+    rows = []
+    for p in study.points:
+        rec = study.record(p)
+        if rec["status"] not in ("steady", "max_revolutions"):
+            continue
+        setup = study.setup_summary(p)
+        par = point_parameters(setup)
+        ts = read_timeseries(os.path.join(study.point_dir(p), "run", "timeseries.csv"))
+        keep = [i for i, t in enumerate(ts["t"]) if t >= 0]
+        rev = [ts["revolutions"][i] for i in keep]
+        a = steady.assess(rev, [ts["lacey_visible"][i] for i in keep], study.sweep.steady_window, study.sweep.steady_tolerance, study.sweep.min_revolutions)
+        row = {"index": p.index, "label": p.label, "status": rec["status"], **par, "revolutions": a["revolutions"], "window_start": a["window_start"],
+               "M_visible": a["mean"], "M_visible_std": a["std"], "M_visible_drift": a["drift"]}
+        for c in ("lacey_3d", "z_hh", "z_ll", "z_hl"):
+            m, sd = steady.window_stats(rev, [ts[c][i] for i in keep], a["window_start"] - 1e-9)
+            name = "M_3d" if c == "lacey_3d" else c
+            row[name] = m
+            if c == "lacey_3d":
+                row["M_3d_std"] = sd
+        n, areas = vortices(study, p, a["window_start"], 60.0 / abs(par["rpm"])) if with_vortices else (float("nan"), [])
+        row["N"], row["areas"] = n, ";".join(f"{x:.4g}" for x in areas)
+        row["wall_seconds"] = rec.get("wall_seconds", 0.0)
+        row["ranks"] = int(setup["inputs"].get("mpi_ranks", 1)) if study.ranks == 1 else study.ranks
+        rows.append(row)
+    return rows
+
+
+def write_table(rows, out_dir, name):
+    os.makedirs(out_dir, exist_ok=True)
+    csv_path, json_path = os.path.join(out_dir, f"{name}.csv"), os.path.join(out_dir, f"{name}.json")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
+    with open(json_path, "w") as f:
+        json.dump([{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()} for r in rows], f, indent=1)
+    return csv_path, json_path

@@ -1,0 +1,154 @@
+"""The study's figures from a sweep table alone (CSV written by collect.py).
+
+    fig2a.png  M_visible over (rho_h - rho_f, rho_l - rho_f), the D = 5 line (the paper's Fig. 2a)
+    fig3a.png  M_visible against D with M = (1 - c) exp(b (D - 1)) + c per omega, and b, c
+               against Re_g (Fig. 3a); the fit is tumbler-analyze's (-analyze_fit), fit.json
+    fig3b.png  contact ratios z_hh, z_ll, z_hl against D (Fig. 3b)
+    fig4a.png  the number of vortices N over omega and D (Fig. 4a)
+    fig4b.png  vortex areas over pi d^2 / 4 against omega per D (Fig. 4b)
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_table(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N")
+    for r in rows:
+        for k in num:
+            try:
+                r[k] = float(r[k])
+            except (KeyError, ValueError):
+                r[k] = float("nan")
+        r["area_list"] = [float(a) for a in r.get("areas", "").split(";") if a]
+    return rows
+
+
+def fit(rows, analyze, out_dir):
+    """tumbler-analyze's fit of M(D) per Re_g; the fit.json report (None if too few points)."""
+    pts = [r for r in rows if r["D"] == r["D"] and r["Re_g"] == r["Re_g"] and r["M_visible"] == r["M_visible"]]
+    if len(pts) < 3 or not analyze or not os.path.isfile(analyze):
+        return None
+    src = os.path.join(out_dir, "fit_input.csv")
+    with open(src, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["D", "M", "Re_g", "rpm"])
+        for r in pts:
+            w.writerow([repr(r["D"]), repr(r["M_visible"]), repr(r["Re_g"]), repr(r["rpm"])])
+    out = os.path.join(out_dir, "fit.json")
+    r = subprocess.run([analyze, "-analyze_fit", src, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"tumbler-analyze -analyze_fit failed: {r.stdout[-1500:]}")
+    with open(out) as f:
+        return json.load(f).get("fit")
+
+
+def plot_all(table, out_dir, analyze=None):
+    rows = read_table(table)
+    os.makedirs(out_dir, exist_ok=True)
+    made = []
+    rpms = sorted({r["rpm"] for r in rows})
+    cmap = plt.get_cmap("viridis")
+
+    # Fig. 2a
+    fig, ax = plt.subplots(figsize=(6, 5))
+    sc = ax.scatter([r["rho_h"] - r["rho_f"] for r in rows], [r["rho_l"] - r["rho_f"] for r in rows], c=[r["M_visible"] for r in rows], cmap="coolwarm_r",
+                    vmin=0, vmax=1, s=60, edgecolors="k")
+    xs = [0, max([r["rho_h"] - r["rho_f"] for r in rows] + [1])]
+    ax.plot(xs, [x / 5 for x in xs], "k--", label="D = 5")
+    ax.set_xlabel(r"$\rho_h - \rho_f$ [kg/m$^3$]")
+    ax.set_ylabel(r"$\rho_l - \rho_f$ [kg/m$^3$]")
+    fig.colorbar(sc, label="M (visible layer)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig2a.png"), dpi=120)
+    plt.close(fig)
+    made.append("fig2a.png")
+
+    # Fig. 3a
+    f = fit(rows, analyze, out_dir)
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
+    for k, rpm in enumerate(rpms):
+        sel = sorted((r for r in rows if r["rpm"] == rpm), key=lambda r: r["D"])
+        col = cmap(k / max(1, len(rpms) - 1))
+        ax[0].errorbar([r["D"] for r in sel], [r["M_visible"] for r in sel], yerr=[r["M_visible_std"] for r in sel], fmt="o", color=col, label=f"{rpm:g} rpm")
+        if f:
+            for g in f.get("groups", []):
+                gf = g["fit"]
+                if sel and abs(g["Re_g"] - sel[0]["Re_g"]) < 1e-6 * max(1.0, g["Re_g"]) and gf.get("valid"):
+                    D = [1 + i * (max(r["D"] for r in sel) - 1) / 100 for i in range(101)]
+                    ax[0].plot(D, [(1 - gf["c"]) * math.exp(gf["b"] * (d - 1)) + gf["c"] for d in D], "-", color=col)
+    ax[0].axhline(0.32, color="gray", ls=":", lw=1)
+    ax[0].axhline(0.29, color="gray", ls="--", lw=1)
+    ax[0].set_xlabel("D")
+    ax[0].set_ylabel("M (visible layer)")
+    ax[0].legend()
+    if f:
+        gs = [g for g in f.get("groups", []) if g["fit"].get("valid")]
+        ax[1].errorbar([g["Re_g"] for g in gs], [g["fit"]["b"] for g in gs], yerr=[g["fit"]["se_b"] for g in gs], fmt="o")
+        ax[2].errorbar([g["Re_g"] for g in gs], [g["fit"]["c"] for g in gs], yerr=[g["fit"]["se_c"] for g in gs], fmt="o")
+    for a, lab in ((ax[1], "b"), (ax[2], "c")):
+        a.set_xscale("log")
+        a.set_xlabel(r"Re$_g$")
+        a.set_ylabel(lab)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig3a.png"), dpi=120)
+    plt.close(fig)
+    made.append("fig3a.png")
+
+    # Fig. 3b
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for key, mk in (("z_hh", "o"), ("z_ll", "s"), ("z_hl", "^")):
+        sel = sorted(rows, key=lambda r: r["D"])
+        ax.plot([r["D"] for r in sel], [r[key] for r in sel], mk, label=key)
+    ax.set_xlabel("D")
+    ax.set_ylabel("contact-number ratio z")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig3b.png"), dpi=120)
+    plt.close(fig)
+    made.append("fig3b.png")
+
+    # Fig. 4a
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    have = [r for r in rows if r["N"] == r["N"]]
+    for n, mk in ((0, "x"), (1, "o"), (2, "s"), (3, "^")):
+        sel = [r for r in have if int(r["N"]) == n or (n == 3 and r["N"] > 3)]
+        if sel:
+            ax.scatter([r["rpm"] for r in sel], [r["D"] for r in sel], marker=mk, s=70, label=f"N = {n}" + ("+" if n == 3 else ""))
+    ax.set_xlabel(r"$\omega$ [rpm]")
+    ax.set_ylabel("D")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig4a.png"), dpi=120)
+    plt.close(fig)
+    made.append("fig4a.png")
+
+    # Fig. 4b
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    Ds = sorted({round(r["D"], 6) for r in have})
+    for k, D in enumerate(Ds):
+        sel = sorted((r for r in have if round(r["D"], 6) == D), key=lambda r: r["rpm"])
+        col = cmap(k / max(1, len(Ds) - 1))
+        for v, ls in zip(range(3), ("-", "--", ":")):
+            pts = [(r["rpm"], r["area_list"][v]) for r in sel if len(r["area_list"]) > v]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o" + ls, color=col, label=f"D = {D:.3g}, V{v + 1}")
+    ax.set_xlabel(r"$\omega$ [rpm]")
+    ax.set_ylabel(r"vortex area / ($\pi d^2/4$)")
+    if Ds:
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig4b.png"), dpi=120)
+    plt.close(fig)
+    made.append("fig4b.png")
+    return made
