@@ -86,6 +86,7 @@ def main(argv=None):
             print(f"{len(rows)} of {len(st.points)} points in {paths[0]} and {paths[1]}")
         elif a.command == "slurm":
             text = st.slurm_script(a.file, os.path.abspath(__file__))
+            os.makedirs(st.dir, exist_ok=True)  # the tasks' output files go there
             if a.output:
                 with open(a.output, "w") as f:
                     f.write(text)
