@@ -4,7 +4,7 @@
   - run, 2 points at once: the table has every point with finite M and the parameters of its set-up;
   - killed mid-sweep and run again: the finished point is not redone (same record, same time
     series), the interrupted one continues from its checkpoint (-restart), the table is complete;
-  - the SLURM script is an array over every point and names each;
+  - the SLURM script is an array over every point and names each; the committed sweeps parse;
   - the steady-state test on synthetic M(t): converged, still falling, noisy about a level;
   - bad sweep files are refused naming the file, the line and the problem, before any run:
     unknown key, axis without values, a missing base case, an option tumbler does not know, a point
@@ -116,6 +116,16 @@ try:
     check(a["steady"] and abs(a["std"] - 0.03) < 0.01, f"noisy level (sd 0.03 > tolerance 0.02): steady, std {a['std']:.4f}, drift {a['drift']:.4f}")
     a = steady.assess(rev[:40], conv[:40], 2.0, 0.02, 3.0)
     check(not a["steady"], "before min_revolutions: not steady")
+
+    # ---- the committed sweeps parse (their dry set-up is `tools/sweep.py check`)
+    import glob
+    from sweeplib.sweepfile import SweepError, parse
+    for path in sorted(glob.glob(os.path.join(src, "cases", "sweeps", "*.sweep"))):
+        try:
+            n = len(parse(path).expand())
+            check(n > 0, f"{os.path.relpath(path, src)}: {n} points")
+        except SweepError as e:
+            check(False, str(e))
 
     # ---- bad sweep files
     base = os.path.join(src, "tests", "tools", "tiny_base.opts")
