@@ -64,6 +64,7 @@ def main(argv=None):
             st.run_all(a.jobs, log=lambda m: print(m, flush=True))
             rows = collect.collect(st)
             paths = collect.write_table(rows, a.out or st.dir, sw.name)
+            collect.export_sections(st, a.out or st.dir)
             print(f"{len(rows)} of {n} points in {paths[0]} ({time.time() - t0:.0f} s)")
         elif a.command == "point":
             if a.index is None or not 0 <= a.index < len(st.points):
@@ -83,7 +84,8 @@ def main(argv=None):
         elif a.command == "collect":
             rows = collect.collect(st)
             paths = collect.write_table(rows, a.out or st.dir, sw.name)
-            print(f"{len(rows)} of {len(st.points)} points in {paths[0]} and {paths[1]}")
+            ns = collect.export_sections(st, a.out or st.dir)
+            print(f"{len(rows)} of {len(st.points)} points in {paths[0]} and {paths[1]}, {ns} sections")
         elif a.command == "slurm":
             text = st.slurm_script(a.file, os.path.abspath(__file__))
             os.makedirs(st.dir, exist_ok=True)  # the tasks' output files go there

@@ -1,7 +1,8 @@
 """The sweep driver (tools/sweep.py) on the tiny sweep (tests/tools/tiny.sweep: 3 points of a
 300-grain dry drum, 1 revolution at most, in chunks of 0.5), and its parts on synthetic input.
 
-  - run, 2 points at once: the table has every point with finite M and the parameters of its set-up;
+  - run, 2 points at once: the table has every point with finite M and the parameters of its set-up,
+    and a section of each point for the gallery;
   - killed mid-sweep and run again: the finished point is not redone (same record, same time
     series), the interrupted one continues from its checkpoint (-restart), the table is complete;
   - the SLURM script is an array over every point and names each; the committed sweeps parse;
@@ -63,6 +64,8 @@ try:
     check(sorted(float(x["rho_h"]) for x in rows) == [1382.0, 2500.0, 7803.0] and all(x["status"] in ("steady", "max_revolutions") for x in rows),
           "the table carries each point's densities and why it stopped")
     check(all(float(x["revolutions"]) <= 1.0 + 1e-9 and float(x["wall_seconds"]) > 0 for x in rows), "no point ran past max_revolutions; wall times recorded")
+    secs = sorted(os.listdir(os.path.join(sa, "tiny", "sections"))) if os.path.isdir(os.path.join(sa, "tiny", "sections")) else []
+    check(len(secs) == 3, f"a front-layer section of each point's last snapshot for the gallery ({len(secs)} of 3)")
 
     # ---- killed mid-sweep, then resumed
     sb = os.path.join(tmp, "b")

@@ -5,7 +5,9 @@ revolutions run and why it stopped (steady or max_revolutions), the means and st
 over the steady window of M_3d, M_visible, z_hh, z_ll, z_hl from its time series, and the vortices
 of the steady window from tumbler-analyze (the grains' velocity averaged over the window's
 snapshots in the drum frame, visible layer, Gamma2 cores: their number N and their areas over
-pi d^2 / 4, largest first), the wall time and the rank count.
+pi d^2 / 4, largest first), the wall time and the rank count. Beside the table, sections/ holds
+each point's last snapshot seen through the front end cap (the grains of the visible layer:
+x, y, species, radius), for the gallery of steady-state sections.
 """
 import csv
 import glob
@@ -13,7 +15,9 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
+import tempfile
 
 from . import steady
 from .runner import read_timeseries
@@ -104,3 +108,36 @@ def write_table(rows, out_dir, name):
     with open(json_path, "w") as f:
         json.dump([{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()} for r in rows], f, indent=1)
     return csv_path, json_path
+
+
+def export_sections(study, out_dir):
+    """sections/<index>_<label>.csv: the front layer of each finished point's last snapshot."""
+    dest = os.path.join(out_dir, "sections")
+    os.makedirs(dest, exist_ok=True)
+    n = 0
+    for p in study.points:
+        if study.record(p)["status"] not in ("steady", "max_revolutions"):
+            continue
+        snaps = sorted(glob.glob(os.path.join(study.point_dir(p), "run", "particles_*.h5")))
+        if not snaps or not os.path.isfile(study.analyze):
+            continue
+        tmp = tempfile.mkdtemp(prefix="sweep-section-")
+        try:
+            r = subprocess.run([study.analyze, "-analyze_png_dir", tmp, "-o", os.path.join(tmp, "report.json"), snaps[-1]], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+            if r.returncode != 0:
+                raise RuntimeError(f"tumbler-analyze failed on {snaps[-1]}: {r.stdout[-1500:]}")
+            with open(os.path.join(tmp, "analysis.json")) as f:
+                layer = json.load(f)["inputs"].get("lacey_layer") or 0.0
+            with open(os.path.join(tmp, "section.csv")) as f:
+                rows = list(csv.DictReader(f))
+            front = [r for r in rows if layer <= 0 or float(r["z"]) <= layer] or rows
+            with open(os.path.join(dest, f"{p.index:03d}_{p.label}.csv"), "w", newline="") as f:
+                w = csv.writer(f, lineterminator="\n")
+                w.writerow(["x", "y", "species", "radius"])
+                for r in front:
+                    w.writerow([r["x"], r["y"], r["species"], r["radius"]])
+            n += 1
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+    return n

@@ -6,6 +6,8 @@
     fig3b.png  contact ratios z_hh, z_ll, z_hl against D (Fig. 3b)
     fig4a.png  the number of vortices N over omega and D (Fig. 4a)
     fig4b.png  vortex areas over pi d^2 / 4 against omega per D (Fig. 4b)
+    gallery.png  the points' last sections seen through the front end cap, coloured by species
+               (the paper's Fig. 1b, bottom row), from sections/ beside the table when it is there
 """
 import csv
 import json
@@ -145,10 +147,46 @@ def plot_all(table, out_dir, analyze=None):
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "o" + ls, color=col, label=f"D = {D:.3g}, V{v + 1}")
     ax.set_xlabel(r"$\omega$ [rpm]")
     ax.set_ylabel(r"vortex area / ($\pi d^2/4$)")
-    if Ds:
+    if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "fig4b.png"), dpi=120)
     plt.close(fig)
     made.append("fig4b.png")
+
+    # gallery of sections
+    sec_dir = os.path.join(os.path.dirname(os.path.abspath(table)), "sections")
+    by_label = {r["label"]: r for r in rows}
+    secs = []
+    if os.path.isdir(sec_dir):
+        for name in sorted(os.listdir(sec_dir)):
+            label = name[4:-4] if name.endswith(".csv") else None
+            if label in by_label:
+                secs.append((by_label[label], os.path.join(sec_dir, name)))
+    if secs:
+        secs.sort(key=lambda s: (s[0]["rpm"], s[0]["D"]))
+        nc = min(5, len(secs))
+        nr = (len(secs) + nc - 1) // nc
+        fig, axs = plt.subplots(nr, nc, figsize=(3 * nc, 3 * nr), squeeze=False)
+        for ax in axs.flat:
+            ax.axis("off")
+        for ax, (r, path) in zip(axs.flat, secs):
+            with open(path) as f:
+                g = list(csv.DictReader(f))
+            # marker area [pt^2] from the grain diameter: the panel spans ~2.2 R over ~0.8 of 3 in
+            R = max([math.hypot(float(x["x"]), float(x["y"])) + float(x["radius"]) for x in g] + [1e-9])
+            for sp, colour in ((0, "tab:red"), (1, "tab:blue")):
+                sel = [x for x in g if int(x["species"]) == sp]
+                ax.scatter([float(x["x"]) for x in sel], [float(x["y"]) for x in sel], s=[(2 * float(x["radius"]) / (2.2 * R) * 3 * 72 * 0.8) ** 2 for x in sel],
+                           c=colour, linewidths=0)
+            ax.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.5))
+            ax.set_xlim(-1.1 * R, 1.1 * R)
+            ax.set_ylim(-1.1 * R, 1.1 * R)
+            ax.set_aspect("equal")
+            ax.set_title(f"D = {r['D']:.3g}, {r['rpm']:g} rpm\nM = {r['M_visible']:.2f}, N = {r['N']:.0f}" if r["N"] == r["N"] else
+                         f"D = {r['D']:.3g}, {r['rpm']:g} rpm\nM = {r['M_visible']:.2f}", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out_dir, "gallery.png"), dpi=120)
+        plt.close(fig)
+        made.append("gallery.png")
     return made
