@@ -6,6 +6,7 @@
     python3 tools/sweep.py status  SWEEP                          points done / running / left, ETA
     python3 tools/sweep.py collect SWEEP [--out DIR]              the table (CSV, JSON) of finished points
     python3 tools/sweep.py plot    TABLE.csv [--out DIR]          the study's figures from a table
+    python3 tools/sweep.py report  DIR                            DIR/REPORT.md from the tables in DIR
     python3 tools/sweep.py slurm   SWEEP [--ranks R] [-o FILE]    a SLURM job-array script, one point per task
     python3 tools/sweep.py point   SWEEP INDEX                    run one point (what an array task calls)
 
@@ -29,7 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description="tumbler parameter sweeps", formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    ap.add_argument("command", choices=("check", "run", "status", "collect", "plot", "slurm", "point"))
+    ap.add_argument("command", choices=("check", "run", "status", "collect", "plot", "report", "slurm", "point"))
     ap.add_argument("file", help="sweep file (a table for plot)")
     ap.add_argument("index", nargs="?", type=int, help="point index (point)")
     ap.add_argument("--jobs", type=int, default=1, help="points run at once on this machine")
@@ -47,6 +48,10 @@ def main(argv=None):
         from sweeplib import plots  # matplotlib only here
         made = plots.plot_all(a.file, a.out or os.path.dirname(os.path.abspath(a.file)), analyze=os.path.join(os.path.dirname(os.path.abspath(a.exe)), "tumbler-analyze"))
         print("wrote " + ", ".join(made))
+        return 0
+    if a.command == "report":
+        from sweeplib import report  # matplotlib only here
+        print("wrote " + report.build(a.file, analyze=os.path.join(os.path.dirname(os.path.abspath(a.exe)), "tumbler-analyze"), shown=a.file))
         return 0
     try:
         sw = parse(a.file)

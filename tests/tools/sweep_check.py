@@ -10,7 +10,7 @@
   - bad sweep files are refused naming the file, the line and the problem, before any run:
     unknown key, axis without values, a missing base case, an option tumbler does not know, a point
     tumbler refuses, an option the driver owns;
-  - the figures from a fixture table (tests/tools/fixture_table.csv: 8 points at 5 rpm and 8 at 30
+  - the figures and the report from a fixture table (tests/tools/fixture_table.csv: 8 points at 5 rpm and 8 at 30
     rpm with M = (1 - c) exp(b (D - 1)) + c, b = -0.30, c = 0.20 and b = -0.50, c = 0.15, plus
     Gaussian noise of sd 0.005), the fit recovering b and c within 3 of its standard errors, when
     a python with matplotlib is there.
@@ -168,6 +168,14 @@ try:
             f = g["fit"]
             check(abs(f["b"] - b) < 3 * f["se_b"] and abs(f["c"] - c) < 3 * f["se_c"],
                   f"Re_g {g['Re_g']:g}: b = {f['b']:.4f} +- {f['se_b']:.4f} ({b}), c = {f['c']:.4f} +- {f['se_c']:.4f} ({c})")
+        rep = os.path.join(tmp, "rep")
+        os.makedirs(rep)
+        for t in ("fixture_density", "fixture_omega"):
+            shutil.copy(os.path.join(src, "tests", "tools", "fixture_table.csv"), os.path.join(rep, t + ".csv"))
+        r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        text = open(os.path.join(rep, "REPORT.md")).read() if os.path.isfile(os.path.join(rep, "REPORT.md")) else ""
+        check(r.returncode == 0 and all(h in text for h in ("## 1.", "## 2.", "## 3.", "## 4.", "## 5.")) and "b = -0.295" in text,
+              "the report from the fixture tables has the five claims and the fitted b")
     else:
         print("skip figures: no python with matplotlib")
 finally:
