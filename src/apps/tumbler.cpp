@@ -12,9 +12,9 @@
 static const char help[] = "tumbler: CFD-DEM of granular mixtures in rotating drums, dry or submerged.\n"
                            "Every option is listed below with its unit and default; -options_file F reads a case file.\n";
 
-int main(int argc, char **argv)
+static PetscErrorCode run()
 {
-  PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
+  PetscFunctionBeginUser;
   PetscCall(PetscLogDefaultBegin());
   tumbler::app::RunParams r;
   tumbler::dem::DemParams p;
@@ -45,6 +45,14 @@ int main(int argc, char **argv)
     PetscCall(sim.run());
     PetscCall(sim.destroy());
   }
-  PetscCall(PetscFinalize());
-  return 0;
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscErrorCode ierr = PetscInitialize(&argc, &argv, nullptr, help);
+  if (ierr) return (int)ierr;
+  ierr = tumbler::install_error_handler("tumbler");
+  if (!ierr) ierr = run();
+  return tumbler::finish(ierr);
 }

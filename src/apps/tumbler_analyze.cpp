@@ -34,39 +34,19 @@ static bool flag_value(const char *s)
   return looks_numeric(s) || words.count(s) || std::strchr(s, ':') != nullptr;
 }
 
-int main(int argc, char **argv)
+// The analysis of @p files (or of the velocity field / run table the options name), reported as JSON.
+static PetscErrorCode analyze(const std::vector<std::string> &files)
 {
   using namespace tumbler;
   using namespace tumbler::analysis;
-  // Separate FILE arguments from options the way PETSc pairs options with values, so that
-  // PETSc never sees the files (flags known to take no value do not swallow a file).
-  static const std::set<std::string> flags = {"-help",         "-h",           "-options_left", "-log_view", "-version", "-options_view",
-                                              "-malloc_debug", "-malloc_dump", "-info"};
-  std::vector<std::string>           files;
-  std::vector<char *>                pargv{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '-' && argv[i][1] != '\0' && !looks_numeric(argv[i])) {
-      pargv.push_back(argv[i]);
-      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !flag_value(argv[i + 1])))
-        pargv.push_back(argv[++i]);
-    } else
-      files.push_back(argv[i]);
-  }
-  int pargc = (int)pargv.size();
-  pargv.push_back(nullptr);
-  char **pa = pargv.data();
-  PetscCall(PetscInitialize(&pargc, &pa, nullptr, help));
-
+  PetscFunctionBeginUser;
   PetscLogStage stage;
   PetscCall(PetscLogStageRegister("Analysis", &stage));
   AnalysisReport r;
   PetscCall(analysis_set_from_options(&r.params));
   PetscBool has_help = PETSC_FALSE;
   PetscCall(PetscOptionsHasHelp(nullptr, &has_help));
-  if (has_help) {
-    PetscCall(PetscFinalize());
-    return 0;
-  }
+  if (has_help) PetscFunctionReturn(0);
   const bool min_area_given = r.params.vortex.min_area > 0;
   {
     const double shear = gamma2_pure_shear((int)r.params.vortex.halfwidth, r.params.vortex.shape);
@@ -123,6 +103,33 @@ int main(int argc, char **argv)
                              r.params.png_dir.c_str()));
     }
   }
-  PetscCall(PetscFinalize());
-  return 0;
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  using namespace tumbler;
+  using namespace tumbler::analysis;
+  // Separate FILE arguments from options the way PETSc pairs options with values, so that
+  // PETSc never sees the files (flags known to take no value do not swallow a file).
+  static const std::set<std::string> flags = {"-help",         "-h",           "-options_left", "-log_view", "-version", "-options_view",
+                                              "-malloc_debug", "-malloc_dump", "-info"};
+  std::vector<std::string>           files;
+  std::vector<char *>                pargv{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-' && argv[i][1] != '\0' && !looks_numeric(argv[i])) {
+      pargv.push_back(argv[i]);
+      if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !flag_value(argv[i + 1])))
+        pargv.push_back(argv[++i]);
+    } else
+      files.push_back(argv[i]);
+  }
+  int pargc = (int)pargv.size();
+  pargv.push_back(nullptr);
+  char **pa = pargv.data();
+  PetscErrorCode ierr = PetscInitialize(&pargc, &pa, nullptr, help);
+  if (ierr) return (int)ierr;
+  ierr = tumbler::install_error_handler("tumbler-analyze");
+  if (!ierr) ierr = analyze(files);
+  return tumbler::finish(ierr);
 }

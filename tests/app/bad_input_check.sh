@@ -45,5 +45,14 @@ expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${
 expect "-voidfrac_min = 0. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 0
 expect "-voidfrac_min = 1. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 1
 expect "-coupling_added_mass_coefficient = -0.5 - is out of range: allowed \[0, 10\]" "${fl[@]}" -coupling_added_mass true -coupling_added_mass_coefficient -0.5
+# an input error reads as a few lines (the problem and where to look), without PETSc's banner,
+# configure line and traceback, and exits with status 2 (src/config/error.cpp)
+"$exe" -output_dir "$d/out" -drum_radius -1 > "$d/log" 2>&1
+rc=$?
+if [ "$rc" -eq 2 ] && [ "$(wc -l < "$d/log")" -le 4 ] && ! grep -q "PETSC ERROR\|Configure options" "$d/log"; then
+  pass=$((pass+1))
+else
+  echo "FAIL: an input error printed $(wc -l < "$d/log") lines with exit status $rc:"; head -5 "$d/log"; fail=$((fail+1))
+fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

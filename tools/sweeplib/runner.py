@@ -97,22 +97,20 @@ class Study:
         with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
             results = list(ex.map(one, self.points))
         for p, rc, text in results:
+            if rc != 0:  # refused: the solver's short input error, or PETSc's report of another
+                msg = [ln.split("input error: ", 1)[1] for ln in text.splitlines() if ": input error: " in ln]
+                if not msg:
+                    for ln in text.splitlines():
+                        if "Option Table" in ln or "See https" in ln:
+                            break  # what follows is PETSc's report, not the problem
+                        if "PETSC ERROR" in ln and "-----" not in ln:
+                            msg.append(ln.replace("[0]PETSC ERROR: ", ""))
+                where = p.lines[0] if p.lines else 0
+                raise SweepError(self.sweep.path, where, f"point {p.index} ({p.label}) is refused by tumbler: " + " | ".join(msg[:3]))
             left = [ln.split("name:")[1].split()[0] for ln in text.splitlines() if ln.startswith("Option left: name:")]
             for o in left:
                 ln = p.line_of(o)
                 raise SweepError(self.sweep.path, ln or (p.lines[0] if p.lines else 0), f"point {p.index} ({p.label}): tumbler does not know the option {o}")
-            if rc != 0:
-                msg = []
-                for ln in text.splitlines():
-                    if "Option Table" in ln or "See https" in ln:
-                        break  # what follows is PETSc's report, not the problem
-                    if "PETSC ERROR" in ln and "-----" not in ln:
-                        msg.append(ln.replace("[0]PETSC ERROR: ", ""))
-                msg = [m for m in msg if m.strip() and not m.startswith(("See ", "Petsc Release", "Configure options", "#", "WARNING", "Option left", "Could be the program",
-                                                                 "Missing or incorrect user input", "PETSc Option Table", "End of PETSc"))
-                       and " on a  named " not in m and "/" not in m.split(" ")[0]]
-                where = p.lines[0] if p.lines else 0
-                raise SweepError(self.sweep.path, where, f"point {p.index} ({p.label}) is refused by tumbler: " + " | ".join(msg[:3]))
         # the set-up summary carries each point's parameters; keep it for the collection
         for p, _, _ in results:
             src = os.path.join(tmp, str(p.index), "summary.json")

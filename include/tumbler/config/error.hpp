@@ -8,3 +8,24 @@
 
 /// Fails with a user-input error (collective message on PETSC_COMM_WORLD) unless cond holds.
 #define TUMBLER_CHECK_INPUT(cond, ...) PetscCheck((cond), PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, __VA_ARGS__)
+
+namespace tumbler {
+
+/// Installs the programs' error handler (after PetscInitialize): an input error
+/// (PETSC_ERR_USER_INPUT, or a file that cannot be opened or read: PETSC_ERR_FILE_OPEN,
+/// _READ, _UNEXPECTED) prints its message once, on rank 0 of PETSC_COMM_WORLD, as
+///   <program>: input error: <message>
+///   <program>: run with -help for every option, its unit, default and range
+/// without PETSc's banner, configure line and traceback, and the program exits non-zero;
+/// every other error keeps PETSc's full report (PetscTraceBackErrorHandler).
+PetscErrorCode install_error_handler(const char *program);
+
+/// True for the errors install_error_handler() reports briefly.
+bool is_input_error(PetscErrorCode ierr);
+
+/// The end of a program's main: finalizes PETSc and returns the exit status for @p ierr (the
+/// code its work returned): 0, 2 for an input error on one rank, else @p ierr (on several ranks
+/// an error may have stopped only some of them, so PETSc's exit aborts the others).
+int finish(PetscErrorCode ierr);
+
+} // namespace tumbler
