@@ -1,4 +1,5 @@
 #include "tumbler/app/run_fluid_only.hpp"
+#include "tumbler/config/options.hpp"
 #include "tumbler/fluid/fluid_solver.hpp"
 #include "tumbler/io/atomic_file.hpp"
 #include "tumbler/io/timeseries_csv.hpp"
@@ -13,6 +14,7 @@ PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const flu
   PetscCheck(params.enabled, comm, PETSC_ERR_USER_INPUT, "-particles none with -fluid none: nothing to simulate");
   fluid::FluidSolver s;
   PetscCall(s.setup(comm, drum, params, gravity));
+  PetscCall(options::refuse_unused_options()); // set up: an option nobody read is a mistake
   const double dt = params.dt, om_final = drum.omega(), uw = std::fabs(om_final) * drum.radius;
   const long   nsteps   = (long)std::ceil(t_end / dt - 1e-9);
   const long   csv_every = std::max(1L, nsteps / 200), snap_every = n_snapshots > 0 ? std::max(1L, nsteps / n_snapshots) : 0;

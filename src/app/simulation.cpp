@@ -1,4 +1,5 @@
 #include "tumbler/app/simulation.hpp"
+#include "tumbler/config/options.hpp"
 #include "tumbler/app/fluid_checkpoint.hpp"
 #include "tumbler/config/error.hpp"
 #include "tumbler/io/atomic_file.hpp"
@@ -41,6 +42,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     n_sub_ = coupling_.derived().n_sub;
     dem_.set_grain_force(&coupling_);
   }
+  // every solver is set up and has read its options: one nobody read is a mistake, refused before any output
+  PetscCall(options::refuse_unused_options());
   if (rank_ == 0) PetscCall(io::ensure_directory(r_.output_dir));
   PetscCallMPI(MPI_Barrier(comm));
 

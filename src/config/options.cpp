@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 namespace tumbler::options {
@@ -85,5 +86,34 @@ std::string format_list(const std::vector<PetscInt> &v)
 }
 
 std::string help(const char *text, const char *unit) { return std::string(text) + " [" + unit + "]"; }
+
+
+PetscErrorCode refuse_unused_options()
+{
+  PetscFunctionBeginUser;
+  // read by PETSc itself at PetscFinalize or lazily, never by the run's set-up
+  static const char *const petsc_own[] = {"options_left", "options_view", "options_monitor", "options_monitor_cancel", "log_view", "log_view_memory",
+                                          "log_view_gpu_time", "log_all", "log_trace", "log_exclude", "malloc_debug", "malloc_dump", "malloc_view",
+                                          "malloc_test", "memory_view", "objects_dump", "on_error_abort", "on_error_attach_debugger", "fp_trap",
+                                          "info", "history", "no_signal_handler", "check_pointer_intensity", "checkstack", "get_total_flops", "help"};
+  PetscInt n;
+  char   **names, **values;
+  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+  std::string list;
+  int         count = 0;
+  for (PetscInt i = 0; i < n; ++i) {
+    bool own = false;
+    for (const char *o : petsc_own) own = own || std::strcmp(names[i], o) == 0;
+    if (own) continue;
+    list += std::string(count ? ", -" : "-") + names[i] + (values[i] ? std::string(" ") + values[i] : std::string());
+    ++count;
+  }
+  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+  TUMBLER_CHECK_INPUT(count == 0,
+                      "%s: %s that no part of this run reads (a spelling mistake, or an option of a part this run does not build, e.g. -fluid_* with -fluid "
+                      "none); -help lists every option",
+                      list.c_str(), count == 1 ? "an option" : "options");
+  PetscFunctionReturn(0);
+}
 
 } // namespace tumbler::options

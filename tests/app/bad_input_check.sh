@@ -31,6 +31,9 @@ expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,1,0.001,0.05,0,0.005,0,0,0\n' > "$d/outside.csv"
 expect "grain in data row 2 has its centre outside the drum" -particles_init "$d/outside.csv"
+# an option nobody reads: a spelling mistake, or an option of a part the run does not build
+expect "-drum_rmp 5: an option that no part of this run reads" -drum_rmp 5
+expect "-fluid_viscosity 0.002: an option that no part of this run reads" -fluid_viscosity 0.002
 # Submerged runs (-fluid navier_stokes, the default small drum): the coupling's options, read in
 # src/coupling/coupling_params.cpp, and its start-up checks in Coupling::checks (src/coupling/coupling.cpp).
 fl=(-fluid navier_stokes)

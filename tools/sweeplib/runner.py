@@ -106,6 +106,11 @@ class Study:
                         if "PETSC ERROR" in ln and "-----" not in ln:
                             msg.append(ln.replace("[0]PETSC ERROR: ", ""))
                 where = p.lines[0] if p.lines else 0
+                if msg and "that no part of this run reads" in msg[0]:  # options nobody read: name the line that set one
+                    unread = [t for t in msg[0].split(": an option")[0].split(": options")[0].replace(",", " ").split() if t.startswith("-")]
+                    lines = [p.line_of(o) for o in unread if p.line_of(o)]
+                    raise SweepError(self.sweep.path, lines[0] if lines else where, f"point {p.index} ({p.label}): tumbler does not know the option"
+                                     f"{'s' if len(unread) > 1 else ''} {', '.join(unread)}")
                 raise SweepError(self.sweep.path, where, f"point {p.index} ({p.label}) is refused by tumbler: " + " | ".join(msg[:3]))
             left = [ln.split("name:")[1].split()[0] for ln in text.splitlines() if ln.startswith("Option left: name:")]
             for o in left:

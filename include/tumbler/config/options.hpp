@@ -43,4 +43,10 @@ std::string format_list(const std::vector<PetscInt> &v);
 /// Help text with its unit appended: "text [unit]".
 std::string help(const char *text, const char *unit);
 
+/// Errors (PETSC_ERR_USER_INPUT) if the options database holds options nothing has read, naming
+/// them: a spelling mistake (-drum_rmp) or an option of a part the run does not build (a -fluid_*
+/// option with -fluid none) must not pass silently. Call once everything is set up; PETSc's own
+/// options read only at the end of a run (-options_left, -log_view, -malloc_*, ...) are not counted.
+PetscErrorCode refuse_unused_options();
+
 } // namespace tumbler::options
