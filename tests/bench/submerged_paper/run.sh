@@ -81,7 +81,12 @@ for col, rpm in enumerate((5, 30)):
         ax[1][col].plot(rev, [float(r["lacey_visible"]) for r in ts], label=label + tag)
         ax[0][2].plot(rev, [float(r["z_hh"]) for r in ts], label=f"{label}, {rpm} rpm{tag}")
         last = ts[-1]
-        rows.append((label, rpm, rev[-1], float(last["lacey_3d"]), float(last["lacey_visible"]), float(last["z_hh"]), float(last["z_ll"]), float(last["z_hl"]), path == done))
+        js = os.path.join(here, "runs", f"{name}_rpm{rpm}.json")
+        info = json.load(open(js)) if path == done and os.path.exists(js) else {}
+        ranks = info.get("inputs", {}).get("mpi_ranks", "")
+        wall = info.get("timing", {}).get("total_seconds")
+        rows.append((label, rpm, rev[-1], float(last["lacey_3d"]), float(last["lacey_visible"]), float(last["z_hh"]), float(last["z_ll"]), float(last["z_hl"]), path == done,
+                     ranks, "" if wall is None else f"{wall / 60:.0f}"))
     ax[0][col].set_title(f"{rpm} rpm: Lacey M (3-D)")
     ax[1][col].set_title(f"{rpm} rpm: Lacey M (visible layer)")
     ax[1][col].set_xlabel("revolutions")
@@ -99,9 +104,12 @@ with open(os.path.join(here, "results.md"), "w") as f:
     f.write("Produced by `bash tests/bench/submerged_paper/run.sh` (see its header): R = 75 mm, W = 30 mm, 14,274 + 14,274 grains of 2 mm\n"
             "from the shared bed (28,548 grains after 2 s at 5 rpm, dry), water 1000 kg/m3 and 1 mPa s at rest at t = 0, CFD cell 4 mm,\n"
             "CFD step 1e-3 s, DEM step 5e-5 s, gidaspow_cfdem; the cases' options (cases/paper_*.opts) with -drum_rpm as listed.\n"
-            "The dotted line in mixing.png is the paper's segregated bound M = 0.29.\n\n")
-    f.write("| case | rpm | revolutions run | M_3d (last row) | M_visible | z_hh | z_ll | z_hl | finished |\n|---|---|---|---|---|---|---|---|---|\n")
+            "The dotted line in mixing.png is the paper's segregated bound M = 0.29. Ranks and wall time are those of the run's\n"
+            "last sitting (a run continued from a checkpoint on another rank count reports that one); runs shared the machine's\n"
+            "two cores with each other, so their wall times are not benchmarks (tests/bench/coupled_drum is).\n\n")
+    f.write("| case | rpm | revolutions run | M_3d (last row) | M_visible | z_hh | z_ll | z_hl | finished | ranks | wall [min] |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|\n")
     for r in rows:
-        f.write(f"| {r[0]} | {r[1]} | {r[2]:.2f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.3f} | {r[6]:.3f} | {r[7]:.3f} | {'yes' if r[8] else 'no'} |\n")
+        f.write(f"| {r[0]} | {r[1]} | {r[2]:.2f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.3f} | {r[6]:.3f} | {r[7]:.3f} | {'yes' if r[8] else 'no'} | {r[9]} | {r[10]} |\n")
 print(open(os.path.join(here, "results.md")).read())
 PY
