@@ -151,6 +151,23 @@ inline PetscErrorCode sum_components(Vec v, int nc, double *out)
   PetscFunctionReturn(0);
 }
 
+/// One grain of species 0 at rest at @p x, on rank 0 only (the other ranks add none).
+inline io::ParticleTable lone_grain(double radius, const std::vector<double> &x)
+{
+  io::ParticleTable t;
+  int               rank;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (rank != 0) return t;
+  t.resize(1);
+  t.id[0]      = 0;
+  t.species[0] = 0;
+  t.radius[0]  = radius;
+  t.x          = x;
+  t.v          = {0, 0, 0};
+  t.w          = {0, 0, 0};
+  return t;
+}
+
 /// A regular lattice of one species (index 0), m grains per cell and direction centred in each
 /// cell of the fluid grid (cells h, box from x0), over the cells [lo, hi) per direction; rank 0 only.
 inline io::ParticleTable cell_lattice(const double x0[3], const double h[3], const PetscInt lo[3], const PetscInt hi[3], int m, double radius)

@@ -53,18 +53,7 @@ std::vector<double> run(double rho_p, bool added_mass, double y0, double *v_term
   cp.added_mass_coefficient = C;
   cpltest::Rig rig;
   REQUIRE(rig.setup(PETSC_COMM_WORLD, dp, fp, cp, drum) == 0);
-  io::ParticleTable t;
-  int               rank;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0) {
-    t.resize(1);
-    t.id[0]      = 0;
-    t.species[0] = 0;
-    t.radius[0]  = 0.5 * d;
-    t.x          = {0.0003, y0, 0.5 * drum.length + 0.0002}; // off the cell corners
-    t.v          = {0, 0, 0};
-    t.w          = {0, 0, 0};
-  }
+  const io::ParticleTable t = cpltest::lone_grain(0.5 * d, {0.0003, y0, 0.5 * drum.length + 0.0002}); // off the cell corners
   REQUIRE(rig.dem.add(t) == 0);
   REQUIRE(rig.start() == 0);
   *drag       = rig.cpl.drag().coefficient;

@@ -44,18 +44,7 @@ Result settle(double cell_over_d, double smooth_over_d, const char *drag, coupli
   cp.smooth_length = smooth_over_d * d;
   cpltest::Rig rig;
   REQUIRE(rig.setup(PETSC_COMM_WORLD, dp, fp, cp, drum) == 0);
-  io::ParticleTable t;
-  int               rank;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0) {
-    t.resize(1);
-    t.id[0]      = 0;
-    t.species[0] = 0;
-    t.radius[0]  = 0.5 * d;
-    t.x          = {0.0003, 0.022, 0.5 * drum.length + 0.0002}; // off the cell corners
-    t.v = {0, 0, 0};
-    t.w = {0, 0, 0};
-  }
+  const io::ParticleTable t = cpltest::lone_grain(0.5 * d, {0.0003, 0.022, 0.5 * drum.length + 0.0002}); // off the cell corners
   REQUIRE(rig.dem.add(t) == 0);
   REQUIRE(rig.start() == 0);
   const double vt = coupling::terminal_velocity(rig.cpl.drag().coefficient, d, rho_p, rho_f, mu, g);

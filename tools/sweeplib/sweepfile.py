@@ -59,14 +59,6 @@ class Point:
             out += [o, v]
         return out
 
-    def value(self, option):
-        """The value a point gives an option (the last one), or None."""
-        v = None
-        for o, val, _ in self.options:
-            if o == option:
-                v = val
-        return v
-
     def line_of(self, option):
         ln = None
         for o, _, line in self.options:
