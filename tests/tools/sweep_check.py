@@ -7,17 +7,30 @@
     series), the interrupted one continues from its checkpoint (-restart), the table is complete;
   - the SLURM script is an array over every point and names each; the committed sweeps parse;
   - the steady-state test on synthetic M(t): converged, still falling, noisy about a level;
+  - the local Stokes number (tools/sweeplib/stokes.py) on synthetic velocity fields: a simple shear
+    u = -gammadot0 (y - y_b) seen in the drum frame gives back gammadot0, the band above y_b as the
+    flowing layer (its cells, its thickness) and St = rho_s gammadot0 d^2 / mu_f with the
+    count-weighted rho_s and d, to 1e-9 relative, also through the files tumbler-analyze writes; a
+    solid-body rotation (lab or drum frame) has no strain and no flowing layer; the shear rate is
+    weighted by the cells' samples; dry is nan;
+  - the collected table has St, gammadot and the flowing layer of every point (dry: St nan, a finite
+    shear rate), tumbler-analyze ran for the point's drum, and a second collect reuses its output;
   - bad sweep files are refused naming the file, the line and the problem, before any run:
     unknown key, axis without values, a missing base case, an option tumbler does not know, a point
     tumbler refuses, an option the driver owns;
   - the figures and the report from a fixture table (tests/tools/fixture_table.csv: 8 points at 5 rpm and 8 at 30
     rpm with M = (1 - c) exp(b (D - 1)) + c, b = -0.30, c = 0.20 and b = -0.50, c = 0.15, plus
-    Gaussian noise of sd 0.005), the fit recovering b and c within 3 of its standard errors, when
-    a python with matplotlib is there.
+    Gaussian noise of sd 0.005; St from a shear rate of 5 omega), the fit recovering b and c within 3
+    of its standard errors, fig5_stokes.png drawn from it and not from the dry tiny table, and the
+    report's section of a viscosity fixture (tests/tools/fixture_viscosity.csv: two pairs at five
+    viscosities, St and M chosen so that Spearman's rho(M, St) is -1 and -0.9) stating its St range
+    and those correlations, when a python with matplotlib is there.
 The fit itself is tumbler-analyze's, tested in tests/analysis/test_fit.cpp.
 Args: tumbler-executable source-dir
 """
+import glob
 import json
+import math
 import os
 import random
 import shutil
@@ -29,7 +42,7 @@ import time
 
 exe, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 sys.path.insert(0, os.path.join(src, "tools"))
-from sweeplib import steady  # noqa: E402
+from sweeplib import steady, stokes  # noqa: E402
 
 driver = os.path.join(src, "tools", "sweep.py")
 sweep = os.path.join(src, "tests", "tools", "tiny.sweep")
@@ -66,6 +79,20 @@ try:
     check(all(float(x["revolutions"]) <= 1.0 + 1e-9 and float(x["wall_seconds"]) > 0 for x in rows), "no point ran past max_revolutions; wall times recorded")
     secs = sorted(os.listdir(os.path.join(sa, "tiny", "sections"))) if os.path.isdir(os.path.join(sa, "tiny", "sections")) else []
     check(len(secs) == 3, f"a front-layer section of each point's last snapshot for the gallery ({len(secs)} of 3)")
+    omega = 60 * 2 * math.pi / 60  # the tiny drum's 60 rpm
+    gd = [float(x.get("gammadot") or "nan") for x in rows]
+    check(len(rows) == 3 and all(x.get("St") == "nan" for x in rows) and all(omega < g < 100 * omega for g in gd) and all(int(x["layer_cells"]) > 0 for x in rows),
+          f"the dry points have St nan and a flowing layer shearing at {', '.join(f'{g / omega:.3g}' for g in gd)} omega")
+    reps = sorted(glob.glob(os.path.join(sa, "tiny", "*", "vortices.json")))
+    drums = [json.load(open(f))["inputs"]["drum"] for f in reps]
+    check(len(reps) == 3 and all(abs(d["radius"] - 0.015) < 1e-12 and abs(d["length"] - 0.008) < 1e-12 and d["rpm"] == 60 for d in drums)
+          and all(os.path.isfile(os.path.join(os.path.dirname(f), "window", "velocity_all.csv")) for f in reps),
+          "tumbler-analyze ran on each point's own drum (R 15 mm, W 8 mm, 60 rpm) and left its velocity field in window/")
+    stamps = [os.path.getmtime(f) for f in reps]
+    r = subprocess.run(sweep_cmd("collect", sweep, study=sa), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    again = table(sa)
+    check(r.returncode == 0 and [os.path.getmtime(f) for f in reps] == stamps and [x["gammadot"] for x in again] == [x["gammadot"] for x in rows],
+          "a second collect reuses tumbler-analyze's output (same files, same shear rates)")
 
     # ---- killed mid-sweep, then resumed
     sb = os.path.join(tmp, "b")
@@ -120,8 +147,50 @@ try:
     a = steady.assess(rev[:40], conv[:40], 2.0, 0.02, 3.0)
     check(not a["steady"], "before min_revolutions: not steady")
 
+    # ---- the local Stokes number on synthetic fields
+    h, g0, w, centre = 0.002, 7.5, 0.9, (0.003, 0.002)
+    rnd = random.Random(5)
+
+    def shear_cells(g, cols, samples=None):
+        """Rows of 2 mm cells below y = 0; lab velocity u = -g (y - y_b) with y_b = -6 h (6 rows above it), given in the drum frame."""
+        cells = []
+        for i in cols:
+            for j in range(12):
+                x, y = (i + 0.5) * h, -(j + 0.5) * h
+                u_lab = -g * (y + 6 * h)
+                cells.append({"x": x, "y": y, "u": u_lab + w * (y - centre[1]), "v": -w * (x - centre[0]), "samples": samples or rnd.randint(5, 50)})
+        return cells
+
+    cells = shear_cells(g0, range(-10, 10))
+    res = stokes.layer_shear(cells, h, w, centre, "drum")
+    check(abs(res["gammadot"] / g0 - 1) < 1e-9 and res["cells"] == 120 and abs(res["thickness"] / (6 * h) - 1) < 1e-9,
+          f"simple shear in the drum frame: gammadot {res['gammadot']:.12g} ({g0}), {res['cells']} layer cells (120), "
+          f"thickness {res['thickness']:.12g} m ({6 * h:g})")
+    setup = {"inputs": {"species_density": [7803, 1382], "species_count": [300, 100], "species_diameter": [0.002, 0.003]}}
+    rho_s, d = (300 * 7803 + 100 * 1382) / 400, (300 * 0.002 + 100 * 0.003) / 400
+    want = rho_s * g0 * d * d / 0.005
+    fd = os.path.join(tmp, "field")
+    os.makedirs(fd)
+    with open(os.path.join(fd, "velocity_all.csv"), "w") as f:
+        f.write("x,y,u,v,samples,gamma1,gamma2\n" + "".join(f"{c['x']!r},{c['y']!r},{c['u']!r},{c['v']!r},{c['samples']},0,0\n" for c in cells))
+    drum = {"radius": 0.03, "length": 0.01, "rpm": w * 60 / (2 * math.pi), "center": list(centre)}
+    json.dump({"inputs": {"drum": drum, "vortex_grid": h, "vortex_frame": "drum"}}, open(os.path.join(fd, "analysis.json"), "w"))
+    res = stokes.from_analysis(fd, setup, 0.005)
+    check(abs(res["St"] / want - 1) < 1e-9 and abs(res["gammadot"] / g0 - 1) < 1e-9,
+          f"St = rho_s gammadot d^2 / mu_f from tumbler-analyze's files: {res['St']:.12g} ({want:.12g}; rho_s {rho_s}, d {d:g} weighted by counts)")
+    check(math.isnan(stokes.from_analysis(fd, setup, 0.0)["St"]) and math.isnan(stokes.stokes_number(g0, rho_s, d, 0.0)), "dry (mu_f = 0): St is nan")
+    body = [{"x": (i + 0.5) * h, "y": -(j + 0.5) * h, "u": 0.0, "v": 0.0, "samples": 20} for i in range(-10, 10) for j in range(12)]
+    res_d = stokes.layer_shear(body, h, w, centre, "drum")
+    lab = [dict(c, u=-w * (c["y"] - centre[1]), v=w * (c["x"] - centre[0])) for c in body]
+    res_l = stokes.layer_shear(lab, h, w, centre, "lab")
+    check(res_d["cells"] == 0 and math.isnan(res_d["gammadot"]) and res_l["cells"] == 0 and max(stokes.strain_rates(lab, h)) < 1e-9,
+          f"solid-body rotation (drum and lab frame): no flowing layer, strain rate {max(stokes.strain_rates(lab, h)):.2g} 1/s")
+    two = shear_cells(2.0, range(-10, -2), samples=10) + shear_cells(8.0, range(0, 8), samples=40)  # an empty column between: no mixed blocks
+    want2 = (48 * 10 * 2.0 + 48 * 40 * 8.0) / (48 * 10 + 48 * 40)
+    res = stokes.layer_shear(two, h, w, centre, "drum")
+    check(res["cells"] == 96 and abs(res["gammadot"] / want2 - 1) < 1e-9, f"the shear rate is weighted by samples: {res['gammadot']:.12g} ({want2:.12g})")
+
     # ---- the committed sweeps parse (their dry set-up is `tools/sweep.py check`)
-    import glob
     from sweeplib.sweepfile import SweepError, parse
     for path in sorted(glob.glob(os.path.join(src, "cases", "sweeps", "*.sweep"))):
         try:
@@ -159,8 +228,15 @@ try:
         os.makedirs(fx)
         shutil.copy(os.path.join(src, "tests", "tools", "fixture_table.csv"), fx)
         r = subprocess.run([py, driver, "plot", os.path.join(fx, "fixture_table.csv"), "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        pngs = ["fig2a.png", "fig3a.png", "fig3b.png", "fig4a.png", "fig4b.png"]
-        check(r.returncode == 0 and all(os.path.getsize(os.path.join(fx, f)) > 5000 for f in pngs), f"the five figures from the fixture table ({r.stdout.strip()[-200:]})")
+        pngs = ["fig2a.png", "fig3a.png", "fig3b.png", "fig4a.png", "fig4b.png", "fig5_stokes.png"]
+        check(r.returncode == 0 and all(os.path.isfile(os.path.join(fx, f)) and os.path.getsize(os.path.join(fx, f)) > 5000 for f in pngs),
+              f"the six figures from the fixture table ({r.stdout.strip()[-200:]})")
+        dry = os.path.join(tmp, "dry")
+        os.makedirs(dry)
+        shutil.copy(os.path.join(sa, "tiny", "tiny.csv"), dry)
+        r = subprocess.run([py, driver, "plot", os.path.join(dry, "tiny.csv"), "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        check(r.returncode == 0 and os.path.isfile(os.path.join(dry, "fig4a.png")) and not os.path.exists(os.path.join(dry, "fig5_stokes.png")),
+              f"no St figure from the dry tiny table ({r.stdout.strip()[-200:]})")
         fit = json.load(open(os.path.join(fx, "fit.json"))) if os.path.isfile(os.path.join(fx, "fit.json")) else {}
         groups = fit.get("fit", {}).get("groups", [])
         check(len(groups) == 2 and all(g["fit"]["valid"] for g in groups), f"the fixture's two rotation rates are fitted ({len(groups)} groups)")
@@ -172,10 +248,19 @@ try:
         os.makedirs(rep)
         for t in ("fixture_density", "fixture_omega"):
             shutil.copy(os.path.join(src, "tests", "tools", "fixture_table.csv"), os.path.join(rep, t + ".csv"))
+        shutil.copy(os.path.join(src, "tests", "tools", "fixture_viscosity.csv"), rep)
         r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         text = open(os.path.join(rep, "REPORT.md")).read() if os.path.isfile(os.path.join(rep, "REPORT.md")) else ""
         check(r.returncode == 0 and all(h in text for h in ("## 1.", "## 2.", "## 3.", "## 4.", "## 5.")) and "b = -0.295" in text,
               "the report from the fixture tables has the five claims and the fitted b")
+        sec = text.split("## Beyond the paper: fixture_viscosity")[-1] if "## Beyond the paper: fixture_viscosity" in text else ""
+        want = ["| point | D | M_visible | N | St | gammadot [1/s] |", "| water_pom_steel_fluid_viscosity=0.001 | 17.81 | 0.200 | 2 | 110 | 6 |",
+                "| water_pom_glass_fluid_viscosity=0.1 | 3.57 | 0.800 | 0 | n/a | n/a |",
+                "runs from 0.449 to 110 over 10 of 11 points",
+                "at D = 17.8, St 1.84 to 110 and M 0.200 to 0.300 over 5 points (Spearman rho(M, St) = -1.00, M falls as St grows)",
+                "at D = 3.57, St 0.449 to 22.5 and M 0.580 to 0.700 over 5 points (Spearman rho(M, St) = -0.90, M falls as St grows)"]
+        miss = [x for x in want if x not in sec]
+        check(not miss, "the viscosity section has St and gammadot columns, the St range and rho(M, St) per D" + (f"; missing {miss}" if miss else ""))
     else:
         print("skip figures: no python with matplotlib")
 finally:

@@ -5,9 +5,13 @@ revolutions run and why it stopped (steady or max_revolutions), the means and st
 over the steady window of M_3d, M_visible, z_hh, z_ll, z_hl from its time series, and the vortices
 of the steady window from tumbler-analyze (the grains' velocity averaged over the window's
 snapshots in the drum frame, visible layer, Gamma2 cores: their number N and their areas over
-pi d^2 / 4, largest first), the wall time and the rank count. Beside the table, sections/ holds
-each point's last snapshot seen through the front end cap (the grains of the visible layer:
-x, y, species, radius), for the gallery of steady-state sections.
+pi d^2 / 4, largest first), the wall time and the rank count; then, from the same averaged
+velocity, the local Stokes number St of the flowing layer, its shear rate gammadot, its mean
+thickness and its number of grid cells (stokes.py). tumbler-analyze runs once per point (its
+report vortices.json, its CSV folder window/), again only when a snapshot is newer or the window
+or the drum changed. Beside the table, sections/ holds each point's last snapshot seen through the
+front end cap (the grains of the visible layer: x, y, species, radius), for the gallery of
+steady-state sections.
 """
 import csv
 import glob
@@ -19,11 +23,12 @@ import shutil
 import subprocess
 import tempfile
 
-from . import steady
+from . import steady, stokes
 from .runner import read_timeseries
 
 COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "window_start", "M_visible", "M_visible_std",
-           "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "wall_seconds", "ranks", "grains"]
+           "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "wall_seconds", "ranks", "grains",
+           "St", "gammadot", "layer_thickness", "layer_cells"]
 
 
 def point_parameters(setup):
@@ -39,37 +44,63 @@ def point_parameters(setup):
     }
 
 
-def vortices(study, p, window_start, t_rev):
-    """(N, [area over pi d^2/4, ...]) over the snapshots of the steady window, or (nan, [])."""
+def _stale(report, folder, snaps, drum, t0):
+    """True unless the report and its CSV folder are newer than every snapshot and were made for this drum and window."""
+    if not os.path.isfile(report) or not os.path.isfile(os.path.join(folder, "velocity_all.csv")):
+        return True
+    if os.path.getmtime(report) < max(os.path.getmtime(s) for s in snaps):
+        return True
+    with open(report) as f:
+        had = json.load(f)["inputs"]
+    same = [(had.get("drum", {}).get(k), v) for k, v in drum.items()] + [(had.get("average_from"), t0)]
+    return any(a is None or abs(a - b) > 1e-9 * max(1.0, abs(b)) for a, b in same)
+
+
+def analyze_window(study, p, window_start, t_rev, setup):
+    """tumbler-analyze on the snapshots of the steady window, once per point: the path of its report
+    (vortices.json) and of its CSV folder (window/: velocity_all.csv, analysis.json, ...), or None
+    without snapshots. Rerun when a snapshot is newer than the report, or the report's drum or window
+    start is not the point's (the drum frame and the visible layer need the drum's R, W and omega)."""
     run = os.path.join(study.point_dir(p), "run")
     snaps = sorted(glob.glob(os.path.join(run, "particles_*.h5")))
     if not snaps or not os.path.isfile(study.analyze):
-        return float("nan"), []
-    out = os.path.join(study.point_dir(p), "vortices.json")
-    if not os.path.isfile(out) or os.path.getmtime(out) < max(os.path.getmtime(s) for s in snaps):
+        return None
+    out, folder = os.path.join(study.point_dir(p), "vortices.json"), os.path.join(study.point_dir(p), "window")
+    inp = setup["inputs"]
+    drum = {"radius": float(inp["drum_radius"]), "length": float(inp["drum_length"]), "rpm": float(inp["drum_rpm"])}
+    t0 = window_start * t_rev
+    if _stale(out, folder, snaps, drum, t0):
         # snapshot k is at t = k * interval - settle_time: pass those of the window (and say where the average starts)
-        setup = study.setup_summary(p)
-        settle = float(setup["inputs"].get("settle_time", 0.0))
+        settle = float(inp.get("settle_time", 0.0))
         interval = t_rev / study.sweep.snapshots_per_revolution
-        t0 = window_start * t_rev
         pick = []
         for s in snaps:
             m = re.search(r"particles_(\d+)\.h5$", s)
             if m and int(m.group(1)) * interval - settle >= t0 - 1e-6 * t_rev:
                 pick.append(s)
         if len(pick) < 2:
-            return float("nan"), []
-        cmd = [study.analyze, "-vortex_frame", "drum", "-vortex_depth", "visible", "-analysis_average_from", repr(t0), "-o", out] + pick
+            return None
+        cmd = [study.analyze, "-drum_radius", repr(drum["radius"]), "-drum_length", repr(drum["length"]), "-drum_rpm", repr(drum["rpm"])]
+        if float(inp.get("lacey_layer", 0.0)) > 0:
+            cmd += ["-lacey_layer", repr(float(inp["lacey_layer"]))]  # the solver's visible layer
+        cmd += ["-vortex_frame", "drum", "-vortex_depth", "visible", "-analysis_average_from", repr(t0), "-o", out, "-analyze_png_dir", folder] + pick
         r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if r.returncode != 0:
             raise RuntimeError(f"tumbler-analyze failed on point {p.index}: {r.stdout[-2000:]}")
-    with open(out) as f:
+    return out, folder
+
+
+def vortices(window):
+    """(N, [area over pi d^2/4, ...]) of the window's report, or (nan, []) without one."""
+    if window is None:
+        return float("nan"), []
+    with open(window[0]) as f:
         rep = json.load(f)
     areas = sorted((v["area_over_grain"] for v in rep["vortices"]), reverse=True)
     return int(rep["n_vortices"]), areas
 
 
-def collect(study, with_vortices=True):
+def collect(study, with_window=True):
     rows = []
     for p in study.points:
         rec = study.record(p)
@@ -89,10 +120,13 @@ def collect(study, with_vortices=True):
             row[name] = m
             if c == "lacey_3d":
                 row["M_3d_std"] = sd
-        n, areas = vortices(study, p, a["window_start"], 60.0 / abs(par["rpm"])) if with_vortices else (float("nan"), [])
+        win = analyze_window(study, p, a["window_start"], 60.0 / abs(par["rpm"]), setup) if with_window else None
+        n, areas = vortices(win)
         row["N"], row["areas"] = n, ";".join(f"{x:.4g}" for x in areas)
         row["wall_seconds"] = rec.get("wall_seconds", 0.0)
         row["ranks"] = int(setup["inputs"].get("mpi_ranks", 1)) if study.ranks == 1 else study.ranks
+        sh = stokes.from_analysis(win[1], setup, par["mu_f"]) if win else {"St": float("nan"), "gammadot": float("nan"), "thickness": float("nan"), "cells": 0}
+        row["St"], row["gammadot"], row["layer_thickness"], row["layer_cells"] = sh["St"], sh["gammadot"], sh["thickness"], sh["cells"]
         rows.append(row)
     return rows
 

@@ -6,6 +6,9 @@
     fig3b.png  contact ratios z_hh, z_ll, z_hl against D (Fig. 3b)
     fig4a.png  the number of vortices N over omega and D (Fig. 4a)
     fig4b.png  vortex areas over pi d^2 / 4 against omega per D (Fig. 4b)
+    fig5_stokes.png  M_visible and N against the local Stokes number St of the flowing layer
+               (stokes.py; log St), coloured by the table's own parameter (grains of a fill sweep,
+               mu_f of a viscosity sweep), one marker per D; only when the table has a finite St
     gallery.png  the points' last sections seen through the front end cap, coloured by species
                (the paper's Fig. 1b, bottom row), from sections/ beside the table when it is there
 """
@@ -24,7 +27,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 def read_table(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N")
+    num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N",
+           "St", "gammadot", "layer_thickness", "layer_cells")
     for r in rows:
         for k in num:
             try:
@@ -33,6 +37,22 @@ def read_table(path):
                 r[k] = float("nan")
         r["area_list"] = [float(a) for a in r.get("areas", "").split(";") if a]
     return rows
+
+
+def _number(r, key):
+    try:
+        return float(r.get(key))
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def colour_parameter(rows):
+    """(column, label) of the parameter a table varies: grains (a fill sweep), mu_f (a viscosity sweep), else rpm."""
+    for key, label in (("grains", "grains"), ("mu_f", r"$\mu_f$ [Pa s]"), ("rpm", r"$\omega$ [rpm]")):
+        vals = {_number(r, key) for r in rows}
+        if len(vals) > 1 and all(math.isfinite(v) for v in vals):
+            return key, label
+    return "rpm", r"$\omega$ [rpm]"
 
 
 def fit(rows, analyze, out_dir):
@@ -153,6 +173,32 @@ def plot_all(table, out_dir, analyze=None):
     fig.savefig(os.path.join(out_dir, "fig4b.png"), dpi=120)
     plt.close(fig)
     made.append("fig4b.png")
+
+    # M and N against the local Stokes number
+    wet = [r for r in rows if math.isfinite(r["St"]) and r["St"] > 0]
+    if wet:
+        key, label = colour_parameter(wet)
+        vals = [_number(r, key) for r in wet]
+        norm = matplotlib.colors.LogNorm if key == "mu_f" and min(vals) > 0 else matplotlib.colors.Normalize  # viscosities span decades
+        norm = norm(vmin=min(vals), vmax=max(vals))
+        fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+        Ds = sorted({round(r["D"], 3) for r in wet})
+        for D, mk in zip(Ds, "osD^v<>px*"):
+            sel = [r for r in wet if round(r["D"], 3) == D]
+            for a, y in ((ax[0], "M_visible"), (ax[1], "N")):
+                sc = a.scatter([r["St"] for r in sel], [r[y] for r in sel], c=[_number(r, key) for r in sel], cmap="viridis", norm=norm, marker=mk, s=60,
+                               edgecolors="k", label=f"D = {D:.3g}")
+        ax[0].axhline(0.32, color="gray", ls=":", lw=1)
+        ax[0].axhline(0.29, color="gray", ls="--", lw=1)
+        for a, y in ((ax[0], "M (visible layer)"), (ax[1], "N (vortices)")):
+            a.set_xscale("log")
+            a.set_xlabel(r"St = $\rho_s \dot\gamma d^2 / \mu_f$ (flowing layer)")
+            a.set_ylabel(y)
+            a.legend(fontsize=8)
+        fig.colorbar(sc, ax=list(ax), label=label)
+        fig.savefig(os.path.join(out_dir, "fig5_stokes.png"), dpi=120)
+        plt.close(fig)
+        made.append("fig5_stokes.png")
 
     # gallery of sections
     sec_dir = os.path.join(os.path.dirname(os.path.abspath(table)), "sections")

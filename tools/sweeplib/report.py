@@ -3,9 +3,10 @@
     python3 tools/sweep.py report DIR      # reads DIR/*.csv (sweep tables), writes DIR/REPORT.md
 
 The tables are recognised by name: *density* (a density sweep at one rotation rate), *omega*
-(rotation-rate sweeps), *fill* and *viscosity* (beyond the paper); a table may be partial (a
-study in progress), and the report says how many points each holds. DIR/NOTES.md, when present,
-is appended verbatim (the discussion of where we differ and why, written by hand).
+(rotation-rate sweeps), *fill* and *viscosity* (beyond the paper: M and N with the local Stokes
+number St of the flowing layer, tools/sweeplib/stokes.py); a table may be partial (a study in
+progress), and the report says how many points each holds. DIR/NOTES.md, when present, is appended
+verbatim (the discussion of where we differ and why, written by hand).
 """
 import glob
 import math
@@ -32,6 +33,47 @@ def _find(rows, label):
         if r["label"] == label or r["label"].startswith(label + "_"):
             return r
     return None
+
+
+def spearman(x, y):
+    """Spearman's rank correlation of x and y (ties share their mean rank); nan for fewer than 3 pairs or a constant series."""
+    def ranks(v):
+        order = sorted(range(len(v)), key=lambda i: v[i])
+        r = [0.0] * len(v)
+        i = 0
+        while i < len(order):
+            j = i
+            while j + 1 < len(order) and v[order[j + 1]] == v[order[i]]:
+                j += 1
+            for k in range(i, j + 1):
+                r[order[k]] = (i + j) / 2 + 1
+            i = j + 1
+        return r
+
+    if len(x) < 3:
+        return float("nan")
+    rx, ry = ranks(x), ranks(y)
+    mx, my = sum(rx) / len(rx), sum(ry) / len(ry)
+    sxy = sum((a - mx) * (b - my) for a, b in zip(rx, ry))
+    sxx, syy = sum((a - mx) ** 2 for a in rx), sum((b - my) ** 2 for b in ry)
+    return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else float("nan")
+
+
+def _stokes_sentence(name, rows):
+    """The St range a fill or viscosity table covers and, per D, the sign of M's rank correlation with St."""
+    wet = [r for r in rows if math.isfinite(r["St"]) and r["St"] > 0 and math.isfinite(r["M_visible"])]
+    if not wet:
+        return f"{name}: no point has a local Stokes number yet (dry, no flowing layer, or no snapshots)."
+    parts = []
+    for D in sorted({round(r["D"], 3) for r in wet}, reverse=True):
+        sel = [r for r in wet if round(r["D"], 3) == D]
+        rho = spearman([r["St"] for r in sel], [r["M_visible"] for r in sel])
+        trend = ("too few points for a rank correlation" if len(sel) < 3 else "M or St constant" if rho != rho else
+                 f"Spearman rho(M, St) = {rho:+.2f}, M {'falls' if rho < 0 else 'rises' if rho > 0 else 'has no monotone trend'} as St grows")
+        parts.append(f"at D = {D:.3g}, St {min(r['St'] for r in sel):.3g} to {max(r['St'] for r in sel):.3g} and M {min(r['M_visible'] for r in sel):.3f} "
+                     f"to {max(r['M_visible'] for r in sel):.3f} over {len(sel)} points ({trend})")
+    return (f"{name}: the flowing layer's St = rho_s gammadot d^2 / mu_f runs from {min(r['St'] for r in wet):.3g} to {max(r['St'] for r in wet):.3g} "
+            f"over {len(wet)} of {len(rows)} points; " + "; ".join(parts) + ".")
 
 
 def build(out_dir, analyze=None, shown=None):
@@ -125,9 +167,11 @@ def build(out_dir, analyze=None, shown=None):
     for extra in ("fill", "viscosity"):
         for name, rows in data.items():
             if extra in name:
-                L += ["", f"## Beyond the paper: {name}", "", "| point | D | M_visible | N |", "|---|---|---|---|"]
+                L += ["", f"## Beyond the paper: {name}", "", "| point | D | M_visible | N | St | gammadot [1/s] |", "|---|---|---|---|---|---|"]
                 for r in rows:
-                    L.append(f"| {r['label']} | {r['D']:.2f} | {_fmt(r['M_visible'])} | {_fmt(r['N'], '%.0f')} |")
+                    L.append(f"| {r['label']} | {r['D']:.2f} | {_fmt(r['M_visible'])} | {_fmt(r['N'], '%.0f')} | {_fmt(r['St'], '%.3g')} | "
+                             f"{_fmt(r['gammadot'], '%.3g')} |")
+                L += ["", _stokes_sentence(name, rows)]
     notes = os.path.join(out_dir, "NOTES.md")
     if os.path.isfile(notes):
         L += ["", open(notes).read().rstrip()]
