@@ -1,4 +1,5 @@
 #include "tumbler/io/checkpoint.hpp"
+#include "checksum.hpp"
 #include "hdf5_util.hpp"
 #include "tumbler/io/atomic_file.hpp"
 
@@ -14,7 +15,8 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is kept in an int64"
 
 namespace {
 
-constexpr std::int64_t format_version = 1;
+constexpr std::int64_t format_version = 2;     ///< 2: with checksums
+constexpr std::int64_t oldest_format  = 1;     ///< still read, unverified
 
 const char *kind_name(int k)
 {
@@ -133,7 +135,51 @@ std::string CheckpointWriter::describe() const
   return d;
 }
 
+// The scalars in a canonical text, sorted by name, reals by their bits: what their checksum
+// covers. The reader rebuilds the same text from the file (attribute_text_in below).
+std::string CheckpointWriter::attribute_text() const
+{
+  std::vector<const Attribute *> sorted;
+  for (const auto &a : attributes_)
+    sorted.push_back(&a);
+  std::sort(sorted.begin(), sorted.end(), [](const Attribute *a, const Attribute *b) { return a->name < b->name; });
+  std::string t;
+  char        buf[64];
+  for (const Attribute *a : sorted) {
+    if (a->kind == Kind::f64)
+      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, detail::word_of(a->d));
+    else if (a->kind == Kind::i64)
+      std::snprintf(buf, sizeof buf, "i:%" PRId64, a->i);
+    std::string s = a->s;
+    while (!s.empty() && s.back() == '\0')
+      s.pop_back(); // as HDF5 gives a fixed-length string back
+    t += a->name + ":" + (a->kind == Kind::str ? "s:" + s : std::string(buf)) + "\n";
+  }
+  return t;
+}
+
 namespace {
+
+// Checksums are stored as int64 attributes holding the uint64's bits.
+std::int64_t as_stored(std::uint64_t c)
+{
+  std::int64_t v;
+  std::memcpy(&v, &c, sizeof v);
+  return v;
+}
+
+// Collective: the checksum of @p rows rows of @p comps values of type @p kind (0 float64,
+// 1 int64, 2 int32), this rank's first at global row @p first, summed over the ranks.
+PetscErrorCode global_checksum(MPI_Comm comm, int kind, const void *data, std::uint64_t rows, std::uint64_t comps, std::uint64_t first, std::uint64_t *sum)
+{
+  PetscFunctionBeginUser;
+  std::uint64_t mine = kind == 0   ? detail::row_checksum(static_cast<const double *>(data), rows, comps, first)
+                       : kind == 1 ? detail::row_checksum(static_cast<const std::int64_t *>(data), rows, comps, first)
+                                   : detail::row_checksum(static_cast<const std::int32_t *>(data), rows, comps, first);
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &mine, 1, MPI_UINT64_T, MPI_SUM, comm));
+  *sum = mine;
+  PetscFunctionReturn(0);
+}
 
 // Collective: true on every rank iff every rank's @p text equals rank 0's.
 PetscErrorCode agree(MPI_Comm comm, const std::string &text, bool *same)
@@ -182,6 +228,7 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
     TUMBLER_H5CALL(file.get(), "cannot create the checkpoint '%s'", tmp.c_str());
     PetscCall(detail::write_attr(file, "tumbler_checkpoint", format_version));
     PetscCall(detail::write_attr(file, "writer_ranks", static_cast<std::int64_t>(size)));
+    PetscCall(detail::write_attr(file, "attributes_checksum", as_stored(detail::text_checksum(attribute_text()))));
     H5Id arrays, rows, attrs;
     PetscCall(make_group(file, "arrays", &arrays));
     PetscCall(make_group(file, "rank_rows", &rows));
@@ -195,9 +242,17 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
       const std::int64_t     mine = a.rows;
       const detail::RowBlock one{static_cast<hsize_t>(size), static_cast<hsize_t>(rank), 1};
       PetscCall(detail::write_rows(rows, a.name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, &mine, one, 1, true));
+      std::uint64_t sum;
+      PetscCall(global_checksum(comm, static_cast<int>(a.kind), a.bytes.data(), b.count, static_cast<std::uint64_t>(a.components), b.offset, &sum));
+      std::vector<std::int64_t> counts(static_cast<std::size_t>(size));
+      PetscCallMPI(MPI_Allgather(&mine, 1, MPI_INT64_T, counts.data(), 1, MPI_INT64_T, comm));
       H5Id dset(H5Dopen2(arrays, a.name.c_str(), H5P_DEFAULT));
       TUMBLER_H5CALL(dset.get(), "cannot reopen the dataset '%s'", a.name.c_str());
       PetscCall(detail::write_attr(dset, "components", static_cast<std::int64_t>(a.components)));
+      PetscCall(detail::write_attr(dset, "checksum", as_stored(sum)));
+      H5Id rdset(H5Dopen2(rows, a.name.c_str(), H5P_DEFAULT));
+      TUMBLER_H5CALL(rdset.get(), "cannot reopen the dataset 'rank_rows/%s'", a.name.c_str());
+      PetscCall(detail::write_attr(rdset, "checksum", as_stored(detail::row_checksum(counts.data(), counts.size(), 1, 0))));
     }
     for (const auto &a : attributes_) {
       if (a.kind == Kind::f64)
@@ -229,6 +284,55 @@ CheckpointReader::~CheckpointReader()
     H5Fclose(static_cast<hid_t>(file_));
 }
 
+namespace {
+
+herr_t collect_name(hid_t, const char *name, const H5A_info_t *, void *names)
+{
+  static_cast<std::vector<std::string> *>(names)->push_back(name);
+  return 0;
+}
+
+// The canonical text of the scalars of @p file (see CheckpointWriter::attribute_text).
+PetscErrorCode attribute_text_in(hid_t file, const std::string &path, std::string *text)
+{
+  PetscFunctionBeginUser;
+  H5Id g(H5Gopen2(file, "attributes", H5P_DEFAULT));
+  TUMBLER_H5CALL(g.get(), "checkpoint '%s': no /attributes group", path.c_str());
+  std::vector<std::string> names;
+  hsize_t                  at = 0;
+  TUMBLER_H5CALL(H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &at, collect_name, &names), "checkpoint '%s': cannot list its attributes", path.c_str());
+  std::sort(names.begin(), names.end());
+  text->clear();
+  char buf[64];
+  for (const auto &n : names) {
+    H5Id attr(H5Aopen(g, n.c_str(), H5P_DEFAULT));
+    TUMBLER_H5CALL(attr.get(), "checkpoint '%s': cannot open the attribute '%s'", path.c_str(), n.c_str());
+    H5Id type(H5Aget_type(attr));
+    TUMBLER_H5CALL(type.get(), "checkpoint '%s': attribute '%s' has no type", path.c_str(), n.c_str());
+    const H5T_class_t cls = H5Tget_class(type);
+    if (cls == H5T_FLOAT) {
+      double d;
+      PetscCall(detail::read_attr(g, n.c_str(), &d));
+      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, detail::word_of(d));
+      *text += n + ":" + buf + "\n";
+    } else if (cls == H5T_INTEGER) {
+      std::int64_t i;
+      PetscCall(detail::read_attr(g, n.c_str(), &i));
+      std::snprintf(buf, sizeof buf, "i:%" PRId64, i);
+      *text += n + ":" + buf + "\n";
+    } else if (cls == H5T_STRING) {
+      std::string v;
+      PetscCall(detail::read_attr(g, n.c_str(), &v));
+      *text += n + ":s:" + v + "\n";
+    } else
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged: attribute '%s' is neither a real, an integer nor a string", path.c_str(),
+              n.c_str());
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
 PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
 {
   PetscFunctionBeginUser;
@@ -244,8 +348,23 @@ PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
              PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a tumbler checkpoint", path.c_str());
   std::int64_t version = 0, writers = 0;
   PetscCall(detail::read_attr(file, "tumbler_checkpoint", &version));
-  PetscCheck(version == format_version, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s': checkpoint format %" PRId64 ", this build reads format %" PRId64,
-             path.c_str(), version, format_version);
+  PetscCheck(version >= oldest_format && version <= format_version, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "'%s': checkpoint format %" PRId64 ", this build reads formats %" PRId64 " to %" PRId64, path.c_str(), version, oldest_format, format_version);
+  verified_ = version >= 2;
+  if (verified_) {
+    PetscCheck(detail::has_attr(file, "attributes_checksum"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint '%s' is damaged: format %" PRId64 " without its attributes_checksum", path.c_str(), version);
+    std::int64_t stored = 0;
+    std::string  text;
+    PetscCall(detail::read_attr(file, "attributes_checksum", &stored));
+    PetscCall(attribute_text_in(file, path, &text));
+    const std::uint64_t got = detail::text_checksum(text);
+    PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint '%s' is damaged: its scalar attributes (time, step, ...) fail their checksum (stored %016" PRIx64 ", read %016" PRIx64
+               "); restart from an earlier checkpoint",
+               path.c_str(), static_cast<std::uint64_t>(stored), got);
+  } else
+    PetscCall(PetscPrintf(comm, "tumbler: checkpoint '%s' is format %" PRId64 " (written before checksums): read unverified\n", path.c_str(), version));
   PetscCall(detail::read_attr(file, "writer_ranks", &writers));
   PetscCheck(writers > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s': writer_ranks = %" PRId64, path.c_str(), writers);
   writer_ranks_ = static_cast<PetscInt>(writers);
@@ -332,6 +451,18 @@ template <> struct Stored<std::int64_t> {
   static hid_t                 mem() { return H5T_NATIVE_INT64; }
   static constexpr int         kind = 1;
 };
+// The checksum attribute of dataset @p group/@p name.
+PetscErrorCode stored_checksum(hid_t loc, const char *group, const std::string &name, std::int64_t *v)
+{
+  PetscFunctionBeginUser;
+  H5Id dset(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
+  TUMBLER_H5CALL(dset.get(), "cannot open the dataset '%s/%s'", group, name.c_str());
+  PetscCheck(detail::has_attr(dset, "checksum"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "the dataset '%s/%s' has lost its checksum (a damaged file)", group,
+             name.c_str());
+  PetscCall(detail::read_attr(dset, "checksum", v));
+  PetscFunctionReturn(0);
+}
+
 template <> struct Stored<std::int32_t> {
   static constexpr H5T_class_t cls = H5T_INTEGER;
   static hid_t                 mem() { return H5T_NATIVE_INT32; }
@@ -365,6 +496,14 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
                writer_ranks_);
     std::vector<std::int64_t> rows(nw);
     PetscCall(detail::read_rows(rank_rows, name.c_str(), H5T_NATIVE_INT64, rows.data(), detail::RowBlock{nw, 0, nw}, 1, false));
+    if (verified_) {
+      std::int64_t stored = 0;
+      PetscCall(stored_checksum(rank_rows, "rank_rows", name, &stored));
+      const std::uint64_t got = detail::row_checksum(rows.data(), rows.size(), 1, 0);
+      PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+                 "checkpoint '%s' is damaged: rank_rows/%s (the rows of each writer rank) fails its checksum; restart from an earlier checkpoint", path_.c_str(),
+                 name.c_str());
+    }
     std::int64_t sum = 0;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       if (static_cast<int>(r) == rank_)
@@ -381,6 +520,16 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   }
   local->resize(b.count * comps);
   PetscCall(detail::read_rows(arrays, name.c_str(), Stored<T>::mem(), local->data(), b, comps, true));
+  if (verified_) {
+    std::int64_t  stored = 0;
+    std::uint64_t got    = 0;
+    PetscCall(stored_checksum(arrays, "arrays", name, &stored));
+    PetscCall(global_checksum(comm_, Stored<T>::kind, local->data(), b.count, comps, b.offset, &got));
+    PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "checkpoint '%s' is damaged: array '%s' (%llu rows) fails its checksum (stored %016" PRIx64 ", read %016" PRIx64
+               "); restart from an earlier checkpoint",
+               path_.c_str(), name.c_str(), (unsigned long long)total, static_cast<std::uint64_t>(stored), got);
+  }
   if (components)
     *components = c;
   PetscFunctionReturn(0);

@@ -254,3 +254,115 @@ TEST_CASE("checkpoint misuse is caught before anything is written", "[unit][mpi]
   CHECK(r.open(PETSC_COMM_WORLD, s.snapshot_path(0)) == PETSC_ERR_FILE_UNEXPECTED);
   CHECK(err.message().find("is not a tumbler checkpoint") != std::string::npos);
 }
+
+namespace {
+
+// The file's bytes with the first occurrence of @p from replaced by @p to (same length); false
+// if @p from does not occur exactly once.
+bool replace_once(const std::string &path, const std::string &from, const std::string &to)
+{
+  std::string       s = tumbler::io::testing::read_text(path);
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos || s.find(from, at + 1) != std::string::npos || from.size() != to.size())
+    return false;
+  s.replace(at, from.size(), to);
+  tumbler::io::testing::write_text(path, s);
+  return true;
+}
+
+std::string bytes_of(const double *v, std::size_t n)
+{
+  return std::string(reinterpret_cast<const char *>(v), n * sizeof(double)); // the file is little-endian, as this machine
+}
+
+} // namespace
+
+TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[unit][mpi][io]")
+{
+  int rank, size;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  TempDir           dir;
+  const std::string p = dir.file("restart.h5");
+  ErrorCapture      err;
+  auto              write_fresh = [&] {
+    CheckpointWriter w;
+    REQUIRE(fill(&w, rank) == 0);
+    REQUIRE(w.write(PETSC_COMM_WORLD, p) == 0);
+  };
+  // every row of "position" is 3 distinct doubles; rows 1 and 2 are rank 0's on any rank count
+  const std::vector<double> rowA = positions(1, 1), rowB = positions(2, 1);
+
+  SECTION("an intact file is verified on any rank count")
+  {
+    write_fresh();
+    CheckpointReader r;
+    REQUIRE(r.open(PETSC_COMM_SELF, p) == 0);
+    CHECK(r.verified());
+    std::vector<double> x;
+    CHECK(r.read_array("position", &x) == 0);
+  }
+  SECTION("one flipped bit in an array")
+  {
+    write_fresh();
+    int ok = 1;
+    if (rank == 0) {
+      std::vector<double> bad = rowA;
+      std::uint64_t       b;
+      std::memcpy(&b, &bad[1], sizeof b);
+      b ^= 1ULL << 17;
+      std::memcpy(&bad[1], &b, sizeof b);
+      ok = replace_once(p, bytes_of(rowA.data(), 3), bytes_of(bad.data(), 3));
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    REQUIRE(ok);
+    CheckpointReader r;
+    REQUIRE(r.open(PETSC_COMM_WORLD, p) == 0); // the scalars are intact
+    std::vector<double> x;
+    err.clear();
+    CHECK(r.read_array("position", &x) == PETSC_ERR_FILE_UNEXPECTED);
+    CHECK(err.message().find("array 'position'") != std::string::npos);
+    CHECK(err.message().find("fails its checksum") != std::string::npos);
+    std::vector<std::int64_t> id;
+    CHECK(r.read_array("id", &id) == 0); // the others are still read
+    // and on one rank, whichever rows it reads
+    CheckpointReader one;
+    REQUIRE(one.open(PETSC_COMM_SELF, p) == 0);
+    CHECK(one.read_array("position", &x) == PETSC_ERR_FILE_UNEXPECTED);
+  }
+  SECTION("two rows swapped")
+  {
+    write_fresh();
+    int ok = 1;
+    if (rank == 0) {
+      std::vector<double> both = rowA, swapped = rowB;
+      both.insert(both.end(), rowB.begin(), rowB.end());
+      swapped.insert(swapped.end(), rowA.begin(), rowA.end());
+      ok = replace_once(p, bytes_of(both.data(), 6), bytes_of(swapped.data(), 6));
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    REQUIRE(ok);
+    CheckpointReader r;
+    REQUIRE(r.open(PETSC_COMM_WORLD, p) == 0);
+    std::vector<double> x;
+    err.clear();
+    CHECK(r.read_array("position", &x) == PETSC_ERR_FILE_UNEXPECTED);
+    CHECK(err.message().find("array 'position'") != std::string::npos);
+  }
+  SECTION("a changed scalar")
+  {
+    write_fresh();
+    int ok = 1;
+    if (rank == 0) {
+      const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
+      ok             = replace_once(p, bytes_of(&t, 1), bytes_of(&u, 1));
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    REQUIRE(ok);
+    CheckpointReader r;
+    err.clear();
+    CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
+    CHECK(err.message().find("scalar attributes") != std::string::npos);
+    CHECK(err.message().find("restart from an earlier checkpoint") != std::string::npos);
+  }
+}

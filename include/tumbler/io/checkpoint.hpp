@@ -12,9 +12,15 @@
 /// rank count the rows of each array are split evenly in file (= writer rank) order, the
 /// first ranks taking one more when they do not divide; the caller then migrates them.
 ///
-/// File layout: /arrays/<name> ([rows] or [rows, components]), /rank_rows/<name> (int64 per
-/// writer rank), /attributes (one HDF5 attribute per scalar), root attributes
-/// tumbler_checkpoint (format version) and writer_ranks.
+/// Every array carries a checksum of its values and of its per-rank row counts, and the scalars
+/// one of their names and values (src/io/checksum.hpp): a damaged file is refused when read,
+/// naming the array, instead of being restarted from. The check does not depend on the rank
+/// count of the reader. Files of format 1 (before checksums) are still read, unverified.
+///
+/// File layout: /arrays/<name> ([rows] or [rows, components]; attributes components and
+/// checksum), /rank_rows/<name> (int64 per writer rank; attribute checksum), /attributes (one
+/// HDF5 attribute per scalar), root attributes tumbler_checkpoint (format version),
+/// writer_ranks and attributes_checksum.
 #pragma once
 #include <cstdint>
 #include <petscsys.h>
@@ -73,6 +79,7 @@ private:
   PetscErrorCode add(const std::string &name, Kind kind, const void *data, std::size_t elem, PetscInt rows, PetscInt components);
   PetscErrorCode check_name(const std::string &name, bool array) const;
   std::string    describe() const;
+  std::string    attribute_text() const;
 
   std::vector<Array>     arrays_;
   std::vector<Attribute> attributes_;
@@ -86,13 +93,16 @@ public:
   ~CheckpointReader();
 
   /// @brief Collective on @p comm: opens the checkpoint at @p path.
-  /// Errors: PETSC_ERR_FILE_OPEN if missing, PETSC_ERR_FILE_UNEXPECTED if not a checkpoint.
+  /// Errors: PETSC_ERR_FILE_OPEN if missing, PETSC_ERR_FILE_UNEXPECTED if not a checkpoint
+  /// or if its scalars fail their checksum.
   PetscErrorCode open(MPI_Comm comm, const std::string &path);
   /// @brief Collective: closes the file (the destructor also does, without error reporting).
   PetscErrorCode close();
 
   /// Ranks of the run that wrote the file.
   PetscInt writer_ranks() const { return writer_ranks_; }
+  /// True when the file carries checksums (format 2 on): every array read is verified.
+  bool verified() const { return verified_; }
   /// True when this run has as many ranks as the writer: each rank gets its own rows back.
   bool same_layout() const { return writer_ranks_ == size_; }
   /// Names of the arrays in the file (sorted).
@@ -103,7 +113,8 @@ public:
   PetscErrorCode array_shape(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
 
   /// @brief Collective: this rank's rows of array @p name (rows x components values).
-  /// The stored type must match (float64, int64, int32), else PETSC_ERR_FILE_UNEXPECTED.
+  /// The stored type must match (float64, int64, int32), else PETSC_ERR_FILE_UNEXPECTED;
+  /// so is a checksum that does not match (a damaged file).
   PetscErrorCode read_array(const std::string &name, std::vector<double> *local, PetscInt *components = nullptr) const;
   PetscErrorCode read_array(const std::string &name, std::vector<std::int64_t> *local, PetscInt *components = nullptr) const;
   PetscErrorCode read_array(const std::string &name, std::vector<std::int32_t> *local, PetscInt *components = nullptr) const;
@@ -119,6 +130,7 @@ private:
   MPI_Comm     comm_ = MPI_COMM_NULL;
   int          rank_ = 0, size_ = 1;
   PetscInt     writer_ranks_ = 0;
+  bool         verified_     = false;
   std::int64_t file_         = -1; ///< HDF5 file id (hid_t)
   std::string  path_;
 };
