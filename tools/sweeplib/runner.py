@@ -153,6 +153,7 @@ class Study:
             t_rev = 60.0 / rpm
             ck = sw.chunk_revolutions * t_rev / 4
             snap = t_rev / sw.snapshots_per_revolution if sw.snapshots_per_revolution > 0 else 0
+            before = None  # revolutions done before the chunk this call ran last
             while True:
                 ts = read_timeseries(os.path.join(rundir, "timeseries.csv"))
                 rev = [r for r, t in zip(ts.get("revolutions", []), ts.get("t", [])) if t >= 0]
@@ -162,12 +163,22 @@ class Study:
                     a = steady.assess(rev, mvis, sw.steady_window, sw.steady_tolerance, sw.min_revolutions)
                     rec["steady_test"] = a
                     rec["revolutions"] = done
-                    if a["steady"] or done >= sw.max_revolutions - 1e-6:
+                    if a["steady"] or done >= sw.max_revolutions - 1e-3 * sw.chunk_revolutions:
                         rec["status"] = "steady" if a["steady"] else "max_revolutions"
                         self.save_record(p, rec)
                         log(f"point {p.index} ({p.label}): {rec['status']} after {done:.2f} revolutions, M_visible {a['mean']:.3f} +- {a['std']:.3f}, drift {a['drift']:.4f}")
                         return rec
-                target = min(sw.max_revolutions, (math.floor(done / sw.chunk_revolutions + 1e-6) + 1) * sw.chunk_revolutions)
+                if before is not None and done <= before + 1e-9:
+                    # the chunk just run did not advance the run: repeating it would loop for ever
+                    rec["status"] = "failed"
+                    rec["error"] = f"the run did not advance past {done:.4f} revolutions: see {os.path.join(d, 'log.txt')}"
+                    self.save_record(p, rec)
+                    log(f"point {p.index} ({p.label}): FAILED ({rec['error']})")
+                    return rec
+                before = done
+                # the last monitor row of a chunk may sit a little short of its end (a step's
+                # round-off in the time): within 1e-3 of a chunk counts as done
+                target = min(sw.max_revolutions, (math.floor(done / sw.chunk_revolutions + 1e-3) + 1) * sw.chunk_revolutions)
                 extra = ["-output_dir", rundir, "-t_end", repr(target * t_rev), "-checkpoint_interval", repr(ck), "-output_snapshot_interval", repr(snap),
                          "-progress_interval", "600"]
                 ckpt = os.path.join(rundir, "checkpoint.h5")
