@@ -178,8 +178,8 @@ PetscErrorCode Coupling::checks(const DrumGeometry &drum, const double gravity[3
 
 // Two maps of the section's cells. Volume (remap_vf_): a cell that keeps grain volume
 // (FluidSolver::holds_grains) keeps its share, even if the wall cuts it; cells wholly outside the
-// drum (no grain reaches them) and, in the closed projection, the cells the wall rows cut off give
-// theirs to the nearest cell that keeps it (the fluid holds eps = 1 in them). Reading the
+// drum (no grain reaches them) give theirs to the nearest cell that keeps it (the fluid holds
+// eps = 1 in them). Reading the
 // fluid (remap_, also where the drag reaction goes): from cells whose centre is inside the drum,
 // so that a grain at the wall reads the fluid next to it, not the inside of the wall.
 PetscErrorCode Coupling::build_remap()

@@ -27,9 +27,12 @@ bool FluidSolver::holds_grains(PetscInt i, PetscInt j) const
   return holds_[(size_t)(i + n_[0] * j)] != 0;
 }
 
-// Which section cells keep the grains' volume: those part of which lies inside the drum, less, in
-// the closed projection, the cells the wall rows cut off (they are the wall's: a d(eps)/dt there
-// would be masked out of the projection and make its right-hand side incompatible).
+// Which section cells keep the grains' volume: those part of which lies inside the drum. In the
+// closed projection this includes the cells the wall rows cut off: they are a band about a cell
+// and a half thick along the wall, where the first layers of grains lie, and moving their volume
+// inward packed a resting bed of the reduced drum to the -voidfrac_min clamp in every cell (and its
+// clamped d(eps)/dt drove the fluid unstable with light grains). Their d(eps)/dt is masked out of
+// the projection; grains there move with the wall, so it is small.
 void FluidSolver::classify_grain_cells()
 {
   holds_.assign((size_t)(n_[0] * n_[1]), 1);
@@ -40,7 +43,7 @@ void FluidSolver::classify_grain_cells()
       const double xl = x0_[0] + i * h_[0], yl = x0_[1] + j * h_[1];
       const double px = std::min(std::max(drum_.cx, xl), xl + h_[0]), py = std::min(std::max(drum_.cy, yl), yl + h_[1]);
       const bool   part_inside = (px - drum_.cx) * (px - drum_.cx) + (py - drum_.cy) * (py - drum_.cy) < drum_.radius * drum_.radius;
-      holds_[(size_t)(i + n_[0] * j)] = part_inside && !decoupled_cell(i, j, 0); // the cut-off pattern is the same in every layer k
+      holds_[(size_t)(i + n_[0] * j)] = part_inside;
     }
 }
 
@@ -326,9 +329,8 @@ PetscErrorCode FluidSolver::set_fluid_fraction(Vec eps)
   PetscFunctionBeginUser;
   PetscCall(VecCopy(eps, eps_));
   if (p_.immersed_boundary) {
-    // eps = 1 where no grain's volume is kept (holds_grains): cells wholly outside the drum and, in
-    // the closed projection, the cells the wall rows cut off. Other cells cut by the wall keep the
-    // grains' share: grains there move with the wall, so their d(eps)/dt is what the solid
+    // eps = 1 where no grain's volume is kept (holds_grains): cells wholly outside the drum. Cells
+    // cut by the wall keep the grains' share: grains there move with the wall, so their d(eps)/dt is what the solid
     // velocity carries and the projection stays consistent.
     PetscScalar ***e;
     PetscCall(DMDAVecGetArray(da_s_, eps_, &e));

@@ -13,6 +13,10 @@
 #   - the grains' and the fluid's kinetic energies stay below the load's potential energy over one
 #     radius, M g R and M_f g R (measured: 7e-3 and 4e-3 of it), the largest overlap below 5 % of a
 #     diameter, the solid volume exact to 1e-12;
+#   - the void fraction of the bed is the packing's (a random packing holds eps ~ 0.4, above the
+#     -voidfrac_min clamp of 0.3): at most 3 cells clamped while turning. A bed whose grain volume is
+#     misplaced (cells along the wall giving theirs inward) packs its cells to the clamp: 160 of the
+#     reduced drum's cells were, and the clamp's moving d(eps)/dt drove the fluid unstable;
 # and between the runs: the term changes the fluid (the fluid kinetic energies differ by more than
 # 1 % during settling), so the option is not ignored.
 # Args: tumbler-executable source-dir python3
@@ -54,6 +58,8 @@ for v in ("true", "false"):
     check(ov < 0.05, f"deps_dt {v}: largest overlap {ov:.4f} of a diameter (< 0.05)")
     sv = max(abs(float(r["solid_volume_error"])) for r in rows)
     check(sv < 1e-12, f"deps_dt {v}: solid volume error at most {sv:.1e} (< 1e-12)")
+    cl = max(int(float(r["clamped_cells"])) for r in turning)
+    check(cl <= 3, f"deps_dt {v}: turning, at most {cl} cells at the -voidfrac_min clamp (<= 3)")
     runs[v] = rows
 settle = [i for i, r in enumerate(runs["true"]) if float(r["t"]) < 0]
 diff = max(abs(float(runs["true"][i]["fluid_kinetic_energy"]) / float(runs["false"][i]["fluid_kinetic_energy"]) - 1) for i in settle[1:])

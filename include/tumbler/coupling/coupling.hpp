@@ -38,11 +38,10 @@
 /// fluid cells around its grains with a VecScatter to the DMDA global vectors), so the DEM's
 /// slabs and the fluid's section split need not agree, and the result does not depend on how
 /// many ranks there are beyond the order of the sums. Cells cut by the wall keep the grains'
-/// volume (moving with the wall, it is carried consistently with the solid velocity), except those
-/// the closed projection's wall rows cut off (FluidSolver::holds_grains): their share goes to the
-/// nearest cell that keeps it, so that every d(eps)/dt lies where the projection can balance it;
-/// no volume is lost. The fluid is read, and the drag reaction given back, at cells whose centre
-/// is inside the drum (and that keep grain volume).
+/// volume (moving with the wall, it is carried consistently with the solid velocity), the band
+/// the closed projection's wall rows cut off included (FluidSolver::holds_grains); cells wholly
+/// outside give theirs to the nearest cell that keeps it; no volume is lost. The fluid is read, and
+/// the drag reaction given back, at cells whose centre is inside the drum.
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"

@@ -146,9 +146,8 @@ public:
   /// True if the point (x, y) lies in the fluid region (inside the drum, outside the core).
   bool in_fluid(double x, double y) const;
   /// True if section cell (i, j) keeps the grains' volume (its fluid fraction is kept): part of it
-  /// lies inside the drum and, in the closed projection, the wall rows do not cut it off (the
-  /// coupling gives the volume of the others to the nearest cell that keeps it). Always true
-  /// without the wall.
+  /// lies inside the drum (the coupling gives the volume of the others to the nearest cell that
+  /// keeps it). Always true without the wall.
   bool holds_grains(PetscInt i, PetscInt j) const;
   /// Cell centre of global cell (i, j, k) [m].
   void cell_centre(PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
