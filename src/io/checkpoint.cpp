@@ -278,6 +278,51 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
 
 // ---------------------------------------------------------------- reader
 
+namespace {
+
+// The first error raised inside a guarded reader step.
+struct Held {
+  PetscErrorCode code = 0;
+  std::string    message;
+};
+PetscErrorCode hold(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  auto *h = static_cast<Held *>(ctx);
+  if (p == PETSC_ERROR_INITIAL && h->code == 0) {
+    h->code    = n;
+    h->message = mess ? mess : "";
+  }
+  return n;
+}
+
+// Runs @p body, one step of reading @p path, with PETSc's and HDF5's reports held back. An
+// error of the HDF5 helpers (PETSC_ERR_LIB: the library could not read what the file's own
+// structure announces) is a damaged file: it becomes one input error naming the file; any
+// other error is raised again with its code and message (prefixed with the file's name when
+// it does not say it). A person reads one message.
+template <class F> PetscErrorCode guarded(const std::string &path, F &&body)
+{
+  Held           h;
+  PetscErrorCode rc = 0;
+  PetscFunctionBeginUser;
+  PetscCall(PetscPushErrorHandler(hold, &h));
+  H5E_BEGIN_TRY
+  {
+    rc = body();
+  }
+  H5E_END_TRY;
+  PetscCall(PetscPopErrorHandler());
+  if (rc == 0)
+    PetscFunctionReturn(0);
+  if (h.code == PETSC_ERR_LIB || (h.code == 0 && rc == PETSC_ERR_LIB))
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged (%s); restart from an earlier checkpoint", path.c_str(), h.message.c_str());
+  if (h.message.find(path) == std::string::npos)
+    h.message = "checkpoint '" + path + "': " + h.message;
+  SETERRQ(PETSC_COMM_SELF, h.code ? h.code : rc, "%s", h.message.c_str());
+}
+
+} // namespace
+
 CheckpointReader::~CheckpointReader()
 {
   if (file_ >= 0)
@@ -335,6 +380,11 @@ PetscErrorCode attribute_text_in(hid_t file, const std::string &path, std::strin
 
 PetscErrorCode CheckpointReader::open(MPI_Comm comm, const std::string &path)
 {
+  return guarded(path, [&] { return open_unguarded(comm, path); });
+}
+
+PetscErrorCode CheckpointReader::open_unguarded(MPI_Comm comm, const std::string &path)
+{
   PetscFunctionBeginUser;
   PetscCall(close());
   comm_ = comm;
@@ -388,19 +438,22 @@ std::vector<std::string> CheckpointReader::array_names() const
   std::vector<std::string> names;
   if (file_ < 0)
     return names;
-  H5Id       g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
-  H5G_info_t info;
-  if (!g.valid() || H5Gget_info(g, &info) < 0)
-    return names;
-  for (hsize_t k = 0; k < info.nlinks; ++k) {
-    const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-    if (n < 0)
-      continue;
-    std::string s(static_cast<std::size_t>(n) + 1, '\0');
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, &s[0], s.size(), H5P_DEFAULT);
-    s.resize(static_cast<std::size_t>(n));
-    names.push_back(s);
+  H5E_BEGIN_TRY
+  {
+    H5Id       g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
+    H5G_info_t info;
+    if (g.valid() && H5Gget_info(g, &info) >= 0)
+      for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        if (n < 0)
+          continue;
+        std::string s(static_cast<std::size_t>(n) + 1, '\0');
+        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, &s[0], s.size(), H5P_DEFAULT);
+        s.resize(static_cast<std::size_t>(n));
+        names.push_back(s);
+      }
   }
+  H5E_END_TRY;
   return names;
 }
 
@@ -408,18 +461,35 @@ bool CheckpointReader::has_array(const std::string &name) const
 {
   if (file_ < 0 || name.empty() || name.find('/') != std::string::npos)
     return false;
-  return detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str());
+  bool yes = false;
+  H5E_BEGIN_TRY
+  {
+    yes = detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str());
+  }
+  H5E_END_TRY;
+  return yes;
 }
 
 bool CheckpointReader::has_attribute(const std::string &name) const
 {
   if (file_ < 0)
     return false;
-  H5Id g(H5Gopen2(static_cast<hid_t>(file_), "attributes", H5P_DEFAULT));
-  return g.valid() && detail::has_attr(g, name.c_str());
+  bool yes = false;
+  H5E_BEGIN_TRY
+  {
+    H5Id g(H5Gopen2(static_cast<hid_t>(file_), "attributes", H5P_DEFAULT));
+    yes = g.valid() && detail::has_attr(g, name.c_str());
+  }
+  H5E_END_TRY;
+  return yes;
 }
 
 PetscErrorCode CheckpointReader::array_shape(const std::string &name, PetscInt *global_rows, PetscInt *components) const
+{
+  return guarded(path_, [&] { return array_shape_unguarded(name, global_rows, components); });
+}
+
+PetscErrorCode CheckpointReader::array_shape_unguarded(const std::string &name, PetscInt *global_rows, PetscInt *components) const
 {
   PetscFunctionBeginUser;
   PetscCheck(file_ >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "CheckpointReader used before open()");
@@ -452,13 +522,13 @@ template <> struct Stored<std::int64_t> {
   static constexpr int         kind = 1;
 };
 // The checksum attribute of dataset @p group/@p name.
-PetscErrorCode stored_checksum(hid_t loc, const char *group, const std::string &name, std::int64_t *v)
+PetscErrorCode stored_checksum(hid_t loc, const std::string &path, const char *group, const std::string &name, std::int64_t *v)
 {
   PetscFunctionBeginUser;
   H5Id dset(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
   TUMBLER_H5CALL(dset.get(), "cannot open the dataset '%s/%s'", group, name.c_str());
-  PetscCheck(detail::has_attr(dset, "checksum"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "the dataset '%s/%s' has lost its checksum (a damaged file)", group,
-             name.c_str());
+  PetscCheck(detail::has_attr(dset, "checksum"), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "checkpoint '%s' is damaged: the dataset '%s/%s' has lost its checksum; restart from an earlier checkpoint", path.c_str(), group, name.c_str());
   PetscCall(detail::read_attr(dset, "checksum", v));
   PetscFunctionReturn(0);
 }
@@ -486,7 +556,7 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   PetscCheck(cls == Stored<T>::cls && size == sizeof(T) && (cls == H5T_FLOAT || is_signed), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "checkpoint '%s': array '%s' is not stored as %s", path_.c_str(), name.c_str(), kind_name(Stored<T>::kind));
   PetscInt c;
-  PetscCall(array_shape(name, nullptr, &c));
+  PetscCall(array_shape_unguarded(name, nullptr, &c));
   detail::RowBlock b;
   b.total = total;
   if (same_layout()) {
@@ -498,7 +568,7 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
     PetscCall(detail::read_rows(rank_rows, name.c_str(), H5T_NATIVE_INT64, rows.data(), detail::RowBlock{nw, 0, nw}, 1, false));
     if (verified_) {
       std::int64_t stored = 0;
-      PetscCall(stored_checksum(rank_rows, "rank_rows", name, &stored));
+      PetscCall(stored_checksum(rank_rows, path_, "rank_rows", name, &stored));
       const std::uint64_t got = detail::row_checksum(rows.data(), rows.size(), 1, 0);
       PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                  "checkpoint '%s' is damaged: rank_rows/%s (the rows of each writer rank) fails its checksum; restart from an earlier checkpoint", path_.c_str(),
@@ -523,7 +593,7 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   if (verified_) {
     std::int64_t  stored = 0;
     std::uint64_t got    = 0;
-    PetscCall(stored_checksum(arrays, "arrays", name, &stored));
+    PetscCall(stored_checksum(arrays, path_, "arrays", name, &stored));
     PetscCall(global_checksum(comm_, Stored<T>::kind, local->data(), b.count, comps, b.offset, &got));
     PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "checkpoint '%s' is damaged: array '%s' (%llu rows) fails its checksum (stored %016" PRIx64 ", read %016" PRIx64
@@ -537,15 +607,15 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
 
 PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<double> *local, PetscInt *components) const
 {
-  return read_typed(name, local, components);
+  return guarded(path_, [&] { return read_typed(name, local, components); });
 }
 PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<std::int64_t> *local, PetscInt *components) const
 {
-  return read_typed(name, local, components);
+  return guarded(path_, [&] { return read_typed(name, local, components); });
 }
 PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector<std::int32_t> *local, PetscInt *components) const
 {
-  return read_typed(name, local, components);
+  return guarded(path_, [&] { return read_typed(name, local, components); });
 }
 
 namespace {
@@ -565,15 +635,15 @@ template <class T> PetscErrorCode read_attribute_in(std::int64_t file, const std
 
 PetscErrorCode CheckpointReader::read_attribute(const std::string &name, double *v) const
 {
-  return read_attribute_in(file_, path_, name, v);
+  return guarded(path_, [&] { return read_attribute_in(file_, path_, name, v); });
 }
 PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::int64_t *v) const
 {
-  return read_attribute_in(file_, path_, name, v);
+  return guarded(path_, [&] { return read_attribute_in(file_, path_, name, v); });
 }
 PetscErrorCode CheckpointReader::read_attribute(const std::string &name, std::string *v) const
 {
-  return read_attribute_in(file_, path_, name, v);
+  return guarded(path_, [&] { return read_attribute_in(file_, path_, name, v); });
 }
 
 } // namespace tumbler::io

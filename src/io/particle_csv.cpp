@@ -94,7 +94,7 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
     out->v.insert(out->v.end(), {val[VX], val[VY], val[VZ]});
     out->w.insert(out->w.end(), {val[WX], val[WY], val[WZ]});
   }
-  TUMBLER_CHECK_INPUT(ncols > 0, "%s:%d: no header row (expected a line such as 'id,species,radius,x,y,z,vx,vy,vz')", path.c_str(), lineno);
+  TUMBLER_CHECK_INPUT(ncols > 0, "%s: no header row (the file is empty or only comments; expected a line such as 'id,species,radius,x,y,z,vx,vy,vz')", path.c_str());
   out->has_omega = has_omega;
   PetscFunctionReturn(0);
 }

@@ -26,3 +26,4 @@ endif()
 
 tumbler_test(NAME io_checkpoint SOURCES test_checkpoint.cpp LABELS unit MODULES config io)
 tumbler_test(NAME io_checkpoint SOURCES test_checkpoint.cpp RANKS 2 LABELS mpi MODULES config io)
+tumbler_test(NAME io_mutation SOURCES test_mutation.cpp LABELS unit MODULES config io)

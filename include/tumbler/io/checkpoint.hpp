@@ -125,6 +125,8 @@ public:
   PetscErrorCode read_attribute(const std::string &name, std::string *v) const;
 
 private:
+  PetscErrorCode                    open_unguarded(MPI_Comm comm, const std::string &path);
+  PetscErrorCode                    array_shape_unguarded(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
   template <class T> PetscErrorCode read_typed(const std::string &name, std::vector<T> *local, PetscInt *components) const;
 
   MPI_Comm     comm_ = MPI_COMM_NULL;
