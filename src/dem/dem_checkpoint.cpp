@@ -96,6 +96,21 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   copy(s.history_partner, partner.data(), K * sizeof(std::int64_t));
   copy(s.history_stretch, stretch.data(), 3 * K * sizeof(double));
   PetscCall(swarm_restore_view(sw_, &s));
+  // the per-grain fields a model adds (added mass: the grain's last fluid reads) must be there, and
+  // ones this run does not use are said, not silently dropped
+  for (const auto &ef : p_.extra_fields)
+    TUMBLER_CHECK_INPUT(r.has_array("dem_extra_" + ef.first),
+                        "-restart: the checkpoint has no per-grain field '%s', which this run uses: it was written by a run without the model that adds it "
+                        "(e.g. -coupling_added_mass off); restart with the options of the run that wrote it",
+                        ef.first.c_str());
+  for (const auto &name : r.array_names())
+    if (name.rfind("dem_extra_", 0) == 0) {
+      bool used = false;
+      for (const auto &ef : p_.extra_fields) used = used || name == "dem_extra_" + ef.first;
+      if (!used)
+        PetscCall(PetscPrintf(PETSC_COMM_WORLD, "tumbler: -restart: the checkpoint's per-grain field '%s' is not used by this run (a model of the run that wrote it is off): dropped\n",
+                              name.c_str() + 10));
+    }
   for (const auto &ef : p_.extra_fields) {
     std::vector<double> data;
     PetscCall(r.read_array("dem_extra_" + ef.first, &data));

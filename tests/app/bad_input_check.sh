@@ -48,6 +48,17 @@ expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${
 expect "-voidfrac_min = 0. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 0
 expect "-voidfrac_min = 1. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 1
 expect "-coupling_added_mass_coefficient = -0.5 - is out of range: allowed \[0, 10\]" "${fl[@]}" -coupling_added_mass true -coupling_added_mass_coefficient -0.5
+# restarts from a checkpoint that does not fit: written without a model this run uses, damaged, cut short
+"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -output_dir "$d/ck" > "$d/ck.log" 2>&1 || { echo "FAIL: the run writing a checkpoint"; tail -5 "$d/ck.log"; fail=$((fail+1)); }
+ck=$d/ck/checkpoint.h5
+expect "the checkpoint has no per-grain field 'cpl_fluid_accel', which this run uses" "${fl[@]}" -t_end 0.02 -restart "$ck" -coupling_added_mass true
+size=$(stat -c %s "$ck")
+cp "$ck" "$d/flipped.h5"
+# 256 bytes of junk at 70 % of the file: the grains' arrays fill most of it
+head -c 256 /dev/urandom | dd of="$d/flipped.h5" bs=1 seek=$((size * 7 / 10)) conv=notrunc status=none
+expect "is damaged" "${fl[@]}" -t_end 0.02 -restart "$d/flipped.h5"
+head -c $((size / 2)) "$ck" > "$d/short.h5"
+expect "damaged" "${fl[@]}" -t_end 0.02 -restart "$d/short.h5"
 # an input error reads as a few lines (the problem and where to look), without PETSc's banner,
 # configure line and traceback, and exits with status 2 (src/config/error.cpp)
 "$exe" -output_dir "$d/out" -drum_radius -1 > "$d/log" 2>&1
