@@ -273,6 +273,10 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
     for (std::size_t i = 1; i < v.size(); ++i)
       hmin = std::min(hmin, v[i] - v[i - 1]);
     const double steps = span / hmin;
+    // a stray value (a digit lost or added) spans a grid far larger than the points: refused before
+    // any cell is made (the points fill at least 1/16 of their grid: a drum section's bed fills ~1/3)
+    TUMBLER_CHECK_INPUT(steps + 1 <= 16.0 * t.rows.size(), "%s: the %s values span %g m in steps of %g m: %.3g grid lines for %zu points (a value off the grid?)",
+                        path.c_str(), name, span, hmin, steps + 1, t.rows.size());
     TUMBLER_CHECK_INPUT(std::fabs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps),
                         "%s: the %s values are not on a regular grid (smallest spacing %g m does not divide the span %g m)", path.c_str(), name, hmin, span);
     *o  = v.front();
@@ -286,6 +290,8 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
   PetscCall(axis(ys, "y", &oy, &hy, &ny));
   TUMBLER_CHECK_INPUT(std::fabs(hx - hy) <= 1e-6 * hx, "%s: grid spacings differ (x: %g m, y: %g m); the Gamma criteria need square cells", path.c_str(), hx,
                       hy);
+  TUMBLER_CHECK_INPUT((double)nx * ny <= 16.0 * t.rows.size(), "%s: the points span a grid of %d x %d cells, more than 16 per point (%zu points): a value off the grid?",
+                      path.c_str(), nx, ny, t.rows.size());
   Grid2D g;
   g.h = hx, g.nx = nx, g.ny = ny, g.x0 = ox - 0.5 * hx, g.y0 = oy - 0.5 * hx;
   f->resize(g);
