@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Killed runs lose nothing (issue 10): a dry drum run is killed with SIGKILL at random moments,
+# while it writes snapshots and checkpoints often, and restarted from its last checkpoint each
+# time, until it ends. Then:
+#   - its final state equals that of the same run left alone, bit for bit;
+#   - its time series equals the other's (less the wall-clock column): no row lost, none twice;
+#   - every snapshot it wrote is readable (tumbler-analyze reads the whole series) and there are as
+#     many as the run left alone wrote, with no temporary file left behind.
+# Args: tumbler-executable tumbler-analyze-executable [seed]
+set -euo pipefail
+exe=$1 analyze=$2
+RANDOM=${3:-20261218}
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+o=(-species_count 300,300 -drum_radius 0.02 -drum_length 0.008 -settle_time 0.05 -t_end 2.0 -checkpoint_interval 0.01 -monitor_interval 0.005
+   -output_snapshot_interval 0.02 -progress_interval 1e9)
+"$exe" "${o[@]}" -output_dir "$d/a" -particles_final_csv "$d/a.csv" > "$d/a.log" 2>&1
+kills=0
+for attempt in $(seq 1 60); do
+  extra=()
+  [ -f "$d/b/checkpoint.h5" ] && extra=(-restart "$d/b/checkpoint.h5")
+  "$exe" "${o[@]}" "${extra[@]}" -output_dir "$d/b" -particles_final_csv "$d/b.csv" > "$d/b.$attempt.log" 2>&1 &
+  pid=$!
+  # 0 to 1.9 s, plus 0.1 s per attempt (a loaded machine still gets through): the run's set-up,
+  # its steps and its writes all get hit
+  sleep "$(printf '0.%03d' $((RANDOM % 1000)))"; sleep "$((RANDOM % 2)).$((RANDOM % 10))"; sleep "$((attempt / 10)).$((attempt % 10))"
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -KILL "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    kills=$((kills + 1))
+    continue
+  fi
+  wait "$pid" || { echo "FAIL: restart $attempt ended with an error:"; tail -5 "$d/b.$attempt.log"; exit 1; }
+  break
+done
+[ -f "$d/b.csv" ] || { echo "FAIL: the killed run never finished in 60 attempts"; exit 1; }
+fail=0
+[ "$kills" -ge 3 ] || { echo "FAIL: only $kills kills: the run ended too soon to test anything"; fail=1; }
+cmp -s "$d/a.csv" "$d/b.csv" || { echo "FAIL: the final state after $kills kills differs from the uninterrupted run's"; fail=1; }
+if ! diff <(cut -d, -f1-12 "$d/a/timeseries.csv") <(cut -d, -f1-12 "$d/b/timeseries.csv") > "$d/ts.diff"; then
+  echo "FAIL: the time series differ:"; head -5 "$d/ts.diff"; fail=1
+fi
+na=$(ls "$d/a"/particles_*.h5 | wc -l) nb=$(ls "$d/b"/particles_*.h5 | wc -l)
+[ "$na" -eq "$nb" ] || { echo "FAIL: $nb snapshots after the kills, $na without"; fail=1; }
+left=$(find "$d/b" -name '.*' -type f | wc -l)
+[ "$left" -eq 0 ] || { echo "FAIL: $left temporary files left behind"; fail=1; }
+"$analyze" -o "$d/report.json" "$d/b"/particles_*.h5 > "$d/analyze.log" 2>&1 || { echo "FAIL: tumbler-analyze cannot read the snapshot series:"; tail -3 "$d/analyze.log"; fail=1; }
+[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: $kills kills, restarts reach the uninterrupted state bit for bit, $nb snapshots readable"
+exit "$fail"
