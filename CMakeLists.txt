@@ -25,6 +25,16 @@ target_link_libraries(tumbler_deps INTERFACE PkgConfig::PETSC MPI::MPI_CXX Eigen
 target_include_directories(tumbler_deps INTERFACE ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(tumbler_deps INTERFACE -Wall -Wextra -Wno-unused-parameter)
 
+# -DTUMBLER_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (a
+# separate build tree; tests/sanitize/run.sh builds one and runs the unit and mpi tests under it).
+# Any UB report stops the program (no recovery), so a test cannot pass past one.
+option(TUMBLER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TUMBLER_SANITIZE)
+  set(tumbler_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(tumbler_deps INTERFACE ${tumbler_san} -g)
+  target_link_options(tumbler_deps INTERFACE ${tumbler_san})
+endif()
+
 # One object library per module so that each can be built and tested on its own;
 # libtumbler is their union.
 function(tumbler_module name)
