@@ -11,6 +11,7 @@ import json
 import math
 import os
 import shlex
+import shutil
 import socket
 import subprocess
 import sys
@@ -86,7 +87,12 @@ class Study:
         """Sets every point up without running it; raises SweepError for the first point the
         solver refuses or that carries an option the solver does not know."""
         tmp = tempfile.mkdtemp(prefix="sweep-check-")
+        try:
+            return self._check_points_in(tmp, jobs)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
 
+    def _check_points_in(self, tmp, jobs):
         def one(p):
             out = os.path.join(tmp, str(p.index))
             cmd = [self.exe, "-options_file", self.sweep.base] + p.argv() + ["-settle_time", "0", "-t_end", "0", "-output_dir", out,
