@@ -54,27 +54,66 @@ void resolve_defaults(double d, AnalysisParams *p)
     p->grain_diameter = d;
 }
 
-void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m)
+namespace {
+
+// Lacey 3-D, front, back and pooled visible layer of the table with grain i a tracer when tracer[i].
+void lacey_of(const io::ParticleTable &t, const std::vector<char> &tracer, const AnalysisParams &p, LaceyResult *l3, LaceyResult *lf, LaceyResult *lb,
+              LaceyResult *lv)
 {
   const DrumGeometry &dr    = p.drum;
   const double        lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
   LaceyBins           b3(lo, hi, p.lacey.cell, false), front(lo, hi, p.lacey.cell, true), back(lo, hi, p.lacey.cell, true);
   const double        layer = p.lacey.layer;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const double *x      = &t.x[3 * i];
-    const bool    tracer = t.species[i] == 0;
-    b3.add(x, tracer);
+    const double *x = &t.x[3 * i];
+    b3.add(x, tracer[i]);
     if (x[2] <= layer)
-      front.add(x, tracer);
+      front.add(x, tracer[i]);
     if (x[2] >= dr.length - layer)
-      back.add(x, tracer);
+      back.add(x, tracer[i]);
   }
-  m->grains        = (long long)t.size();
-  m->lacey_3d      = b3.compute(p.lacey.min_count);
-  m->lacey_front   = front.compute(p.lacey.min_count);
-  m->lacey_back    = back.compute(p.lacey.min_count);
-  m->lacey_visible = lacey_pooled({&front, &back}, p.lacey.min_count);
-  m->contacts      = contact_ratios(t, (int)p.heavy_species, p.contact_factor);
+  *l3 = b3.compute(p.lacey.min_count);
+  if (lf)
+    *lf = front.compute(p.lacey.min_count);
+  if (lb)
+    *lb = back.compute(p.lacey.min_count);
+  *lv = lacey_pooled({&front, &back}, p.lacey.min_count);
+}
+
+} // namespace
+
+void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m)
+{
+  std::vector<char> tracer(t.size());
+  double            c[2] = {0, 0};
+  std::size_t       nt   = 0;
+  const int         heavy = (int)p.heavy_species;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    tracer[i] = t.species[i] == 0;
+    if (t.species[i] == heavy)
+      c[0] += t.x[3 * i], c[1] += t.x[3 * i + 1], ++nt;
+  }
+  lacey_of(t, tracer, p, &m->lacey_3d, &m->lacey_front, &m->lacey_back, &m->lacey_visible);
+  m->grains   = (long long)t.size();
+  m->contacts = contact_ratios(t, (int)p.heavy_species, p.contact_factor);
+  // the segregated reference: the heavy species on the nt grains nearest its centroid in x-y (ties
+  // by index), the others on the rest (a binary mixture: which is the tracer does not change M)
+  if (nt > 0 && nt < t.size()) {
+    c[0] /= nt, c[1] /= nt;
+    std::vector<std::size_t> order(t.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    auto r2 = [&](std::size_t i) { return (t.x[3 * i] - c[0]) * (t.x[3 * i] - c[0]) + (t.x[3 * i + 1] - c[1]) * (t.x[3 * i + 1] - c[1]); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r2(a) < r2(b); });
+    std::vector<char> core(t.size(), heavy != 0);
+    for (std::size_t k = 0; k < nt; ++k)
+      core[order[k]] = heavy == 0;
+    LaceyResult s3, sv;
+    lacey_of(t, core, p, &s3, nullptr, nullptr, &sv);
+    m->segregated_3d      = s3.M;
+    m->segregated_visible = sv.M;
+  } else
+    m->segregated_3d = m->segregated_visible = kNaN;
 }
 
 FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParams &p)
@@ -103,7 +142,7 @@ int AnalysisReport::n_vortices() const
 
 // Per-snapshot results travel as a fixed row of doubles; a snapshot's row is non-zero on
 // its owner only, so a sum over ranks reproduces it exactly.
-static constexpr int kLaceyVals = 8, kRow = 4 + 4 * kLaceyVals + 6;
+static constexpr int kLaceyVals = 8, kRow = 4 + 4 * kLaceyVals + 8;
 
 static void pack_lacey(const LaceyResult &l, double *o)
 {
@@ -125,6 +164,7 @@ static void pack(const SnapshotMeasures &m, double *o)
   double *c = o + 4 + 4 * kLaceyVals;
   c[0] = m.contacts.z_hh, c[1] = m.contacts.z_ll, c[2] = m.contacts.z_hl;
   c[3] = (double)m.contacts.counts.hh, c[4] = (double)m.contacts.counts.ll, c[5] = (double)m.contacts.counts.hl;
+  c[6] = m.segregated_3d, c[7] = m.segregated_visible;
 }
 static SnapshotMeasures unpack(const double *o)
 {
@@ -137,6 +177,7 @@ static SnapshotMeasures unpack(const double *o)
   const double *c = o + 4 + 4 * kLaceyVals;
   m.contacts.z_hh = c[0], m.contacts.z_ll = c[1], m.contacts.z_hl = c[2];
   m.contacts.counts.hh = (long long)c[3], m.contacts.counts.ll = (long long)c[4], m.contacts.counts.hl = (long long)c[5];
+  m.segregated_3d = c[6], m.segregated_visible = c[7];
   return m;
 }
 
@@ -228,8 +269,8 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   PetscCall(avg.allreduce(comm));
 
   r->series.resize(n);
-  double sums[5] = {0, 0, 0, 0, 0};
-  int    cnt[5]  = {0, 0, 0, 0, 0};
+  double sums[7] = {0, 0, 0, 0, 0, 0, 0};
+  int    cnt[7]  = {0, 0, 0, 0, 0, 0, 0};
   r->averaged    = 0;
   for (std::size_t k = 0; k < n; ++k) {
     r->series[k]              = unpack(&rows[k * kRow]);
@@ -237,13 +278,13 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
     if (!m.averaged)
       continue;
     ++r->averaged;
-    const double v[5] = {m.lacey_3d.M, m.lacey_visible.M, m.contacts.z_hh, m.contacts.z_ll, m.contacts.z_hl};
-    for (int j = 0; j < 5; ++j)
+    const double v[7] = {m.lacey_3d.M, m.lacey_visible.M, m.contacts.z_hh, m.contacts.z_ll, m.contacts.z_hl, m.segregated_3d, m.segregated_visible};
+    for (int j = 0; j < 7; ++j)
       if (std::isfinite(v[j]))
         sums[j] += v[j], ++cnt[j];
   }
-  double *out[5] = {&r->lacey_3d, &r->lacey_visible, &r->z_hh, &r->z_ll, &r->z_hl};
-  for (int j = 0; j < 5; ++j)
+  double *out[7] = {&r->lacey_3d, &r->lacey_visible, &r->z_hh, &r->z_ll, &r->z_hl, &r->segregated_3d, &r->segregated_visible};
+  for (int j = 0; j < 7; ++j)
     *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
 
   for (int f = 0; f <= r->nspecies; ++f)

@@ -88,6 +88,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.end_object();
 
   j.field("lacey_3d", r.lacey_3d).field("lacey_visible", r.lacey_visible);
+  j.field("lacey_3d_segregated", r.segregated_3d).field("lacey_visible_segregated", r.segregated_visible);
   j.field("z_hh", r.z_hh).field("z_ll", r.z_ll).field("z_hl", r.z_hl);
   j.field("n_vortices", r.n_vortices());
   j.key("vortices").begin_array();
@@ -113,7 +114,9 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
     j.field("lacey_3d", m.lacey_3d.M)
         .field("lacey_visible", m.lacey_visible.M)
         .field("lacey_visible_front", m.lacey_front.M)
-        .field("lacey_visible_back", m.lacey_back.M);
+        .field("lacey_visible_back", m.lacey_back.M)
+        .field("lacey_3d_segregated", m.segregated_3d)
+        .field("lacey_visible_segregated", m.segregated_visible);
     lacey_json(j, "lacey_3d_detail", m.lacey_3d);
     lacey_json(j, "lacey_visible_detail", m.lacey_visible);
     j.field("z_hh", m.contacts.z_hh).field("z_ll", m.contacts.z_ll).field("z_hl", m.contacts.z_hl);

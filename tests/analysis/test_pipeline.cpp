@@ -4,7 +4,9 @@
 #include "tumbler/io/particle_csv.hpp"
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <cstdlib>
 #include <fstream>
 
@@ -295,4 +297,47 @@ TEST_CASE("pipeline: the default d is the mean diameter of the largest species",
   CHECK(p.vortex.layer == Approx(3e-3));
   CHECK(p.vortex.min_area == Approx(4 * 9e-6));
   CHECK(p.grain_diameter == Approx(3e-3));
+}
+
+TEST_CASE("pipeline: the segregated reference is the bed's own M when it is a core, and a floor otherwise", "[unit][analysis][pipeline]")
+{
+  // a half-filled section of the small drum on a 1 mm lattice, 4 layers deep: species 0 in a
+  // disc about (0, -0.012), species 1 around it
+  AnalysisParams p = small_drum();
+  p.lacey.cell     = 0.002;
+  p.lacey.layer    = 0.001;
+  io::ParticleTable core, shuffled;
+  std::mt19937_64   rng(7);
+  for (int k = 0; k < 4; ++k)
+    for (int j = -29; j <= 0; ++j)
+      for (int i = -29; i <= 29; ++i) {
+        const double x = 1e-3 * i + 0.0003, y = 1e-3 * j + 0.0004, z = 0.0005 + 0.001 * k;
+        if (x * x + y * y > 0.028 * 0.028)
+          continue;
+        const bool inner = x * x + (y + 0.012) * (y + 0.012) < 0.008 * 0.008;
+        for (io::ParticleTable *t : {&core, &shuffled}) {
+          t->id.push_back((std::int64_t)t->id.size());
+          t->radius.push_back(5e-4);
+          t->x.insert(t->x.end(), {x, y, z});
+          t->v.insert(t->v.end(), {0, 0, 0});
+          t->w.insert(t->w.end(), {0, 0, 0});
+        }
+        core.species.push_back(inner ? 0 : 1);
+      }
+  shuffled.species = core.species;
+  std::shuffle(shuffled.species.begin(), shuffled.species.end(), rng);
+  SnapshotMeasures a, b;
+  measure_snapshot(core, p, &a);
+  measure_snapshot(shuffled, p, &b);
+  INFO("core: M_vis " << a.lacey_visible.M << ", reference " << a.segregated_visible << "; shuffled: M_vis " << b.lacey_visible.M << ", reference "
+                      << b.segregated_visible);
+  // the core is already the most segregated arrangement: the reference is the bed's own M
+  CHECK(a.segregated_visible == Approx(a.lacey_visible.M).margin(1e-12));
+  CHECK(a.segregated_3d == Approx(a.lacey_3d.M).margin(1e-12));
+  // above 0: the 2 mm cells along the disc's edge hold both species
+  CHECK(a.segregated_visible > 0.02);
+  // a random mixture of the same positions reads ~1 and keeps a floor near the core's
+  CHECK(b.lacey_visible.M > 0.8);
+  CHECK(b.segregated_visible < 0.5 * b.lacey_visible.M);
+  CHECK(std::fabs(b.segregated_visible - a.segregated_visible) < 0.1);
 }

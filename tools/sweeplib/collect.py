@@ -28,7 +28,7 @@ from .runner import read_timeseries
 
 COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "window_start", "M_visible", "M_visible_std",
            "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "wall_seconds", "ranks", "grains",
-           "St", "gammadot", "layer_thickness", "layer_cells"]
+           "St", "gammadot", "layer_thickness", "layer_cells", "M_visible_segregated", "M_3d_segregated"]
 
 
 def point_parameters(setup):
@@ -51,7 +51,10 @@ def _stale(report, folder, snaps, drum, t0):
     if os.path.getmtime(report) < max(os.path.getmtime(s) for s in snaps):
         return True
     with open(report) as f:
-        had = json.load(f)["inputs"]
+        rep = json.load(f)
+    if "lacey_visible_segregated" not in rep:
+        return True  # made by a tumbler-analyze before the segregated reference
+    had = rep["inputs"]
     same = [(had.get("drum", {}).get(k), v) for k, v in drum.items()] + [(had.get("average_from"), t0)]
     return any(a is None or abs(a - b) > 1e-9 * max(1.0, abs(b)) for a, b in same)
 
@@ -127,6 +130,14 @@ def collect(study, with_window=True):
         row["ranks"] = int(setup["inputs"].get("mpi_ranks", 1)) if study.ranks == 1 else study.ranks
         sh = stokes.from_analysis(win[1], setup, par["mu_f"]) if win else {"St": float("nan"), "gammadot": float("nan"), "thickness": float("nan"), "cells": 0}
         row["St"], row["gammadot"], row["layer_thickness"], row["layer_cells"] = sh["St"], sh["gammadot"], sh["thickness"], sh["cells"]
+        # the most segregated bed these positions allow, averaged over the window (tumbler-analyze's
+        # lacey_*_segregated): the floor M reads at this scale, to put M_visible against
+        seg = {}
+        if win:
+            with open(win[0]) as f:
+                seg = json.load(f)
+        row["M_visible_segregated"] = seg.get("lacey_visible_segregated") if seg.get("lacey_visible_segregated") is not None else float("nan")
+        row["M_3d_segregated"] = seg.get("lacey_3d_segregated") if seg.get("lacey_3d_segregated") is not None else float("nan")
         rows.append(row)
     return rows
 

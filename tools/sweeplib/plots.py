@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def read_table(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N",
+    num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "M_visible_segregated", "M_3d_segregated",
            "St", "gammadot", "layer_thickness", "layer_cells")
     for r in rows:
         for k in num:

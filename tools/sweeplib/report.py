@@ -123,10 +123,15 @@ def build(out_dir, analyze=None, shown=None):
                 L.append(f"  Fit at Re_g {g['Re_g']:.4g}: b = {gf['b']:.3f} +- {gf['se_b']:.3f}, c = {gf['c']:.3f} +- {gf['se_c']:.3f} (rms {gf['rms']:.3f}); "
                          f"the fit crosses M = 0.32 at D = {_fmt(_crossing(gf['b'], gf['c'], MIXED), '%.2f')} and 0.29 at D = "
                          f"{_fmt(_crossing(gf['b'], gf['c'], SEGREGATED), '%.2f')} (the paper: about 5).")
-        L += ["", "| point | D | M_visible | M_3d | verdict |", "|---|---|---|---|---|"]
+        L += ["", "M_seg is the visible-layer M of the most segregated bed the same positions allow (tumbler-analyze's",
+              "lacey_visible_segregated, over the window): the floor of M at this scale; M* = (M - M_seg) / (1 - M_seg).", "",
+              "| point | D | M_visible | M_seg | M* | M_3d | verdict on M |", "|---|---|---|---|---|---|---|"]
         for r in sorted(rows, key=lambda r: r["D"]):
             v = "mixed" if r["M_visible"] >= MIXED else ("segregated" if r["M_visible"] <= SEGREGATED else "central core")
-            L.append(f"| {r['label']} | {r['D']:.2f} | {_fmt(r['M_visible'])} +- {_fmt(r['M_visible_std'], '%.3f')} | {_fmt(r['M_3d'])} | {v} |")
+            f = r.get("M_visible_segregated", float("nan"))
+            star = (r["M_visible"] - f) / (1 - f) if f == f and f < 1 else float("nan")
+            L.append(f"| {r['label']} | {r['D']:.2f} | {_fmt(r['M_visible'])} +- {_fmt(r['M_visible_std'], '%.3f')} | {_fmt(f)} | {_fmt(star)} | "
+                     f"{_fmt(r['M_3d'])} | {v} |")
         L.append("")
 
     L += ["## 2. The paper's water pairs at 5 rpm: POM-glass mixed, steel-glass and POM-steel segregated", ""]

@@ -26,7 +26,13 @@ struct SnapshotMeasures {
   long long     grains = 0;
   LaceyResult   lacey_3d{}, lacey_visible{}, lacey_front{}, lacey_back{};
   ContactRatios contacts{};
-  bool          averaged = false; ///< time >= -analysis_average_from (or no time)
+  /// The Lacey indices (3-D, visible layer) of the most segregated bed these positions allow:
+  /// species 0 given to the grains nearest its own centroid in the x-y section (the heavy core
+  /// of the paper's pictures), the others to the rest. What "nearly complete segregation" reads
+  /// as with these cells on this bed: M above it is mixing, not the cells straddling the core's
+  /// edge. It rises as the core narrows in cells (a smaller drum over the same 2 d cells).
+  double segregated_3d = 0, segregated_visible = 0;
+  bool   averaged = false; ///< time >= -analysis_average_from (or no time)
 };
 
 /// Replaces the 0 ("from the data") defaults: cell 2 d, layers 1 d, grid 1 d, min area 4 h^2.
@@ -61,6 +67,7 @@ struct AnalysisReport {
   std::vector<SnapshotMeasures> series;
   int                           averaged = 0;
   double                        lacey_3d = 0, lacey_visible = 0, z_hh = 0, z_ll = 0, z_hl = 0; ///< means over averaged snapshots
+  double                        segregated_3d = 0, segregated_visible = 0; ///< means of SnapshotMeasures::segregated_*
   std::vector<FieldResult>      fields; ///< species 0..n-1, then all grains (-1), then a given field (-2)
   std::vector<RunPoint>         runs;
   bool                          has_fit = false;
