@@ -466,6 +466,7 @@ PetscErrorCode DemSolver::sort_local()
   auto              apply = [&](void *base, size_t rec) {
     tmp.resize(rec * n);
     char *src = (char *)base;
+    if (n == 0) return; // a rank without grains: its fields may be null (memcpy of null is undefined even for 0 bytes)
     for (PetscInt i = 0; i < n; ++i) std::memcpy(tmp.data() + rec * i, src + rec * perm[i], rec);
     std::memcpy(src, tmp.data(), rec * n);
   };
