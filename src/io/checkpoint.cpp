@@ -15,8 +15,78 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is kept in an int64"
 
 namespace {
 
-constexpr std::int64_t format_version = 2;     ///< 2: with checksums
+constexpr std::int64_t format_version = 3;     ///< 2: with checksums; 3: and a whole-file hash in the user block
 constexpr std::int64_t oldest_format  = 1;     ///< still read, unverified
+
+// The first 512 bytes of a checkpoint (an HDF5 user block, which HDF5 skips) hold the length and
+// the hash of the rest of the file: checked before HDF5 reads a byte of it, so that a damaged file
+// never reaches the library (HDF5 1.10 reads past its buffers on some damaged object headers).
+constexpr std::size_t user_block = 512;
+constexpr char        file_magic[] = "TUMBLER-CHECKPOINT\n";
+
+// Hash of the bytes of @p f from offset user_block to the end; their count in *n.
+bool hash_tail(std::FILE *f, std::uint64_t *h, std::uint64_t *n)
+{
+  if (std::fseek(f, (long)user_block, SEEK_SET) != 0)
+    return false;
+  std::vector<char> buf(1 << 20);
+  std::uint64_t     acc = detail::mix64(0x636b7074), total = 0;
+  std::size_t       got;
+  while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+    acc = detail::mix64(acc ^ detail::text_checksum(std::string(buf.data(), got)));
+    total += got;
+  }
+  *h = acc;
+  *n = total;
+  return !std::ferror(f);
+}
+
+// Rank 0 writes the header of the user block of the closed file @p tmp; 0 or an error code.
+PetscErrorCode seal(const std::string &tmp)
+{
+  std::FILE *f = std::fopen(tmp.c_str(), "r+b");
+  if (!f)
+    return PETSC_ERR_FILE_WRITE;
+  std::uint64_t h = 0, n = 0;
+  bool          ok = hash_tail(f, &h, &n);
+  char          head[user_block] = {0};
+  std::snprintf(head, sizeof head, "%sbytes %" PRIu64 "\nhash %016" PRIx64 "\n", file_magic, n, h);
+  ok = ok && std::fseek(f, 0, SEEK_SET) == 0 && std::fwrite(head, 1, sizeof head, f) == sizeof head;
+  ok = (std::fclose(f) == 0) && ok;
+  return ok ? 0 : PETSC_ERR_FILE_WRITE;
+}
+
+// Rank 0: 0 if @p path is a sealed checkpoint whose hash matches, or an older one (HDF5 at byte
+// 0, format 1 or 2: checked by its arrays' checksums only); otherwise a message in *why.
+bool unsealed_or_intact(const std::string &path, std::string *why)
+{
+  std::FILE *f = std::fopen(path.c_str(), "rb");
+  if (!f)
+    return true; // open_file reports it
+  char       head[user_block] = {0};
+  const auto got              = std::fread(head, 1, sizeof head, f);
+  bool       ok               = true;
+  if (got >= 8 && std::memcmp(head, "\x89HDF\r\n\x1a\n", 8) == 0)
+    ok = true; // written before the user block
+  else if (got == sizeof head && std::memcmp(head, file_magic, sizeof file_magic - 1) == 0) {
+    std::uint64_t n = 0, h = 0, n2 = 0, h2 = 0;
+    if (std::sscanf(head + sizeof file_magic - 1, "bytes %" SCNu64 "\nhash %" SCNx64, &n, &h) != 2) {
+      *why = "its header is unreadable";
+      ok   = false;
+    } else if (!hash_tail(f, &h2, &n2) || n2 != n) {
+      *why = "it holds " + std::to_string(n2) + " bytes after its header, which announces " + std::to_string(n) + " (cut short or grown)";
+      ok   = false;
+    } else if (h2 != h) {
+      *why = "its bytes fail the whole-file hash";
+      ok   = false;
+    }
+  } else {
+    *why = "it starts neither with a checkpoint header nor with HDF5's signature";
+    ok   = false;
+  }
+  std::fclose(f);
+  return ok;
+}
 
 const char *kind_name(int k)
 {
@@ -224,9 +294,13 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   {
     H5Id fapl;
     PetscCall(detail::file_access(comm, true, &fapl));
-    H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
+    H5Id fcpl(H5Pcreate(H5P_FILE_CREATE));
+    TUMBLER_H5CALL(fcpl.get(), "H5Pcreate(H5P_FILE_CREATE) failed");
+    if (sealed_)
+      TUMBLER_H5CALL(H5Pset_userblock(fcpl, user_block), "H5Pset_userblock failed");
+    H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl));
     TUMBLER_H5CALL(file.get(), "cannot create the checkpoint '%s'", tmp.c_str());
-    PetscCall(detail::write_attr(file, "tumbler_checkpoint", format_version));
+    PetscCall(detail::write_attr(file, "tumbler_checkpoint", sealed_ ? format_version : std::int64_t(2)));
     PetscCall(detail::write_attr(file, "writer_ranks", static_cast<std::int64_t>(size)));
     PetscCall(detail::write_attr(file, "attributes_checksum", as_stored(detail::text_checksum(attribute_text()))));
     H5Id arrays, rows, attrs;
@@ -269,8 +343,11 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   }
   PetscCallMPI(MPI_Barrier(comm));
   PetscErrorCode status = 0;
-  if (rank == 0)
-    status = finish_temporary(tmp, path);
+  if (rank == 0) {
+    status = sealed_ ? seal(tmp) : 0;
+    if (status == 0)
+      status = finish_temporary(tmp, path);
+  }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
   PetscFunctionReturn(0);
@@ -391,6 +468,16 @@ PetscErrorCode CheckpointReader::open_unguarded(MPI_Comm comm, const std::string
   path_ = path;
   PetscCallMPI(MPI_Comm_rank(comm, &rank_));
   PetscCallMPI(MPI_Comm_size(comm, &size_));
+  {
+    // the whole file's hash, before HDF5 reads any of it (rank 0 reads, every rank hears)
+    std::string why;
+    int         ok = 1;
+    if (rank_ == 0)
+      ok = unsealed_or_intact(path, &why);
+    PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+    PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged: %s; restart from an earlier checkpoint", path.c_str(),
+               rank_ == 0 ? why.c_str() : "see rank 0");
+  }
   H5Id file;
   PetscCall(detail::open_file(path, comm, true, &file));
   PetscCheck(detail::has_attr(file, "tumbler_checkpoint") && detail::has_link(file, "arrays") && detail::has_link(file, "rank_rows") &&

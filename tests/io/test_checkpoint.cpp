@@ -285,8 +285,10 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
   TempDir           dir;
   const std::string p = dir.file("restart.h5");
   ErrorCapture      err;
-  auto              write_fresh = [&] {
+  // unsealed (format 2): the damage must get past the whole-file hash to reach the inner checksums
+  auto write_fresh = [&] {
     CheckpointWriter w;
+    w.set_sealed(false);
     REQUIRE(fill(&w, rank) == 0);
     REQUIRE(w.write(PETSC_COMM_WORLD, p) == 0);
   };
@@ -348,6 +350,40 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
     err.clear();
     CHECK(r.read_array("position", &x) == PETSC_ERR_FILE_UNEXPECTED);
     CHECK(err.message().find("array 'position'") != std::string::npos);
+  }
+  SECTION("a sealed file: any damage is refused before HDF5 reads it")
+  {
+    CheckpointWriter w;
+    REQUIRE(fill(&w, rank) == 0);
+    REQUIRE(w.write(PETSC_COMM_WORLD, p) == 0);
+    {
+      CheckpointReader r;
+      REQUIRE(r.open(PETSC_COMM_WORLD, p) == 0);
+      CHECK(r.verified());
+    }
+    MPI_Barrier(PETSC_COMM_WORLD);
+    int ok = 1;
+    if (rank == 0) {
+      const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
+      ok             = replace_once(p, bytes_of(&t, 1), bytes_of(&u, 1));
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+    REQUIRE(ok);
+    CheckpointReader r;
+    err.clear();
+    CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
+    if (rank == 0)
+      CHECK(err.message().find("its bytes fail the whole-file hash") != std::string::npos);
+    // cut short
+    if (rank == 0) {
+      const std::string s = testing::read_text(p);
+      testing::write_text(p, s.substr(0, s.size() - 100));
+    }
+    MPI_Barrier(PETSC_COMM_WORLD);
+    err.clear();
+    CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
+    if (rank == 0)
+      CHECK(err.message().find("cut short or grown") != std::string::npos);
   }
   SECTION("a changed scalar")
   {

@@ -12,10 +12,12 @@
 /// rank count the rows of each array are split evenly in file (= writer rank) order, the
 /// first ranks taking one more when they do not divide; the caller then migrates them.
 ///
-/// Every array carries a checksum of its values and of its per-rank row counts, and the scalars
-/// one of their names and values (src/io/checksum.hpp): a damaged file is refused when read,
-/// naming the array, instead of being restarted from. The check does not depend on the rank
-/// count of the reader. Files of format 1 (before checksums) are still read, unverified.
+/// Damage is found at two levels. The file's first 512 bytes (an HDF5 user block) hold the hash of
+/// the rest, checked by rank 0 before HDF5 reads any of it (HDF5 1.10 reads past its buffers on
+/// some damaged headers). Inside, every array carries a checksum of its values and of its per-rank
+/// row counts, and the scalars one of their names and values (src/io/checksum.hpp), checked as
+/// they are read on any rank count. A damaged file is refused, naming what fails, instead of being
+/// restarted from. Files of formats 1 (no checksums) and 2 (no whole-file hash) are still read.
 ///
 /// File layout: /arrays/<name> ([rows] or [rows, components]; attributes components and
 /// checksum), /rank_rows/<name> (int64 per writer rank; attribute checksum), /attributes (one
@@ -61,6 +63,11 @@ public:
   /// Forgets everything added.
   void clear();
 
+  /// Whether the file gets its whole-file hash (format 3, the default). Off writes format 2 (the
+  /// arrays' and scalars' checksums only), as older builds did: for the tests of those checksums
+  /// and of reading older files.
+  void set_sealed(bool on) { sealed_ = on; }
+
 private:
   enum class Kind { f64, i64, i32, str };
   struct Array {
@@ -83,6 +90,7 @@ private:
 
   std::vector<Array>     arrays_;
   std::vector<Attribute> attributes_;
+  bool                   sealed_ = true;
 };
 
 class CheckpointReader {
