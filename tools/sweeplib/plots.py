@@ -61,11 +61,16 @@ def fit(rows, analyze, out_dir):
     if len(pts) < 3 or not analyze or not os.path.isfile(analyze):
         return None
     src = os.path.join(out_dir, "fit_input.csv")
+    # one fit per rotation rate, as the paper's Fig. 3a pools every fluid of its 5 rpm sweep: the
+    # group's Re_g is that of its densest fluid (water in the paper's sweeps)
+    re_of = {}
+    for r in pts:
+        re_of[r["rpm"]] = max(re_of.get(r["rpm"], 0.0), r["Re_g"])
     with open(src, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["D", "M", "Re_g", "rpm"])
         for r in pts:
-            w.writerow([repr(r["D"]), repr(r["M_visible"]), repr(r["Re_g"]), repr(r["rpm"])])
+            w.writerow([repr(r["D"]), repr(r["M_visible"]), repr(re_of[r["rpm"]]), repr(r["rpm"])])
     out = os.path.join(out_dir, "fit.json")
     r = subprocess.run([analyze, "-analyze_fit", src, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0:
@@ -106,7 +111,7 @@ def plot_all(table, out_dir, analyze=None):
         if f:
             for g in f.get("groups", []):
                 gf = g["fit"]
-                if sel and abs(g["Re_g"] - sel[0]["Re_g"]) < 1e-6 * max(1.0, g["Re_g"]) and gf.get("valid"):
+                if sel and abs(g["Re_g"] - max(r["Re_g"] for r in sel)) < 1e-6 * max(1.0, g["Re_g"]) and gf.get("valid"):
                     D = [1 + i * (max(r["D"] for r in sel) - 1) / 100 for i in range(101)]
                     ax[0].plot(D, [(1 - gf["c"]) * math.exp(gf["b"] * (d - 1)) + gf["c"] for d in D], "-", color=col)
     ax[0].axhline(0.32, color="gray", ls=":", lw=1)
