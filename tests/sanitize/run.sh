@@ -25,5 +25,5 @@ rc=$?
 set -e
 echo "sanitized unit and mpi tests ($(date -u +%Y-%m-%d), $(( $(date +%s) - start )) s): $(grep -E 'tests passed|tests failed' ctest.log | tail -1)"
 grep -E "ERROR: AddressSanitizer|runtime error:" ctest.log | sort | uniq -c | head -20 || true
-grep -E "^\s+[0-9]+ - .*\(Failed\)" ctest.log || true
+grep -E "^\s+[0-9]+ - " ctest.log || true   # the failed tests (Failed, Timeout, Subprocess aborted)
 exit $rc
