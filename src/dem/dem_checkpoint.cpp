@@ -108,7 +108,7 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
       bool used = false;
       for (const auto &ef : p_.extra_fields) used = used || name == "dem_extra_" + ef.first;
       if (!used)
-        PetscCall(PetscPrintf(PETSC_COMM_WORLD, "tumbler: -restart: the checkpoint's per-grain field '%s' is not used by this run (a model of the run that wrote it is off): dropped\n",
+        PetscCall(PetscPrintf(comm_, "tumbler: -restart: the checkpoint's per-grain field '%s' is not used by this run (a model of the run that wrote it is off): dropped\n",
                               name.c_str() + 10));
     }
   for (const auto &ef : p_.extra_fields) {

@@ -56,7 +56,7 @@ PetscErrorCode seal(const std::string &tmp)
   return ok ? 0 : PETSC_ERR_FILE_WRITE;
 }
 
-// Rank 0: 0 if @p path is a sealed checkpoint whose hash matches, or an older one (HDF5 at byte
+// Rank 0: true if @p path is a sealed checkpoint whose hash matches, or an older one (HDF5 at byte
 // 0, format 1 or 2: checked by its arrays' checksums only); otherwise a message in *why.
 bool unsealed_or_intact(const std::string &path, std::string *why)
 {
