@@ -15,36 +15,12 @@
 
 using namespace tumbler::analysis;
 using tumbler::test_support::ErrorCapture;
-using tumbler::test_support::Mutator;
-
-namespace {
-
-std::uint64_t seed()
-{
-  const char *s = std::getenv("TUMBLER_MUTATION_SEED");
-  return s && *s ? std::strtoull(s, nullptr, 10) : 20261218;
-}
-
-void write_text(const std::string &path, const std::string &text)
-{
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
-
-std::size_t data_rows(const std::string &text)
-{
-  std::istringstream in(text);
-  std::string        line;
-  std::size_t        n = 0;
-  while (std::getline(in, line)) {
-    const std::size_t b = line.find_first_not_of(" \t\r");
-    if (b != std::string::npos && line[b] != '#')
-      ++n;
-  }
-  return n ? n - 1 : 0;
-}
-
-} // namespace
+using tumbler::test_support::data_rows;
+using tumbler::test_support::failures_of;
+using tumbler::test_support::mutation_seed;
+using tumbler::test_support::MutationOutcome;
+using tumbler::test_support::run_mutations;
+using tumbler::test_support::write_text;
 
 TEST_CASE("damaged velocity-field CSVs are refused naming the file, or read as they stand", "[unit][analysis]")
 {
@@ -62,38 +38,33 @@ TEST_CASE("damaged velocity-field CSVs are refused naming the file, or read as t
     write_text(p, good);
     REQUIRE(read_velocity_field_csv(p, &f) == 0);
   }
-  Mutator      m(seed() + 3);
   ErrorCapture err;
-  int          refused = 0, read = 0;
-  const int    n       = 3000;
-  for (int k = 0; k < n; ++k) {
-    std::string what;
-    const std::string text = m.mutate(good, &what);
+  const int    n = 3000;
+  const auto   t = run_mutations(mutation_seed() + 3, good, n, [&](const std::string &text) {
     write_text(p, text);
-    VectorField2D f;
+    VectorField2D   f;
+    MutationOutcome o;
     err.clear();
-    const PetscErrorCode rc = read_velocity_field_csv(p, &f);
-    std::string          why;
-    bool                 ok = true;
-    if (rc)
-      ok = (rc == PETSC_ERR_USER_INPUT || rc == PETSC_ERR_FILE_OPEN) && err.message().find(p) != std::string::npos;
+    o.rc = read_velocity_field_csv(p, &f);
+    if (o.rc)
+      o.ok = (o.rc == PETSC_ERR_USER_INPUT || o.rc == PETSC_ERR_FILE_OPEN) && err.message().find(p) != std::string::npos;
     else {
       std::size_t valid = 0;
       for (std::size_t c = 0; c < f.valid.size(); ++c)
         if (f.valid[c]) {
           ++valid;
-          ok = ok && std::isfinite(f.u[c]) && std::isfinite(f.v[c]);
+          o.ok = o.ok && std::isfinite(f.u[c]) && std::isfinite(f.v[c]);
         }
-      ok = ok && valid == data_rows(text) && f.valid.size() <= 64 * std::max<std::size_t>(valid, 1);
+      o.ok = o.ok && valid == data_rows(text) && f.valid.size() <= 64 * std::max<std::size_t>(valid, 1);
     }
-    if (!ok) {
-      INFO("seed " << seed() + 3 << ", case " << k << " (" << what << "), rc " << rc << ", message: " << err.message() << ", cells " << f.valid.size() << "\nfile:\n" << text);
-      CHECK(ok);
-    }
-    (rc ? refused : read)++;
-  }
-  CHECK(refused > n / 4);
-  CHECK(read > n / 50);
+    if (!o.ok)
+      o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + ", cells " + std::to_string(f.valid.size()) + "\nfile:\n" + text;
+    return o;
+  });
+  INFO(failures_of(t));
+  CHECK(t.failures.empty());
+  CHECK(t.refused > n / 4);
+  CHECK(t.read > n / 50);
 }
 
 TEST_CASE("damaged numeric tables are refused naming the file, or read as they stand", "[unit][analysis]")
@@ -104,33 +75,29 @@ TEST_CASE("damaged numeric tables are refused naming the file, or read as they s
     std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g\n", 1.0 + 2.0 * i, 0.2 + 0.8 * std::exp(-0.3 * i), 78.5);
     good += row;
   }
-  Mutator      m(seed() + 4);
   ErrorCapture err;
-  int          refused = 0, read = 0;
-  const int    n       = 3000;
-  for (int k = 0; k < n; ++k) {
-    std::string what;
-    const std::string text = m.mutate(good, &what);
-    NumericTable      t;
+  const int    n = 3000;
+  const auto   tally = run_mutations(mutation_seed() + 4, good, n, [&](const std::string &text) {
+    NumericTable    t;
+    MutationOutcome o;
     err.clear();
-    const PetscErrorCode rc = parse_numeric_csv("runs.csv", text, &t);
-    bool                 ok = true;
-    if (rc)
-      ok = rc == PETSC_ERR_USER_INPUT && err.message().find("runs.csv") != std::string::npos;
+    o.rc = parse_numeric_csv("runs.csv", text, &t);
+    if (o.rc)
+      o.ok = o.rc == PETSC_ERR_USER_INPUT && err.message().find("runs.csv") != std::string::npos;
     else {
-      ok = t.rows.size() == data_rows(text) && t.lines.size() == t.rows.size();
+      o.ok = t.rows.size() == data_rows(text) && t.lines.size() == t.rows.size();
       for (const auto &r : t.rows) {
-        ok = ok && r.size() == t.names.size();
+        o.ok = o.ok && r.size() == t.names.size();
         for (double v : r)
-          ok = ok && std::isfinite(v);
+          o.ok = o.ok && std::isfinite(v);
       }
     }
-    if (!ok) {
-      INFO("seed " << seed() + 4 << ", case " << k << " (" << what << "), rc " << rc << ", message: " << err.message() << "\nfile:\n" << text);
-      CHECK(ok);
-    }
-    (rc ? refused : read)++;
-  }
-  CHECK(refused > n / 4);
-  CHECK(read > n / 50);
+    if (!o.ok)
+      o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + "\nfile:\n" + text;
+    return o;
+  });
+  INFO(failures_of(tally));
+  CHECK(tally.failures.empty());
+  CHECK(tally.refused > n / 4);
+  CHECK(tally.read > n / 50);
 }

@@ -38,11 +38,7 @@ static void swirl(const double *x, double x0, double y0, double a, double w, dou
   u[0] = -f * dy, u[1] = f * dx;
 }
 
-static void write_text(const std::string &path, const std::string &text)
-{
-  std::ofstream f(path);
-  f << text;
-}
+using tumbler::test_support::write_text;
 
 TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analysis][pipeline]")
 {

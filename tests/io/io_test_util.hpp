@@ -21,19 +21,8 @@ public:
 };
 using tumbler::test_support::ErrorCapture;
 
-inline void write_text(const std::string &path, const std::string &text)
-{
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
-
-inline std::string read_text(const std::string &path)
-{
-  std::ifstream      f(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using tumbler::test_support::read_text;
+using tumbler::test_support::write_text;
 
 /// Runs the python3 program @p code (saved in @p dir) with arguments @p args; true if it
 /// exits 0 ($TUMBLER_PYTHON, else python3 on PATH). A missing interpreter counts as a

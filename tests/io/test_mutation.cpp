@@ -26,20 +26,14 @@
 using namespace tumbler::io;
 using tumbler::io::testing::ErrorCapture;
 using tumbler::io::testing::TempDir;
-using tumbler::test_support::Mutator;
+using tumbler::test_support::data_rows;
+using tumbler::test_support::failures_of;
+using tumbler::test_support::mutation_cases;
+using tumbler::test_support::mutation_seed;
+using tumbler::test_support::MutationOutcome;
+using tumbler::test_support::run_mutations;
 
 namespace {
-
-std::uint64_t seed()
-{
-  const char *s = std::getenv("TUMBLER_MUTATION_SEED");
-  return s && *s ? std::strtoull(s, nullptr, 10) : 20261218;
-}
-int cases(int fallback)
-{
-  const char *s = std::getenv("TUMBLER_MUTATION_CASES");
-  return s && *s ? std::atoi(s) : fallback;
-}
 
 // The refusal of a damaged file: an input-class error naming the file; a line it names
 // exists in the file.
@@ -86,21 +80,6 @@ bool finite_table(const ParticleTable &t, std::string *why)
   return true;
 }
 
-// Data rows of a particle CSV as its reader documents them: lines that are neither blank
-// nor comments ('#'), after the header.
-std::size_t csv_rows(const std::string &text)
-{
-  std::istringstream in(text);
-  std::string        line;
-  std::size_t        n = 0;
-  while (std::getline(in, line)) {
-    const std::size_t b = line.find_first_not_of(" \t\r");
-    if (b != std::string::npos && line[b] != '#')
-      ++n;
-  }
-  return n ? n - 1 : 0;
-}
-
 std::string valid_csv()
 {
   std::string s = "# a packing\nid,species,radius,x,y,z,vx,vy,vz,wx,wy,wz\n";
@@ -142,28 +121,30 @@ TEST_CASE("damaged particle CSVs are refused naming the file, or read as they st
     REQUIRE(read_particle_csv((testing::write_text(p, good), p), &t) == 0);
     REQUIRE(t.size() == 12);
   }
-  Mutator      m(seed());
   ErrorCapture err;
-  int          refused = 0, read = 0;
-  const int    n       = cases(3000);
-  for (int k = 0; k < n; ++k) {
-    std::string what;
-    const std::string text = m.mutate(good, &what);
+  const int    n = mutation_cases(3000);
+  const auto   t = run_mutations(mutation_seed(), good, n, [&](const std::string &text) {
     testing::write_text(p, text);
-    ParticleTable t;
+    ParticleTable   grains;
+    MutationOutcome o;
     err.clear();
-    const PetscErrorCode rc = read_particle_csv(p, &t);
-    std::string          why;
-    const bool           ok = rc ? refused_well(rc, err.message(), p, text, &why) : finite_table(t, &why) && (t.size() == csv_rows(text) || (why = "read " + std::to_string(t.size()) + " grains from " + std::to_string(csv_rows(text)) + " rows", false));
-    if (!ok) {
-      INFO("seed " << seed() << ", case " << k << " (" << what << "): " << why << "\nmessage: " << err.message() << "\nfile:\n" << text);
-      CHECK(ok);
+    o.rc = read_particle_csv(p, &grains);
+    if (o.rc)
+      o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
+    else {
+      o.ok = finite_table(grains, &o.why);
+      if (o.ok && grains.size() != data_rows(text))
+        o.ok = false, o.why = "read " + std::to_string(grains.size()) + " grains from " + std::to_string(data_rows(text)) + " rows";
     }
-    (rc ? refused : read)++;
-  }
+    if (!o.ok)
+      o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
+    return o;
+  });
+  INFO(failures_of(t));
+  CHECK(t.failures.empty());
   // the damages are varied enough to make both outcomes common
-  CHECK(refused > n / 4);
-  CHECK(read > n / 20);
+  CHECK(t.refused > n / 4);
+  CHECK(t.read > n / 20);
 }
 
 TEST_CASE("damaged LAMMPS dumps are refused naming the file, or read as they stand", "[unit][io]")
@@ -175,40 +156,36 @@ TEST_CASE("damaged LAMMPS dumps are refused naming the file, or read as they sta
     REQUIRE(read_lammps_dump((testing::write_text(p, good), p), {}, &frames) == 0);
     REQUIRE(frames.size() == 3);
   }
-  Mutator      m(seed() + 1);
   ErrorCapture err;
-  int          refused = 0, read = 0;
-  const int    n       = cases(3000);
-  for (int k = 0; k < n; ++k) {
-    std::string what;
-    const std::string text = m.mutate(good, &what);
+  const int    n = mutation_cases(3000);
+  const auto   t = run_mutations(mutation_seed() + 1, good, n, [&](const std::string &text) {
     testing::write_text(p, text);
     std::vector<DumpFrame> frames;
     PetscInt               counted = -1;
+    MutationOutcome        o;
     err.clear();
-    PetscErrorCode rc = count_lammps_dump_frames(p, &counted);
-    if (!rc)
-      rc = read_lammps_dump(p, {}, &frames);
-    std::string why;
-    bool        ok = true;
-    if (rc)
-      ok = refused_well(rc, err.message(), p, text, &why);
+    o.rc = count_lammps_dump_frames(p, &counted);
+    if (!o.rc)
+      o.rc = read_lammps_dump(p, {}, &frames);
+    if (o.rc)
+      o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
     else {
-      ok = static_cast<PetscInt>(frames.size()) == counted || (why = "read " + std::to_string(frames.size()) + " frames, counted " + std::to_string(counted), false);
+      if (static_cast<PetscInt>(frames.size()) != counted)
+        o.ok = false, o.why = "read " + std::to_string(frames.size()) + " frames, counted " + std::to_string(counted);
       for (const auto &f : frames) {
-        ok = ok && finite_table(f.particles, &why);
+        o.ok = o.ok && finite_table(f.particles, &o.why);
         for (int d = 0; d < 3; ++d)
-          ok = ok && std::isfinite(f.box.lo[d]) && std::isfinite(f.box.hi[d]) && std::isfinite(f.box.tilt[d]);
+          o.ok = o.ok && std::isfinite(f.box.lo[d]) && std::isfinite(f.box.hi[d]) && std::isfinite(f.box.tilt[d]);
       }
     }
-    if (!ok) {
-      INFO("seed " << seed() + 1 << ", case " << k << " (" << what << "): " << why << "\nmessage: " << err.message() << "\nfile:\n" << text);
-      CHECK(ok);
-    }
-    (rc ? refused : read)++;
-  }
-  CHECK(refused > n / 4);
-  CHECK(read > n / 50); // the dump reader refuses most damage: the header items leave little slack
+    if (!o.ok)
+      o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
+    return o;
+  });
+  INFO(failures_of(t));
+  CHECK(t.failures.empty());
+  CHECK(t.refused > n / 4);
+  CHECK(t.read > n / 50); // the dump reader refuses most damage: the header items leave little slack
 }
 
 TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly", "[unit][io]")
@@ -231,13 +208,9 @@ TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly
     REQUIRE(w.write(PETSC_COMM_SELF, p) == 0);
   }
   const std::string good = testing::read_text(p);
-  Mutator           m(seed() + 2);
   ErrorCapture      err;
-  int               refused = 0, read = 0;
-  const int         n       = cases(3000) / 6; // each case opens an HDF5 file
-  for (int k = 0; k < n; ++k) {
-    std::string what;
-    const std::string bytes = m.mutate(good, &what);
+  const int         n = mutation_cases(3000) / 6; // each case opens an HDF5 file
+  const auto        tally = run_mutations(mutation_seed() + 2, good, n, [&](const std::string &bytes) {
     testing::write_text(p, bytes);
     err.clear();
     CheckpointReader          r;
@@ -245,31 +218,30 @@ TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly
     std::vector<std::int64_t> gid;
     double                    t    = 0;
     std::int64_t              step = 0;
-    PetscErrorCode            rc   = r.open(PETSC_COMM_SELF, p);
-    if (!rc)
-      rc = r.read_array("position", &gx);
-    if (!rc)
-      rc = r.read_array("id", &gid);
-    if (!rc)
-      rc = r.read_attribute("time", &t);
-    if (!rc)
-      rc = r.read_attribute("step", &step);
+    MutationOutcome           o;
+    o.rc = r.open(PETSC_COMM_SELF, p);
+    if (!o.rc)
+      o.rc = r.read_array("position", &gx);
+    if (!o.rc)
+      o.rc = r.read_array("id", &gid);
+    if (!o.rc)
+      o.rc = r.read_attribute("time", &t);
+    if (!o.rc)
+      o.rc = r.read_attribute("step", &step);
     r.close();
-    std::string why;
+    if (o.rc)
+      o.ok = refused_well(o.rc, err.message(), p, "", &o.why);
+    else if (!(gx.size() == x.size() && std::memcmp(gx.data(), x.data(), x.size() * sizeof(double)) == 0 && gid == id && t == 0.25 && step == 5000))
+      o.ok = false, o.why = "read back other values than were written";
     // a refused file is closed like any other: no HDF5 object stays open
     const ssize_t open_ids = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
-    if (open_ids != 0) {
-      INFO("seed " << seed() + 2 << ", case " << k << " (" << what << "): " << open_ids << " HDF5 objects left open; message: " << err.message());
-      CHECK(open_ids == 0);
-    }
-    const bool  ok = rc ? refused_well(rc, err.message(), p, "", &why)
-                        : (std::memcmp(gx.data(), x.data(), x.size() * sizeof(double)) == 0 && gx.size() == x.size() && gid == id && t == 0.25 && step == 5000) ||
-                           (why = "read back other values than were written", false);
-    if (!ok) {
-      INFO("seed " << seed() + 2 << ", case " << k << " (" << what << "): " << why << "\nmessage: " << err.message());
-      CHECK(ok);
-    }
-    (rc ? refused : read)++;
-  }
-  CHECK(refused > n / 10);
+    if (open_ids != 0)
+      o.ok = false, o.why += (o.why.empty() ? "" : "; ") + std::to_string(open_ids) + " HDF5 objects left open";
+    if (!o.ok)
+      o.why += "\nmessage: " + err.message();
+    return o;
+  });
+  INFO(failures_of(tally));
+  CHECK(tally.failures.empty());
+  CHECK(tally.refused > n / 10);
 }

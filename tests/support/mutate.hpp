@@ -3,11 +3,14 @@
 // applies one to three of the damages a file meets in practice (a flipped byte, a truncation,
 // binary junk, a lost or repeated line, two lines swapped, a number replaced by NaN, Inf, a
 // huge or an empty one, a changed separator) and says which, so that a failing case can be
-// replayed from its seed and index alone.
+// replayed from its seed and index alone. run_mutations drives a harness: so many damaged copies,
+// each handed to a check, the outcomes tallied and the failures described.
 #pragma once
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -158,5 +161,71 @@ private:
 
   std::mt19937_64 rng_;
 };
+
+/// The harnesses' seed: TUMBLER_MUTATION_SEED, else a fixed one.
+inline std::uint64_t mutation_seed()
+{
+  const char *s = std::getenv("TUMBLER_MUTATION_SEED");
+  return s && *s ? std::strtoull(s, nullptr, 10) : 20261218;
+}
+/// Damaged copies per harness: TUMBLER_MUTATION_CASES, else @p fallback.
+inline int mutation_cases(int fallback)
+{
+  const char *s = std::getenv("TUMBLER_MUTATION_CASES");
+  return s && *s ? std::atoi(s) : fallback;
+}
+
+/// Data rows of a CSV with one header row: lines that are neither blank nor comments ('#').
+inline std::size_t data_rows(const std::string &text)
+{
+  std::istringstream in(text);
+  std::string        line;
+  std::size_t        n = 0;
+  while (std::getline(in, line)) {
+    const std::size_t b = line.find_first_not_of(" \t\r");
+    if (b != std::string::npos && line[b] != '#')
+      ++n;
+  }
+  return n ? n - 1 : 0;
+}
+
+/// What a check says of one damaged copy: the reader's error code (0: read), whether the
+/// outcome is right, and if not why.
+struct MutationOutcome {
+  int         rc = 0;
+  bool        ok = true;
+  std::string why;
+};
+/// The tally of a harness; each failure names the seed, the case and its damages.
+struct MutationTally {
+  int                      refused = 0, read = 0;
+  std::vector<std::string> failures;
+};
+
+/// Hands @p n damaged copies of @p good, made from @p seed, to @p check (a callable taking the
+/// damaged text and returning a MutationOutcome) and tallies them.
+template <class Check> MutationTally run_mutations(std::uint64_t seed, const std::string &good, int n, Check &&check)
+{
+  Mutator       m(seed);
+  MutationTally t;
+  for (int k = 0; k < n; ++k) {
+    std::string           what;
+    const std::string     text = m.mutate(good, &what);
+    const MutationOutcome o    = check(text);
+    if (!o.ok)
+      t.failures.push_back("seed " + std::to_string(seed) + ", case " + std::to_string(k) + " (" + what + "): " + o.why);
+    (o.rc ? t.refused : t.read)++;
+  }
+  return t;
+}
+
+/// The first @p max failures of @p t, one per paragraph (for a test's failure report).
+inline std::string failures_of(const MutationTally &t, std::size_t max = 20)
+{
+  std::string s = std::to_string(t.failures.size()) + " wrong outcomes";
+  for (std::size_t i = 0; i < t.failures.size() && i < max; ++i)
+    s += "\n\n" + t.failures[i];
+  return s;
+}
 
 } // namespace tumbler::test_support

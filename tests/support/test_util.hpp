@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,5 +72,21 @@ private:
   }
   std::string message_;
 };
+
+/// Writes @p text to @p path, bytes as given.
+inline void write_text(const std::string &path, const std::string &text)
+{
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+}
+
+/// The bytes of the file at @p path.
+inline std::string read_text(const std::string &path)
+{
+  std::ifstream      f(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 
 } // namespace tumbler::test_support
