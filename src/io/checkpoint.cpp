@@ -88,6 +88,27 @@ bool unsealed_or_intact(const std::string &path, std::string *why)
   return ok;
 }
 
+// One scalar's line in the canonical text its checksum covers: name, kind and value, a real by
+// its bits, a string without the padding HDF5 gives back. Writer and reader build it here alone.
+std::string scalar_line(const std::string &name, double d)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "f:%016" PRIx64, detail::word_of(d));
+  return name + ":" + buf + "\n";
+}
+std::string scalar_line(const std::string &name, std::int64_t i)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "i:%" PRId64, i);
+  return name + ":" + buf + "\n";
+}
+std::string scalar_line(const std::string &name, std::string v)
+{
+  while (!v.empty() && v.back() == '\0')
+    v.pop_back();
+  return name + ":s:" + v + "\n";
+}
+
 const char *kind_name(int k)
 {
   return k == 0 ? "float64" : k == 1 ? "int64" : "int32";
@@ -214,17 +235,8 @@ std::string CheckpointWriter::attribute_text() const
     sorted.push_back(&a);
   std::sort(sorted.begin(), sorted.end(), [](const Attribute *a, const Attribute *b) { return a->name < b->name; });
   std::string t;
-  char        buf[64];
-  for (const Attribute *a : sorted) {
-    if (a->kind == Kind::f64)
-      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, detail::word_of(a->d));
-    else if (a->kind == Kind::i64)
-      std::snprintf(buf, sizeof buf, "i:%" PRId64, a->i);
-    std::string s = a->s;
-    while (!s.empty() && s.back() == '\0')
-      s.pop_back(); // as HDF5 gives a fixed-length string back
-    t += a->name + ":" + (a->kind == Kind::str ? "s:" + s : std::string(buf)) + "\n";
-  }
+  for (const Attribute *a : sorted)
+    t += a->kind == Kind::f64 ? scalar_line(a->name, a->d) : a->kind == Kind::i64 ? scalar_line(a->name, a->i) : scalar_line(a->name, a->s);
   return t;
 }
 
@@ -425,7 +437,6 @@ PetscErrorCode attribute_text_in(hid_t file, const std::string &path, std::strin
   TUMBLER_H5CALL(H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &at, collect_name, &names), "checkpoint '%s': cannot list its attributes", path.c_str());
   std::sort(names.begin(), names.end());
   text->clear();
-  char buf[64];
   for (const auto &n : names) {
     H5Id attr(H5Aopen(g, n.c_str(), H5P_DEFAULT));
     TUMBLER_H5CALL(attr.get(), "checkpoint '%s': cannot open the attribute '%s'", path.c_str(), n.c_str());
@@ -435,17 +446,15 @@ PetscErrorCode attribute_text_in(hid_t file, const std::string &path, std::strin
     if (cls == H5T_FLOAT) {
       double d;
       PetscCall(detail::read_attr(g, n.c_str(), &d));
-      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, detail::word_of(d));
-      *text += n + ":" + buf + "\n";
+      *text += scalar_line(n, d);
     } else if (cls == H5T_INTEGER) {
       std::int64_t i;
       PetscCall(detail::read_attr(g, n.c_str(), &i));
-      std::snprintf(buf, sizeof buf, "i:%" PRId64, i);
-      *text += n + ":" + buf + "\n";
+      *text += scalar_line(n, i);
     } else if (cls == H5T_STRING) {
       std::string v;
       PetscCall(detail::read_attr(g, n.c_str(), &v));
-      *text += n + ":s:" + v + "\n";
+      *text += scalar_line(n, v);
     } else
       SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged: attribute '%s' is neither a real, an integer nor a string", path.c_str(),
               n.c_str());

@@ -93,12 +93,10 @@ def analyze_window(study, p, window_start, t_rev, setup):
     return out, folder
 
 
-def vortices(window):
+def vortices(rep):
     """(N, [area over pi d^2/4, ...]) of the window's report, or (nan, []) without one."""
-    if window is None:
+    if rep is None:
         return float("nan"), []
-    with open(window[0]) as f:
-        rep = json.load(f)
     areas = sorted((v["area_over_grain"] for v in rep["vortices"]), reverse=True)
     return int(rep["n_vortices"]), areas
 
@@ -124,7 +122,11 @@ def collect(study, with_window=True):
             if c == "lacey_3d":
                 row["M_3d_std"] = sd
         win = analyze_window(study, p, a["window_start"], 60.0 / abs(par["rpm"]), setup) if with_window else None
-        n, areas = vortices(win)
+        rep = None  # the window's tumbler-analyze report: vortices and the segregated reference
+        if win:
+            with open(win[0]) as f:
+                rep = json.load(f)
+        n, areas = vortices(rep)
         row["N"], row["areas"] = n, ";".join(f"{x:.4g}" for x in areas)
         row["wall_seconds"] = rec.get("wall_seconds", 0.0)
         row["ranks"] = int(setup["inputs"].get("mpi_ranks", 1)) if study.ranks == 1 else study.ranks
@@ -132,12 +134,9 @@ def collect(study, with_window=True):
         row["St"], row["gammadot"], row["layer_thickness"], row["layer_cells"] = sh["St"], sh["gammadot"], sh["thickness"], sh["cells"]
         # the most segregated bed these positions allow, averaged over the window (tumbler-analyze's
         # lacey_*_segregated): the floor M reads at this scale, to put M_visible against
-        seg = {}
-        if win:
-            with open(win[0]) as f:
-                seg = json.load(f)
-        row["M_visible_segregated"] = seg.get("lacey_visible_segregated") if seg.get("lacey_visible_segregated") is not None else float("nan")
-        row["M_3d_segregated"] = seg.get("lacey_3d_segregated") if seg.get("lacey_3d_segregated") is not None else float("nan")
+        for col, key in (("M_visible_segregated", "lacey_visible_segregated"), ("M_3d_segregated", "lacey_3d_segregated")):
+            v = (rep or {}).get(key)
+            row[col] = float("nan") if v is None else v
         rows.append(row)
     return rows
 
