@@ -13,6 +13,10 @@
 # snapshots and checkpoints), only the tables and figures here. Two points run at once (the 2
 # cores of the reference machine); JOBS=N changes it. The figures need Debian's python3 with
 # matplotlib (/usr/bin/python3).
+#
+# The runs use a copy of build/'s executables and library, taken when this script starts
+# (STUDY_DIR/bin; EXE_DIR=... to take them from another build): the checkout may be rebuilt
+# while a sweep runs without the points launched during the link failing.
 set -euo pipefail
 here=tests/bench/study   # relative to the checkout: the report names no machine path
 root=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -21,15 +25,25 @@ shift || true
 sweeps=${*:-reduced_density reduced_omega reduced_fill reduced_viscosity}
 py=${PYTHON:-/usr/bin/python3}
 cd "$root"
+bin=$study/bin
+if [ -z "${COLLECT_ONLY:-}" ]; then
+  src=$(realpath "${EXE_DIR:-build}")
+  mkdir -p "$bin"
+  for f in tumbler tumbler-analyze libtumbler.so; do
+    cp "$src/$f" "$bin/$f.new" && mv -f "$bin/$f.new" "$bin/$f"   # a running point keeps its inode
+  done
+fi
+[ -x "$bin/tumbler" ] || bin=$root/build
+export LD_LIBRARY_PATH=$bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}   # ahead of the executables' runpath
 for s in $sweeps; do
   if [ -z "${COLLECT_ONLY:-}" ]; then
-    "$py" tools/sweep.py run "cases/sweeps/$s.sweep" --jobs "${JOBS:-2}" --study-dir "$study"
+    "$py" tools/sweep.py run "cases/sweeps/$s.sweep" --exe "$bin/tumbler" --jobs "${JOBS:-2}" --study-dir "$study"
   fi
   [ -d "$study/$s" ] || continue
-  "$py" tools/sweep.py collect "cases/sweeps/$s.sweep" --study-dir "$study" --out "$here/$s"
+  "$py" tools/sweep.py collect "cases/sweeps/$s.sweep" --exe "$bin/tumbler" --study-dir "$study" --out "$here/$s"
   if [ "$(wc -l < "$here/$s/$s.csv")" -gt 1 ]; then
-    "$py" tools/sweep.py plot "$here/$s/$s.csv"
+    "$py" tools/sweep.py plot "$here/$s/$s.csv" --exe "$bin/tumbler"
   fi
   "$py" tools/sweep.py status "cases/sweeps/$s.sweep" --study-dir "$study" | tail -1 | sed "s|^|$s: |" > "$here/$s/status.txt"
 done
-"$py" tools/sweep.py report "$here"
+"$py" tools/sweep.py report "$here" --exe "$bin/tumbler"
