@@ -63,7 +63,7 @@ TEST_CASE("alpha(e) inverts e(alpha) and returns e in an independent integration
   }
 }
 
-TEST_CASE("the Mindlin force is capped at mu_s F_n and the spring reset to match", "[unit][dem]")
+TEST_CASE("the Mindlin force is capped at mu_s F_n and the spring reset to carry it", "[unit][dem]")
 {
   const double g_star = 5e5, r_star = 1e-3, m_star = 1e-5, alpha = 0.3, mu = 0.3, delta = 1e-6, fn = 1e-4, dt = 1e-5;
   const Vec3   n{0, 0, 1};
@@ -72,10 +72,18 @@ TEST_CASE("the Mindlin force is capped at mu_s F_n and the spring reset to match
   Vec3 ft = MindlinTangential::force(g_star, r_star, m_star, alpha, mu, delta, fn, n, {0.1, 0, 0}, dt, xi);
   CHECK(tumbler::dem::norm(ft) == Approx(mu * fn).epsilon(1e-12));
   CHECK(ft.x < 0); // opposes the slip
-  // the reset spring gives back exactly the capped force with the same slip
+  // the reset spring alone gives back exactly the capped force, stretched along the slip (the
+  // dashpot alone, etat v_t = 1.1e-3 N, exceeds the cap 3e-5 N here: a reset that counted it
+  // would store a stretch against the slip, and the next step would push along it)
   const double kt   = 8 * g_star * std::sqrt(r_star * delta);
   const double etat = alpha * std::sqrt(m_star * kt);
-  CHECK(-(kt * xi[0] + etat * 0.1) == Approx(ft.x).epsilon(1e-12));
+  REQUIRE(etat * 0.1 > mu * fn);
+  CHECK(-kt * xi[0] == Approx(ft.x).epsilon(1e-12));
+  CHECK(xi[0] > 0);
+  // the next step, with the overlap grown (k_t up), still opposes the slip and stays capped
+  const Vec3 ft2 = MindlinTangential::force(g_star, r_star, m_star, alpha, mu, 4 * delta, 2 * fn, n, {0.1, 0, 0}, dt, xi);
+  CHECK(ft2.x < 0);
+  CHECK(tumbler::dem::norm(ft2) == Approx(mu * 2 * fn).epsilon(1e-12));
   // a stored stretch is rotated into the new tangent plane with its length kept
   double xs[3] = {1e-7, 0, 1e-7};
   MindlinTangential::force(g_star, r_star, m_star, alpha, 1e9, delta, fn, n, {0, 0, 0}, dt, xs);

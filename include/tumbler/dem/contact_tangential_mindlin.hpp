@@ -5,7 +5,12 @@
 /// into the current tangent plane each step (magnitude kept) and advanced by v_t dt;
 /// F_t = -k_t xi - eta_t v_t with eta_t = alpha(e) sqrt(m* k_t) (the normal damping ratio,
 /// so that e applies in both directions as in the paper); when |F_t| > mu_s F_n the force is
-/// capped at mu_s F_n and the spring is reset to the stretch that gives the capped force.
+/// capped at mu_s F_n and the spring is reset to the stretch whose spring force alone is the
+/// capped force. (Resetting it so that spring plus dashpot give the cap, as LAMMPS'
+/// gran/hertz/history does, stores a stretch of the wrong sign when the dashpot alone exceeds
+/// the cap, at the start of a sliding impact; k_t grows with delta and the next step's spring
+/// then pushes the grain along its slip: a sliding impact at e = 0.4 took 25 % too little
+/// tangential impulse. test_materials.cpp checks Delta v_t = mu (1 + e) v_n.)
 #pragma once
 #include "tumbler/dem/vec3.hpp"
 #include <cmath>
@@ -33,7 +38,7 @@ struct MindlinTangential {
     if (f2 > fmax * fmax) {
       const double f = std::sqrt(f2);
       ft             = (fmax / f) * ft;
-      s              = (-1.0 / kt) * (ft + etat * vt);
+      s              = (-1.0 / kt) * ft; // the spring alone carries the sliding force
     }
     store3(xi, s);
     return ft;
