@@ -91,9 +91,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   {
     const auto &d = dem_.derived();
     PetscCall(PetscPrintf(comm, "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
-                          "e = %g returns %.3f at this step for the stiffest pair at %.3g m/s and %.3f at the wall speed\n",
-                          (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, p_.material.restitution,
-                          d.restitution_at_impact_speed, d.impact_speed, d.restitution_at_wall_speed));
+                          "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s and %.3f at the wall speed\n",
+                          (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, d.restitution,
+                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.restitution_at_wall_speed));
   }
   if (coupled_) {
     const auto &c = coupling_.derived();
@@ -236,6 +236,22 @@ PetscErrorCode Simulation::write_summary()
     j.field("species_density", rho).field("species_diameter", dia).field("species_count", cnt);
     j.field("contact_young", p_.material.young).field("contact_poisson", p_.material.poisson).field("contact_restitution", p_.material.restitution);
     j.field("contact_friction", p_.material.friction).field("contact_rolling_friction", p_.material.rolling);
+    {
+      const auto &o    = p_.overrides;
+      auto        list = [&](const char *k, const std::vector<double> &v) {
+        if (!v.empty()) j.field(k, v);
+      };
+      list("species_young", o.young);
+      list("species_poisson", o.poisson);
+      list("contact_restitution_pairs", o.restitution);
+      list("contact_friction_pairs", o.friction);
+      list("contact_rolling_friction_pairs", o.rolling);
+      if (o.wall_young) j.field("wall_young", *o.wall_young);
+      if (o.wall_poisson) j.field("wall_poisson", *o.wall_poisson);
+      list("wall_restitution", o.wall_restitution);
+      list("wall_friction", o.wall_friction);
+      list("wall_rolling_friction", o.wall_rolling);
+    }
     j.field("contact_normal_type", p_.normal_name).field("contact_rolling_type", p_.rolling_name);
     j.field("contact_damping_calibration", p_.damping_discrete ? "discrete" : "continuous").field("contact_calibration_speed", p_.calibration_speed);
     j.field("dem_dt", p_.dt).field("dem_skin", p_.skin).field("settle_time", r_.settle_time).field("t_end", r_.t_end);
@@ -258,6 +274,18 @@ PetscErrorCode Simulation::write_summary()
     j.field("impact_speed", d.impact_speed).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
     j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
+    j.field("stiffest_pair", d.pair_name(d.stiffest)).field("history_slots", (std::int64_t)dem_.params().history_slots);
+    j.key("contact_pairs").begin_array();
+    for (size_t k = 0; k < d.pairs.size(); ++k) {
+      const auto &e = d.pairs[k];
+      j.begin_object();
+      j.field("pair", d.pair_name(k)).field("species_a", (std::int64_t)e.a).field("species_b", e.b < 0 ? std::string("wall") : std::to_string(e.b));
+      j.field("e_star", e.law.e_star).field("g_star", e.law.g_star).field("restitution", e.law.e).field("friction", e.law.mu_s).field("rolling_friction", e.law.mu_r);
+      j.field("damping_alpha", e.law.alpha).field("reduced_mass", e.m_star).field("hertz_radius", e.r_star).field("collision_time", e.collision_time);
+      j.field("restitution_at_dt_impact_speed", e.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", e.restitution_at_wall_speed);
+      j.end_object();
+    }
+    j.end_array();
     j.field("omega", r_.drum.omega()).field("wall_speed", r_.drum.omega() * r_.drum.radius);
     if (coupled_) {
       const auto &c = coupling_.derived();

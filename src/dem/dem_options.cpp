@@ -3,10 +3,54 @@
 #include "tumbler/dem/contact_registry.hpp"
 #include "tumbler/dem/dem_params.hpp"
 
+#include <cmath>
+#include <string>
+
 namespace tumbler::dem {
 
 using options::Range;
 using options::check_range;
+
+namespace {
+const Range poisson_range{-1.0, 0.5, true, true};
+
+/// The entry k of a per-pair (per_pair) or per-species list, for messages: "pair 0-1", "species 1".
+std::string entry_name(size_t k, int n, bool per_pair)
+{
+  if (!per_pair) return "species " + std::to_string(k);
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b)
+      if ((size_t)pair_index(a, b, n) == k) return "pair " + std::to_string(a) + "-" + std::to_string(b);
+  return "entry " + std::to_string(k);
+}
+
+/// Parses a material list (empty text: left empty), checks its count against @p counts and each
+/// value against @p range; the errors name the option, the entry and the allowed values.
+PetscErrorCode material_list(const char *option, const std::string &text, std::vector<int> counts, const Range &range, const char *unit, int n, bool per_pair,
+                             std::vector<double> *out)
+{
+  PetscFunctionBeginUser;
+  out->clear();
+  if (text.empty()) PetscFunctionReturn(0);
+  PetscCall(options::parse_real_list(option, text, out));
+  bool ok = false;
+  for (int c : counts) ok = ok || (int)out->size() == c;
+  if (counts.size() == 2 && counts[0] == counts[1]) counts.pop_back();
+  std::string allowed;
+  for (size_t i = 0; i < counts.size(); ++i) allowed += (i ? " or " : "") + std::to_string(counts[i]);
+  TUMBLER_CHECK_INPUT(ok, "%s: %zu values given; allowed: %s (%s for %d species)", option, out->size(), allowed.c_str(),
+                      per_pair ? "one for every pair, or one per pair 00, 01, .., 0(n-1), 11, .. in that order" : "one per species", n);
+  if (out->size() == 1) { // one value: the message of every real option
+    TUMBLER_CHECK_INPUT(std::isfinite((*out)[0]), "%s = %g is not a finite number", option, (*out)[0]);
+    PetscCall(check_range(option, (*out)[0], range, unit));
+  }
+  for (size_t k = 0; k < out->size() && out->size() > 1; ++k)
+    TUMBLER_CHECK_INPUT(std::isfinite((*out)[k]) && range.contains((*out)[k]), "%s: the value for %s is %g%s%s; allowed %s", option,
+                        entry_name(k, n, per_pair).c_str(), (*out)[k], std::string(unit) == "-" ? "" : " ", std::string(unit) == "-" ? "" : unit,
+                        range.str().c_str());
+  PetscFunctionReturn(0);
+}
+} // namespace
 
 PetscErrorCode dem_params_from_options(DemParams *p)
 {
@@ -16,21 +60,39 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   std::vector<double>   rho{7803.0, 1382.0}, diam{2e-3, 2e-3};
   std::vector<PetscInt> count{733, 733};
   std::string           rho_s = options::format_list(rho), diam_s = options::format_list(diam), count_s = options::format_list(count);
+  std::string           young_s, poisson_s, wrest_s, wfric_s, wroll_s;
+  std::string           rest_s = options::format_list(std::vector<double>{p->material.restitution});
+  std::string           fric_s = options::format_list(std::vector<double>{p->material.friction});
+  std::string           roll_s = options::format_list(std::vector<double>{p->material.rolling});
+  PetscReal             wall_e = 0, wall_nu = 0;
+  PetscBool             wall_e_set = PETSC_FALSE, wall_nu_set = PETSC_FALSE;
   std::string           normal = p->normal_name, rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "DEM: species, contact and stepping", "dem");
+  auto read_list = [&](const char *name, const char *text, const char *unit, std::string *out) -> PetscErrorCode {
+    PetscCall(PetscOptionsString(name, options::help(text, unit).c_str(), "", out->c_str(), buf, sizeof buf, &set));
+    if (set) *out = buf;
+    return 0;
+  };
   PetscCall(PetscOptionsString("-species_density", options::help("grain density per species, comma separated", "kg/m3").c_str(), "", rho_s.c_str(), buf, sizeof buf, &set));
   if (set) rho_s = buf;
   PetscCall(PetscOptionsString("-species_diameter", options::help("grain diameter per species", "m").c_str(), "", diam_s.c_str(), buf, sizeof buf, &set));
   if (set) diam_s = buf;
   PetscCall(PetscOptionsString("-species_count", options::help("grains per species", "-").c_str(), "", count_s.c_str(), buf, sizeof buf, &set));
   if (set) count_s = buf;
-  PetscCall(PetscOptionsReal("-contact_young", options::help("Young's modulus E of the grains and walls", "Pa").c_str(), "", p->material.young, &p->material.young, nullptr));
-  PetscCall(PetscOptionsReal("-contact_poisson", options::help("Poisson's ratio", "-").c_str(), "", p->material.poisson, &p->material.poisson, nullptr));
-  PetscCall(PetscOptionsReal("-contact_restitution", options::help("coefficient of restitution e (normal and tangential)", "-").c_str(), "", p->material.restitution, &p->material.restitution, nullptr));
-  PetscCall(PetscOptionsReal("-contact_friction", options::help("sliding friction coefficient mu_s", "-").c_str(), "", p->material.friction, &p->material.friction, nullptr));
-  PetscCall(PetscOptionsReal("-contact_rolling_friction", options::help("rolling friction coefficient mu_r", "-").c_str(), "", p->material.rolling, &p->material.rolling, nullptr));
+  PetscCall(PetscOptionsReal("-contact_young", options::help("Young's modulus E of every species (and of the walls, unless -wall_young)", "Pa").c_str(), "", p->material.young, &p->material.young, nullptr));
+  PetscCall(PetscOptionsReal("-contact_poisson", options::help("Poisson's ratio of every species (and of the walls, unless -wall_poisson)", "-").c_str(), "", p->material.poisson, &p->material.poisson, nullptr));
+  PetscCall(read_list("-species_young", "Young's modulus per species (default: -contact_young)", "Pa", &young_s));
+  PetscCall(read_list("-species_poisson", "Poisson's ratio per species (default: -contact_poisson)", "-", &poisson_s));
+  PetscCall(read_list("-contact_restitution", "coefficient of restitution e (normal and tangential): one value, or one per pair 00,01,..,11,..", "-", &rest_s));
+  PetscCall(read_list("-contact_friction", "sliding friction mu_s: one value, or one per pair", "-", &fric_s));
+  PetscCall(read_list("-contact_rolling_friction", "rolling friction mu_r: one value, or one per pair", "-", &roll_s));
+  PetscCall(PetscOptionsReal("-wall_young", options::help("Young's modulus of the drum (default: each grain's own)", "Pa").c_str(), "", 0.0, &wall_e, &wall_e_set));
+  PetscCall(PetscOptionsReal("-wall_poisson", options::help("Poisson's ratio of the drum (default: each grain's own)", "-").c_str(), "", 0.0, &wall_nu, &wall_nu_set));
+  PetscCall(read_list("-wall_restitution", "restitution against the wall: one value, or one per species (default: the species' pair with itself)", "-", &wrest_s));
+  PetscCall(read_list("-wall_friction", "sliding friction against the wall: one value, or one per species", "-", &wfric_s));
+  PetscCall(read_list("-wall_rolling_friction", "rolling friction against the wall: one value, or one per species", "-", &wroll_s));
   PetscCall(PetscOptionsString("-contact_normal_type", ("normal contact model: " + normal_models().names()).c_str(), "", normal.c_str(), buf, sizeof buf, &set));
   if (set) normal = buf;
   PetscCall(PetscOptionsString("-contact_rolling_type", ("rolling resistance model: " + rolling_models().names()).c_str(), "", rolling.c_str(), buf, sizeof buf, &set));
@@ -41,7 +103,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(PetscOptionsReal("-dem_dt", options::help("DEM time step", "s").c_str(), "", p->dt, &p->dt, nullptr));
   PetscCall(PetscOptionsReal("-dem_skin", options::help("Verlet skin of the neighbour list", "m").c_str(), "", p->skin, &p->skin, nullptr));
   PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
-  PetscCall(PetscOptionsInt("-dem_history_slots", "contact-history slots per grain [-]", "", p->history_slots, &p->history_slots, nullptr));
+  PetscCall(PetscOptionsInt("-dem_history_slots", "contact-history slots per grain, 0 = sized from the species' diameters [-]", "", p->history_slots, &p->history_slots, nullptr));
   PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "rebalance when the largest rank holds this times the mean grain count [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
   PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
   PetscOptionsEnd();
@@ -59,16 +121,40 @@ PetscErrorCode dem_params_from_options(DemParams *p)
     p->species.push_back({rho[s], diam[s], count[s]});
   }
   PetscCall(check_range("-contact_young", p->material.young, Range::positive(), "Pa"));
-  PetscCall(check_range("-contact_poisson", p->material.poisson, {-1.0, 0.5, true, true}, "-"));
-  PetscCall(check_range("-contact_restitution", p->material.restitution, Range::open_closed(0.0, 1.0), "-"));
-  PetscCall(check_range("-contact_friction", p->material.friction, Range::non_negative(), "-"));
-  PetscCall(check_range("-contact_rolling_friction", p->material.rolling, Range::non_negative(), "-"));
+  PetscCall(check_range("-contact_poisson", p->material.poisson, poisson_range, "-"));
+  const int n = (int)p->species.size(), npairs = n * (n + 1) / 2;
+  MaterialOverrides &o = p->overrides;
+  o = MaterialOverrides{};
+  PetscCall(material_list("-species_young", young_s, {n}, Range::positive(), "Pa", n, false, &o.young));
+  PetscCall(material_list("-species_poisson", poisson_s, {n}, poisson_range, "-", n, false, &o.poisson));
+  // one value sets the base material (the whole run); n(n+1)/2 values one per pair
+  std::vector<double> one;
+  PetscCall(material_list("-contact_restitution", rest_s, {1, npairs}, Range::open_closed(0.0, 1.0), "-", n, true, &one));
+  if (one.size() == 1) p->material.restitution = one[0];
+  else o.restitution = one;
+  PetscCall(material_list("-contact_friction", fric_s, {1, npairs}, Range::non_negative(), "-", n, true, &one));
+  if (one.size() == 1) p->material.friction = one[0];
+  else o.friction = one;
+  PetscCall(material_list("-contact_rolling_friction", roll_s, {1, npairs}, Range::non_negative(), "-", n, true, &one));
+  if (one.size() == 1) p->material.rolling = one[0];
+  else o.rolling = one;
+  if (wall_e_set) {
+    PetscCall(check_range("-wall_young", wall_e, Range::positive(), "Pa"));
+    o.wall_young = wall_e;
+  }
+  if (wall_nu_set) {
+    PetscCall(check_range("-wall_poisson", wall_nu, poisson_range, "-"));
+    o.wall_poisson = wall_nu;
+  }
+  PetscCall(material_list("-wall_restitution", wrest_s, {1, n}, Range::open_closed(0.0, 1.0), "-", n, false, &o.wall_restitution));
+  PetscCall(material_list("-wall_friction", wfric_s, {1, n}, Range::non_negative(), "-", n, false, &o.wall_friction));
+  PetscCall(material_list("-wall_rolling_friction", wroll_s, {1, n}, Range::non_negative(), "-", n, false, &o.wall_rolling));
   PetscCall(check_range("-dem_dt", p->dt, Range::positive(), "s"));
   PetscCall(check_range("-dem_skin", p->skin, Range::positive(), "m"));
   PetscCall(check_range("-dem_min_steps_per_collision", p->min_steps_per_collision, Range::positive(), "-"));
   PetscCall(check_range("-dem_rebalance_tolerance", p->rebalance_tolerance, {1.0, 1e300, false, false}, "-"));
   PetscCall(options::check_int_range("-dem_sort_every", p->sort_every, 1, 1000000000));
-  PetscCall(options::check_int_range("-dem_history_slots", p->history_slots, 4, 64));
+  if (p->history_slots != 0) PetscCall(options::check_int_range("-dem_history_slots", p->history_slots, 4, 1024));
   TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
   p->damping_discrete = calib == "discrete";
   PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));

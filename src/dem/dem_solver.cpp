@@ -2,6 +2,7 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/dem/collision_time.hpp"
 #include "tumbler/dem/drum_walls.hpp"
+#include "tumbler/dem/history_capacity.hpp"
 
 #include <petsc/private/dmswarmimpl.h>
 
@@ -23,68 +24,88 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCallMPI(MPI_Comm_rank(comm, &rank_));
   PetscCallMPI(MPI_Comm_size(comm, &size_));
   TUMBLER_CHECK_INPUT(!p.species.empty(), "-species_density: at least one species is needed");
+  for (const auto &s : p.species)
+    TUMBLER_CHECK_INPUT(s.diameter < drum.radius && s.diameter < drum.length, "-species_diameter = %g m does not fit a drum of radius %g m and length %g m", s.diameter,
+                        drum.radius, drum.length);
 
   // --- physics checks before any work ---------------------------------------------------
-  const Material &m = p.material;
-  derived_.alpha    = hertz_alpha_of_restitution(m.restitution);
-  const double g    = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
+  if (p_.history_slots == 0) p_.history_slots = history_slots_for(p.species);
+  table_ = contact_table(p);
+  const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
   // a grain can at most fall across the drum, or be hit by the wall at twice its speed
   derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * std::fabs(drum.omega()) * drum.radius, 1e-3});
   derived_.collision_time = 1e300;
   derived_.rayleigh_time  = 1e300;
   derived_.grain_mass.clear();
-  const char *worst = "";
-  double      worst_m = 0, worst_r = 0;
-  char        pair_name[64];
+  derived_.pairs.clear();
+  const int   n = (int)p.species.size();
   double      v_grains = 0;
-  for (size_t a = 0; a < p.species.size(); ++a) {
+  for (int a = 0; a < n; ++a) {
     const double ra = p.species[a].diameter / 2, ma = grain_mass(p.species[a].density, ra);
+    double       ea, nua;
+    species_elastic(p, a, &ea, &nua);
     derived_.grain_mass.push_back(ma);
     v_grains += p.species[a].count * 4.0 / 3.0 * M_PI * ra * ra * ra;
-    derived_.rayleigh_time = std::min(derived_.rayleigh_time, rayleigh_time(ra, p.species[a].density, m.shear_modulus(), m.poisson));
-    const double tw = hertz_collision_time(ma, ra, m.e_star(), derived_.impact_speed);
-    if (tw < derived_.collision_time) {
-      derived_.collision_time = tw;
-      worst_m = ma;
-      worst_r = ra;
-      std::snprintf(pair_name, sizeof pair_name, "species %zu against a wall", a);
-      worst = pair_name;
-    }
-    for (size_t b = a; b < p.species.size(); ++b) {
-      const double rb = p.species[b].diameter / 2, mb = grain_mass(p.species[b].density, rb);
-      const double tc = hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), m.e_star(), derived_.impact_speed);
-      if (tc < derived_.collision_time) {
-        derived_.collision_time = tc;
-        worst_m = ma * mb / (ma + mb);
-        worst_r = ra * rb / (ra + rb);
-        std::snprintf(pair_name, sizeof pair_name, "species %zu - species %zu", a, b);
-        worst = pair_name;
-      }
-    }
+    derived_.rayleigh_time = std::min(derived_.rayleigh_time, rayleigh_time(ra, p.species[a].density, ea / (2.0 * (1.0 + nua)), nua));
   }
+  // every pair of species, then every species against the wall (b = -1; the curved wall's
+  // Hertz radius, slightly above the flat caps' r, is the stiffer)
+  auto add_entry = [&](int a, int b) {
+    const double ra = p.species[a].diameter / 2, ma = derived_.grain_mass[a];
+    PairDerived  e;
+    e.a = a;
+    e.b = b;
+    if (b >= 0) {
+      const double rb = p.species[b].diameter / 2, mb = derived_.grain_mass[b];
+      e.m_star = ma * mb / (ma + mb);
+      e.r_star = ra * rb / (ra + rb);
+      e.law    = table_.of(a, b);
+    } else {
+      e.m_star = ma;
+      e.r_star = ra * drum.radius / (drum.radius - ra);
+      e.law    = table_.wall[a];
+    }
+    e.collision_time = hertz_collision_time(e.m_star, e.r_star, e.law.e_star, derived_.impact_speed);
+    derived_.pairs.push_back(e);
+  };
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) add_entry(a, b);
+  for (int a = 0; a < n; ++a) add_entry(a, -1);
+  size_t worst = 0;
+  for (size_t k = 0; k < derived_.pairs.size(); ++k)
+    if (derived_.pairs[k].collision_time < derived_.pairs[worst].collision_time) worst = k;
+  derived_.stiffest       = worst;
+  derived_.collision_time = derived_.pairs[worst].collision_time;
+  const std::string worst_name = derived_.pair_name(worst);
   derived_.steps_per_collision = derived_.collision_time / p.dt;
   TUMBLER_CHECK_INPUT(derived_.steps_per_collision >= p.min_steps_per_collision,
                       "-dem_dt = %g s is too large: the Hertz collision time of the stiffest pair (%s) at the largest expected impact speed %.3g m/s is %.4g s, "
                       "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or -contact_young",
-                      p.dt, worst, derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
-  {
-    const double k = HertzNormal::stiffness(m.e_star(), worst_r);
-    if (p.damping_discrete) {
-      const double v = p.calibration_speed > 0 ? p.calibration_speed : std::max(std::fabs(drum.omega()) * drum.radius, 1e-3);
-      derived_.alpha = hertz_alpha_discrete(m.restitution, k, worst_m, v, p.dt);
-      TUMBLER_CHECK_INPUT(derived_.alpha >= 0, "-contact_damping_calibration discrete: no damping makes -dem_dt %g s return e = %g at %g m/s; use continuous or a smaller -dem_dt",
-                          p.dt, m.restitution, v);
+                      p.dt, worst_name.c_str(), derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
+  const double wall_speed = std::max(std::fabs(drum.omega()) * drum.radius, 1e-3);
+  for (size_t k = 0; k < derived_.pairs.size(); ++k) {
+    PairDerived &e = derived_.pairs[k];
+    const double kh = HertzNormal::stiffness(e.law.e_star, e.r_star);
+    if (p.damping_discrete) { // each pair's alpha from its own collision at this step
+      const double v = p.calibration_speed > 0 ? p.calibration_speed : wall_speed;
+      e.law.alpha    = hertz_alpha_discrete(e.law.e, kh, e.m_star, v, p.dt);
+      TUMBLER_CHECK_INPUT(e.law.alpha >= 0, "-contact_damping_calibration discrete: no damping makes -dem_dt %g s return e = %g for %s at %g m/s; use continuous or a smaller -dem_dt",
+                          p.dt, e.law.e, derived_.pair_name(k).c_str(), v);
+      if (e.b >= 0) table_.grain[e.a * n + e.b].alpha = table_.grain[e.b * n + e.a].alpha = e.law.alpha;
+      else table_.wall[e.a].alpha = e.law.alpha;
     }
-    derived_.restitution_at_impact_speed = hertz_restitution_discrete(derived_.alpha, k, worst_m, derived_.impact_speed, p.dt);
-    derived_.restitution_at_wall_speed   = hertz_restitution_discrete(derived_.alpha, k, worst_m, std::max(std::fabs(drum.omega()) * drum.radius, 1e-3), p.dt);
+    e.restitution_at_impact_speed = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, derived_.impact_speed, p.dt);
+    e.restitution_at_wall_speed   = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, wall_speed, p.dt);
   }
-  law_ = {m.e_star(), m.g_star(), derived_.alpha, m.friction, m.rolling, p.dt};
+  table_.update_uniform();
+  const PairDerived &st                = derived_.pairs[worst];
+  derived_.alpha                       = st.law.alpha;
+  derived_.restitution                 = st.law.e;
+  derived_.restitution_at_impact_speed = st.restitution_at_impact_speed;
+  derived_.restitution_at_wall_speed   = st.restitution_at_wall_speed;
   const double rcp = 0.64;
   TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
                       rcp, drum.volume());
-  for (const auto &s : p.species)
-    TUMBLER_CHECK_INPUT(s.diameter < drum.radius && s.diameter < drum.length, "-species_diameter = %g m does not fit a drum of radius %g m and length %g m", s.diameter,
-                        drum.radius, drum.length);
 
   // --- PETSc objects ---------------------------------------------------------------------
   PetscCall(log.neighbor.registered("DEM neighbour search", "DEMNeighbor"));
@@ -110,7 +131,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(DMSwarmSetType(sw_, DMSWARM_PIC));
   PetscCall(create_cell_dm(lx));
   PetscCall(DMSwarmInitializeFieldRegister(sw_));
-  PetscCall(swarm_register_fields(sw_, p.history_slots));
+  PetscCall(swarm_register_fields(sw_, p_.history_slots));
   for (const auto &ef : p.extra_fields) PetscCall(DMSwarmRegisterPetscDatatypeField(sw_, ef.first.c_str(), ef.second, PETSC_REAL));
   PetscCall(DMSwarmFinalizeFieldRegister(sw_));
   PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
@@ -231,8 +252,10 @@ PetscErrorCode DemSolver::local_table(io::ParticleTable *t) const
 
 // ---------------------------------------------------------------------------------------
 // Forces. Instantiated once per rolling model; everything per pair is inlined.
-template <class Rolling> void DemSolver::forces(SwarmView &s, double omega)
+template <class Rolling, bool Uniform> void DemSolver::forces(SwarmView &s, double omega)
 {
+  const ContactLaw *laws = table_.grain.data(), *wall_laws = Uniform ? laws : table_.wall.data();
+  const int         ns   = table_.n;
   const PetscInt n = n_local_;
   const double  *g = p_.gravity;
   for (PetscInt i = 0; i < n; ++i) {
@@ -263,7 +286,8 @@ template <class Rolling> void DemSolver::forces(SwarmView &s, double omega)
     const Vec3   vrel = (load3(s.v + 3 * a) - load3(s.v + 3 * b)) - cross(la * wa + lb * wb, nrm);
     const double ma = s.mass[a], mb = s.mass[b];
     const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
-    const ContactResult c = contact<Rolling>(law_, delta, nrm, vrel, wa - wb, ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib), h);
+    const ContactLaw   &law = Uniform ? laws[0] : laws[s.species[a] * ns + s.species[b]];
+    const ContactResult c = contact<Rolling>(law, delta, nrm, vrel, wa - wb, ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib), h);
     const Vec3 nxft = cross(nrm, c.ft);
     if (a < n) {
       add3(s.f + 3 * a, c.force);
@@ -291,11 +315,19 @@ template <class Rolling> void DemSolver::forces(SwarmView &s, double omega)
       drum_.wall_velocity(omega, wt.point.x, wt.point.y, uw);
       const Vec3          vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
       const double        m    = s.mass[i];
-      const ContactResult c    = contact<Rolling>(law_, wt.delta, wt.n, vrel, w - w_wall, wt.r_star, m, 0.4 * m * r * r, h);
+      const ContactLaw   &law  = Uniform ? laws[0] : wall_laws[s.species[i]];
+      const ContactResult c    = contact<Rolling>(law, wt.delta, wt.n, vrel, w - w_wall, wt.r_star, m, 0.4 * m * r * r, h);
       add3(s.f + 3 * i, c.force);
       add3(s.t + 3 * i, (-la) * cross(wt.n, c.ft) + c.rolling);
     }
   }
+}
+
+void DemSolver::compute_forces(SwarmView &s, double omega)
+{
+  const bool cdt = p_.rolling == RollingModel::cdt;
+  if (table_.uniform) cdt ? forces<RollingCdt, true>(s, omega) : forces<RollingNone, true>(s, omega);
+  else cdt ? forces<RollingCdt, false>(s, omega) : forces<RollingNone, false>(s, omega);
 }
 
 PetscErrorCode DemSolver::initialize()
@@ -305,8 +337,7 @@ PetscErrorCode DemSolver::initialize()
   PetscCall(rebuild());
   PetscCall(swarm_get_view(sw_, &s));
   PetscCall(log.contacts.begin());
-  if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega_now_);
-  else forces<RollingNone>(s, omega_now_);
+  compute_forces(s, omega_now_);
   PetscCall(log.contacts.end());
   if (grain_force_) PetscCall(grain_force_->add(sw_, s, n_local_));
   PetscCall(swarm_restore_view(sw_, &s));
@@ -345,8 +376,7 @@ PetscErrorCode DemSolver::step(double omega)
     PetscCall(log.ghosts.end());
   }
   PetscCall(log.contacts.begin());
-  if (p_.rolling == RollingModel::cdt) forces<RollingCdt>(s, omega);
-  else forces<RollingNone>(s, omega);
+  compute_forces(s, omega);
   PetscCall(log.contacts.end());
   if (grain_force_) PetscCall(grain_force_->add(sw_, s, n_local_));
   PetscCall(log.integrate.begin());
@@ -380,7 +410,9 @@ PetscErrorCode DemSolver::pack_history()
       const int i = ends[e], j = ends[1 - e];
       if (i >= n_local_) continue;
       PetscInt &c = s.history_count[i];
-      PetscCheck(c < K, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "grain %lld has more than %" PetscInt_FMT " contacts with history: raise -dem_history_slots", (long long)s.id[i], K);
+      PetscCheck(c < K, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "grain %lld touches more than %" PetscInt_FMT " grains at once, more than its size allows (history_capacity.hpp): the overlaps must be huge (unstable run?), or give -dem_history_slots",
+                 (long long)s.id[i], K);
       s.history_partner[K * i + c] = s.id[j];
       std::memcpy(s.history_stretch + 3 * (K * i + c), h, 3 * sizeof(double));
       ++c;

@@ -9,3 +9,4 @@ tumbler_test(NAME dem_inputs SOURCES test_inputs.cpp LABELS unit MODULES config 
 tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 2 LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_damping_calibration SOURCES test_damping_calibration.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_materials SOURCES test_materials.cpp LABELS verification MODULES config io dem)

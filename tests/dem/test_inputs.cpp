@@ -118,3 +118,40 @@ TEST_CASE("unknown contact model names are rejected with the list of valid names
   try_options({{"-contact_rolling_type", "none"}}, false, &rc);
   CHECK(rc == 0);
 }
+
+TEST_CASE("materials per species, per pair and for the wall: wrong counts and values are refused", "[unit][dem]")
+{
+  // the defaults have 2 species, so 3 pairs (00, 01, 11)
+  expect_rejected({{"-contact_restitution", "0.5,0.4"}}, false, {"-contact_restitution", "2 values", "1 or 3", "2 species"});
+  expect_rejected({{"-contact_friction", "0.3,0.2,0.4,0.1"}}, false, {"-contact_friction", "4 values", "1 or 3"});
+  expect_rejected({{"-contact_rolling_friction", "0,0"}}, false, {"-contact_rolling_friction", "2 values"});
+  expect_rejected({{"-species_young", "1e9"}}, false, {"-species_young", "1 values", "allowed: 2", "one per species"});
+  expect_rejected({{"-wall_friction", "0.1,0.2,0.3"}}, false, {"-wall_friction", "3 values", "1 or 2"});
+  expect_rejected({{"-contact_restitution", "0.5,1.2,0.4"}}, false, {"-contact_restitution", "pair 0-1", "1.2", "(0, 1]"});
+  expect_rejected({{"-contact_restitution", "0"}}, false, {"-contact_restitution = 0", "(0, 1]"});
+  expect_rejected({{"-contact_friction", "0.3,0.2,-0.1"}}, false, {"-contact_friction", "pair 1-1", "-0.1", "[0, inf"});
+  expect_rejected({{"-species_poisson", "0.3,0.5"}}, false, {"-species_poisson", "species 1", "0.5", "(-1, 0.5)"});
+  expect_rejected({{"-species_young", "-1e9,1e9"}}, false, {"-species_young", "species 0", "(0, inf"});
+  expect_rejected({{"-wall_young", "0"}}, false, {"-wall_young", "(0, inf"});
+  expect_rejected({{"-wall_poisson", "-1"}}, false, {"-wall_poisson", "(-1, 0.5)"});
+  expect_rejected({{"-wall_restitution", "0.4,1.5"}}, false, {"-wall_restitution", "species 1", "(0, 1]"});
+  expect_rejected({{"-wall_rolling_friction", "nan"}}, false, {"-wall_rolling_friction"});
+}
+
+TEST_CASE("material lists are read into the base material or the per-pair overrides", "[unit][dem]")
+{
+  const Opts opts{{"-contact_restitution", "0.5,0.45,0.4"}, {"-contact_friction", "0.25"}, {"-species_young", "1e9,5e8"}, {"-species_poisson", "0.2,0.2"},
+                  {"-wall_young", "2.1e11"}, {"-wall_friction", "0.2"}};
+  for (const auto &o : opts) REQUIRE(PetscOptionsSetValue(nullptr, o.first, o.second) == 0);
+  DemParams p;
+  REQUIRE(tumbler::dem::dem_params_from_options(&p) == 0);
+  for (const auto &o : opts) REQUIRE(PetscOptionsClearValue(nullptr, o.first) == 0);
+  CHECK(p.overrides.restitution == std::vector<double>{0.5, 0.45, 0.4});
+  CHECK(p.overrides.friction.empty()); // one value: the base material
+  CHECK(p.material.friction == 0.25);
+  CHECK(p.overrides.young == std::vector<double>{1e9, 5e8});
+  REQUIRE(p.overrides.wall_young.has_value());
+  CHECK(*p.overrides.wall_young == 2.1e11);
+  CHECK(!p.overrides.wall_poisson.has_value());
+  CHECK(p.overrides.wall_friction == std::vector<double>{0.2});
+}

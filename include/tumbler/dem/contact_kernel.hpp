@@ -14,12 +14,13 @@
 
 namespace tumbler::dem {
 
-/// Constants of the contact law shared by every pair.
+/// Constants of the contact law of one pair of species (or of a species and the wall).
 struct ContactLaw {
   double e_star, g_star; ///< effective moduli [Pa]
   double alpha;          ///< damping ratio alpha(e) of the normal (and tangential) dashpot [-]
   double mu_s, mu_r;     ///< sliding and rolling friction [-]
   double dt;             ///< DEM step [s]
+  double e;              ///< coefficient of restitution alpha was calibrated for [-]
 };
 
 /// What one contact gives back.

@@ -12,6 +12,7 @@
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
+#include "tumbler/dem/contact_table.hpp"
 #include "tumbler/dem/dem_params.hpp"
 #include "tumbler/dem/grain_force.hpp"
 #include "tumbler/dem/neighbor_list.hpp"
@@ -23,7 +24,20 @@
 #include <petscdmda.h>
 #include <petscdmswarm.h>
 
+#include <string>
+#include <vector>
+
 namespace tumbler::dem {
+
+/// One entry of the contact table with what the step check derived for it.
+struct PairDerived {
+  int        a = 0, b = 0;        ///< species; b = -1: species a against the wall
+  double     m_star = 0, r_star = 0; ///< reduced mass [kg], Hertz radius [m] (the curved wall's for b = -1)
+  ContactLaw law{};               ///< the law the contact loop uses (alpha after calibration)
+  double     collision_time = 0;  ///< Hertz collision time at the impact speed of the check [s]
+  /// e that velocity Verlet returns at this dt, at the impact speed of the check and at the wall speed
+  double     restitution_at_impact_speed = 0, restitution_at_wall_speed = 0;
+};
 
 /// Numbers derived from the parameters at set-up (reported in summary.json).
 struct DemDerived {
@@ -31,11 +45,19 @@ struct DemDerived {
   double collision_time;      ///< Hertz collision time of the stiffest pair at that speed [s]
   double rayleigh_time;       ///< smallest Rayleigh time over the species [s]
   double steps_per_collision; ///< collision_time / dt
-  double alpha;               ///< damping ratio alpha(e)
+  double alpha;               ///< damping ratio alpha(e) of the stiffest pair
+  double restitution;         ///< e of the stiffest pair
   /// e that velocity Verlet returns at this dt for the stiffest pair, at the impact speed
   /// of the step check and at the wall speed omega R (a typical speed in the turning bed)
   double restitution_at_impact_speed, restitution_at_wall_speed;
   std::vector<double> grain_mass; ///< per species [kg]
+  std::vector<PairDerived> pairs; ///< every pair of species (a <= b), then every species against the wall
+  size_t stiffest = 0;            ///< index in pairs of the shortest collision
+  std::string pair_name(size_t k) const
+  {
+    const PairDerived &e = pairs[k];
+    return e.b < 0 ? "species " + std::to_string(e.a) + " against a wall" : "species " + std::to_string(e.a) + " - species " + std::to_string(e.b);
+  }
 };
 
 /// One -log_view stage and event per DEM phase.
@@ -83,6 +105,7 @@ public:
   PetscInt64 global_count() const;
   const PairList &pairs() const { return pairs_; }
   const DemDerived &derived() const { return derived_; }
+  const ContactTable &contact_laws() const { return table_; }
   const DemParams &params() const { return p_; }
   PetscInt64 rebuilds() const { return rebuilds_; }
   /// x-slab ownership in cells of the cell DMDA (restored from a checkpoint to continue exactly).
@@ -98,7 +121,9 @@ public:
   DemLog log{};
 
 private:
-  template <class Rolling> void forces(SwarmView &s, double omega);
+  /// Uniform: one law for every pair and wall (no lookup by species in the loop).
+  template <class Rolling, bool Uniform> void forces(SwarmView &s, double omega);
+  void           compute_forces(SwarmView &s, double omega);
   PetscErrorCode rebuild();
   PetscErrorCode create_cell_dm(const std::vector<PetscInt> &lx);
   PetscErrorCode rebalance();
@@ -111,7 +136,7 @@ private:
   DemParams             p_;
   DrumGeometry          drum_;
   DemDerived            derived_;
-  ContactLaw            law_{};
+  ContactTable          table_;
   DM                    sw_ = nullptr, da_ = nullptr;
   std::vector<PetscInt> lx_;
   PetscInt              mx_ = 1, min_cells_ = 1;
