@@ -56,21 +56,46 @@ void resolve_defaults(double d, AnalysisParams *p)
 
 namespace {
 
+// Grain volume of each species of the table, from its first grain (a species has one size;
+// the Lacey bins weigh by volume when they differ). Species absent here take a present one's.
+std::vector<double> species_volumes(const io::ParticleTable &t)
+{
+  std::vector<double> v;
+  std::vector<char>   seen;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::size_t s = (std::size_t)std::max(0, t.species[i]);
+    if (s >= v.size())
+      v.resize(s + 1, 0.0), seen.resize(s + 1, 0);
+    if (!seen[s])
+      v[s] = M_PI * 4.0 / 3.0 * t.radius[i] * t.radius[i] * t.radius[i], seen[s] = 1;
+  }
+  for (std::size_t s = 0; s < v.size(); ++s)
+    if (!seen[s])
+      for (std::size_t k = 0; k < v.size(); ++k)
+        if (seen[k]) {
+          v[s] = v[k];
+          break;
+        }
+  return v;
+}
+
 // Lacey 3-D, front, back and pooled visible layer of the table with grain i a tracer when tracer[i].
 void lacey_of(const io::ParticleTable &t, const std::vector<char> &tracer, const AnalysisParams &p, LaceyResult *l3, LaceyResult *lf, LaceyResult *lb,
               LaceyResult *lv)
 {
   const DrumGeometry &dr    = p.drum;
   const double        lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
-  LaceyBins           b3(lo, hi, p.lacey.cell, false), front(lo, hi, p.lacey.cell, true), back(lo, hi, p.lacey.cell, true);
+  const std::vector<double> volume = species_volumes(t);
+  LaceyBins           b3(lo, hi, p.lacey.cell, false, volume), front(lo, hi, p.lacey.cell, true, volume), back(lo, hi, p.lacey.cell, true, volume);
   const double        layer = p.lacey.layer;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const double *x = &t.x[3 * i];
-    b3.add(x, tracer[i]);
+    const double *x  = &t.x[3 * i];
+    const int     sp = t.species[i];
+    b3.add(x, tracer[i], sp);
     if (x[2] <= layer)
-      front.add(x, tracer[i]);
+      front.add(x, tracer[i], sp);
     if (x[2] >= dr.length - layer)
-      back.add(x, tracer[i]);
+      back.add(x, tracer[i], sp);
   }
   *l3 = b3.compute(p.lacey.min_count);
   if (lf)

@@ -1,6 +1,8 @@
 #include "tumbler/app/monitor.hpp"
 #include "tumbler/config/error.hpp"
 
+#include <cmath>
+
 namespace tumbler::app {
 
 PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
@@ -18,10 +20,12 @@ PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
                       (r.contact_factor - 1.0) * d);
   const double lo[3] = {r.drum.cx - r.drum.radius, r.drum.cy - r.drum.radius, 0.0};
   const double hi[3] = {r.drum.cx + r.drum.radius, r.drum.cy + r.drum.radius, r.drum.length};
+  std::vector<double> volume; // per species: the Lacey index weighs by volume when sizes differ
+  for (const auto &sp : p.species) volume.push_back(M_PI / 6.0 * sp.diameter * sp.diameter * sp.diameter);
   bins_.clear();
-  bins_.emplace_back(lo, hi, cell_, false);
-  bins_.emplace_back(lo, hi, cell_, true);
-  bins_.emplace_back(lo, hi, cell_, true);
+  bins_.emplace_back(lo, hi, cell_, false, volume);
+  bins_.emplace_back(lo, hi, cell_, true, volume);
+  bins_.emplace_back(lo, hi, cell_, true, volume);
   PetscFunctionReturn(0);
 }
 
@@ -36,9 +40,10 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
   for (PetscInt i = 0; i < n; ++i) {
     const double *x      = s.x + 3 * i;
     const bool    tracer = s.species[i] == 0;
-    bins_[0].add(x, tracer);
-    if (x[2] <= layer_) bins_[1].add(x, tracer);
-    if (x[2] >= W - layer_) bins_[2].add(x, tracer);
+    const int     sp     = (int)s.species[i];
+    bins_[0].add(x, tracer, sp);
+    if (x[2] <= layer_) bins_[1].add(x, tracer, sp);
+    if (x[2] >= W - layer_) bins_[2].add(x, tracer, sp);
   }
   analysis::ContactCounts cc;
   const auto             &P = dem.pairs();

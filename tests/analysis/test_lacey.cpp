@@ -101,3 +101,70 @@ TEST_CASE("Lacey: two_d bins ignore z; points outside clamp", "[unit][analysis][
   CHECK(b.index(p) == 2);
   CHECK(b.index(q) == 2);
 }
+
+TEST_CASE("Lacey by volume: hand-computed two-cell case with a size ratio of 2", "[unit][analysis][lacey]")
+{
+  // species 0 (tracer) of volume 1, species 1 of volume 8 (twice the diameter).
+  // cell A: 3 tracers + 1 other: V = 11, V_t = 3; cell B: 1 tracer + 2 others: V = 17, V_t = 1.
+  // phi_m = 4/28 = 1/7; sigma^2 = (11 (3/11 - 1/7)^2 + 17 (1/17 - 1/7)^2)/28 = 100/9163;
+  // sigma_0^2 = 6/49; v_t = 1, v_o = 8, V = 14: sigma_r^2 = 6/49 (8/7 + 6/7)/14 = 6/343;
+  // M = (6/49 - 100/9163)/(6/49 - 6/343) = 3577/3366
+  const double lo[3] = {0, 0, 0}, hi[3] = {2e-3, 1e-3, 1e-3};
+  LaceyBins    bins(lo, hi, 1e-3, false, {1.0, 8.0});
+  REQUIRE(bins.by_volume());
+  const double a[3] = {0.5e-3, 0.5e-3, 0.5e-3}, b[3] = {1.5e-3, 0.5e-3, 0.5e-3};
+  for (int k = 0; k < 3; ++k)
+    bins.add(a, true, 0);
+  bins.add(a, false, 1);
+  bins.add(b, true, 0);
+  bins.add(b, false, 1), bins.add(b, false, 1);
+  const LaceyResult r = bins.compute(1);
+  REQUIRE(r.valid);
+  CHECK(r.phi_m == Approx(1.0 / 7.0).epsilon(1e-14));
+  CHECK(r.sigma2 == Approx(100.0 / 9163.0).epsilon(1e-13));
+  CHECK(r.sigma0_2 == Approx(6.0 / 49.0).epsilon(1e-14));
+  CHECK(r.sigmar_2 == Approx(6.0 / 343.0).epsilon(1e-13));
+  CHECK(r.M == Approx(3577.0 / 3366.0).epsilon(1e-13));
+  // equal volumes: the count form, unchanged
+  LaceyBins eq(lo, hi, 1e-3, false, {2.0, 2.0});
+  CHECK_FALSE(eq.by_volume());
+}
+
+namespace {
+// Cells of 8 mm filled to a solid volume of about 100 small grains (d = 1 mm; the large ones
+// have d = 2 mm, 8 times the volume) with grains at random points of the cell; `kind` of each
+// grain from pick(cell column). Returns M by volume and by count over the same grains.
+template <class Pick> std::pair<double, double> sized_bed(Pick pick, std::mt19937_64 &rng)
+{
+  const double                           cell = 8e-3, vs = 1.0, vl = 8.0;
+  const int                              nx = 12, ny = 12;
+  const double                           lo[3] = {0, 0, 0}, hi[3] = {nx * cell, ny * cell, cell};
+  LaceyBins                              vol(lo, hi, cell, false, {M_PI / 6 * 1e-9, M_PI / 6 * 8e-9}), cnt(lo, hi, cell, false);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (double filled = 0; filled < 100.0 * vs;) {
+        const bool   large = pick(i, u(rng));
+        const double x[3]  = {(i + u(rng)) * cell, (j + u(rng)) * cell, u(rng) * cell};
+        vol.add(x, !large, large ? 1 : 0);
+        cnt.add(x, !large);
+        filled += large ? vl : vs;
+      }
+  return {vol.compute(1).M, cnt.compute(1).M};
+}
+} // namespace
+
+TEST_CASE("Lacey by volume: about 0 segregated and about 1 random, whatever the size ratio", "[unit][analysis][lacey]")
+{
+  std::mt19937_64 rng(11);
+  // segregated: small grains in the left half of the columns, large in the right
+  const auto seg = sized_bed([](int i, double) { return i >= 6; }, rng);
+  // random: each grain large with probability 0.3 (by number), so 77 % of the solid by volume
+  const auto mix = sized_bed([](int, double r) { return r < 0.3; }, rng);
+  std::printf("2:1 sizes, segregated: M by volume %.4f, by count %.4f; random: by volume %.4f, by count %.4f\n", seg.first, seg.second, mix.first, mix.second);
+  CHECK(seg.first == Approx(0.0).margin(1e-12)); // pure cells: exactly 0
+  CHECK(seg.second < -0.5);                       // the count form leaves [0, 1] (cells hold 8x fewer large grains)
+  // random: 144 cells, the estimate's own spread is ~ sqrt(2/143) = 0.12 of sigma^2 for a
+  // random bed; 0.25 is two of those
+  CHECK(mix.first == Approx(1.0).margin(0.25));
+}
