@@ -83,7 +83,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
 
   char      out[PETSC_MAX_PATH_LEN] = "", png[PETSC_MAX_PATH_LEN] = "", vf[PETSC_MAX_PATH_LEN] = "", tmap[1024] = "", fit[PETSC_MAX_PATH_LEN] = "";
   PetscBool tmap_set = PETSC_FALSE, heavy_set = PETSC_FALSE, rho_set = PETSC_FALSE;
-  char      rho[1024] = "";
+  char      rho[1024] = "", zones[4096] = "", zones_csv[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "tumbler-analyze: inputs, contacts and outputs", "analysis");
   PetscCall(PetscOptionsInt("-analysis_heavy_species", "species counted as heavy in z_hh, z_hl (0-based; default: the densest of -species_density, else 0)", "",
                             p->heavy_species, &p->heavy_species, &heavy_set));
@@ -101,6 +101,8 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(PetscOptionsString("-analyze_type_map",
                                "species of LAMMPS types 1,2,...: e.g. 1,0 maps type 1 to species 1 and type 2 to species 0 (default: type - 1)", "", tmap, tmap,
                                sizeof tmap, &tmap_set));
+  PetscCall(PetscOptionsString("-analysis_zones", "count the grains of each species per snapshot in these zones of the lab frame: q1..q4 (quadrants about the axis) or box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'", "", zones, zones, sizeof zones, nullptr));
+  PetscCall(PetscOptionsString("-analysis_zones_csv", "write the zone counts per snapshot to this CSV (t, then zone_species columns)", "", zones_csv, zones_csv, sizeof zones_csv, nullptr));
   PetscCall(PetscOptionsString("-o", "write the JSON report to this file instead of stdout", "", out, out, sizeof out, nullptr));
   PetscCall(PetscOptionsString("-analyze_png_dir", "write CSV/JSON for tools/analysis_plots.py (section, velocity field, fit) into this folder", "", png, png,
                                sizeof png, nullptr));
@@ -125,6 +127,9 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
       p->type_to_species.push_back((int)s);
     }
   }
+  PetscCall(parse_zones("-analysis_zones", zones, &p->zones));
+  TUMBLER_CHECK_INPUT(zones_csv[0] == '\0' || !p->zones.empty(), "-analysis_zones_csv = %s needs -analysis_zones", zones_csv);
+  p->zones_csv      = zones_csv;
   p->output         = out;
   p->png_dir        = png;
   p->velocity_field = vf;

@@ -269,6 +269,8 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   }
   VelocityAverager    avg(Grid2D::covering_drum(p.drum, p.vortex.grid), r->nspecies);
   std::vector<double> rows(n * kRow, 0.0);
+  const std::size_t   nzs = p.zones.size() * (std::size_t)r->nspecies; // zone counts per snapshot
+  std::vector<double> zones(n * nzs, 0.0);
   for (std::size_t k = (std::size_t)rank; k < n && !ierr; k += (std::size_t)size) {
     Snapshot  other;
     Snapshot *s = &first;
@@ -286,12 +288,15 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
     if (m.averaged)
       avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
     pack(m, &rows[k * kRow]);
+    count_in_zones(s->particles, p.drum, p.zones, r->nspecies, zones.data() + k * nzs);
   }
   PetscErrorCode gerr = 0;
   PetscCallMPI(MPI_Allreduce(&ierr, &gerr, 1, MPI_INT, MPI_MAX, comm));
   PetscCheck(!gerr, comm, PETSC_ERR_USER_INPUT, "a snapshot could not be analysed (see the message above)");
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, rows.data(), (int)rows.size(), MPI_DOUBLE, MPI_SUM, comm));
   PetscCall(avg.allreduce(comm));
+  if (!zones.empty())
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, zones.data(), (int)zones.size(), MPI_DOUBLE, MPI_SUM, comm)); // integer counts: exact
 
   r->series.resize(n);
   double sums[7] = {0, 0, 0, 0, 0, 0, 0};
@@ -299,6 +304,7 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   r->averaged    = 0;
   for (std::size_t k = 0; k < n; ++k) {
     r->series[k]              = unpack(&rows[k * kRow]);
+    r->series[k].zone_counts.assign(zones.begin() + (std::ptrdiff_t)(k * nzs), zones.begin() + (std::ptrdiff_t)((k + 1) * nzs));
     const SnapshotMeasures &m = r->series[k];
     if (!m.averaged)
       continue;

@@ -117,6 +117,16 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
         .field("lacey_visible_back", m.lacey_back.M)
         .field("lacey_3d_segregated", m.segregated_3d)
         .field("lacey_visible_segregated", m.segregated_visible);
+    if (!r.params.zones.empty()) {
+      j.key("zone_counts").begin_object();
+      for (std::size_t z = 0; z < r.params.zones.size(); ++z) {
+        std::vector<std::int64_t> c;
+        for (int sp = 0; sp < r.nspecies; ++sp)
+          c.push_back((std::int64_t)m.zone_counts[z * r.nspecies + sp]);
+        j.field(r.params.zones[z].name, c);
+      }
+      j.end_object();
+    }
     lacey_json(j, "lacey_3d_detail", m.lacey_3d);
     lacey_json(j, "lacey_visible_detail", m.lacey_visible);
     j.field("z_hh", m.contacts.z_hh).field("z_ll", m.contacts.z_ll).field("z_hl", m.contacts.z_hl);
@@ -165,6 +175,26 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   }
   j.end_object();
   PetscCall(j.finish(text));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode write_zone_table(const AnalysisReport &r, const std::string &path)
+{
+  PetscFunctionBeginUser;
+  std::string out = "snapshot,time";
+  for (const Zone &z : r.params.zones)
+    for (int sp = 0; sp < r.nspecies; ++sp)
+      out += "," + z.name + "_s" + std::to_string(sp);
+  out += "\n";
+  char buf[64];
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%zu,%.10g", k, r.series[k].time);
+    out += buf;
+    for (double c : r.series[k].zone_counts)
+      out += "," + std::to_string((long long)c);
+    out += "\n";
+  }
+  PetscCall(io::write_text_atomically(path, out));
   PetscFunctionReturn(0);
 }
 

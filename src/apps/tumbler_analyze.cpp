@@ -94,6 +94,8 @@ static PetscErrorCode analyze(const std::vector<std::string> &files)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", json.c_str()));
     else
       PetscCall(io::write_text_atomically(r.params.output, json + "\n"));
+    if (!r.params.zones_csv.empty())
+      PetscCall(write_zone_table(r, r.params.zones_csv));
     if (!r.params.png_dir.empty()) {
       Snapshot last;
       if (!r.snapshots.empty())

@@ -7,6 +7,7 @@
 #pragma once
 #include "tumbler/analysis/gamma_vortex.hpp"
 #include "tumbler/analysis/velocity_field.hpp"
+#include "tumbler/analysis/zones.hpp"
 #include "tumbler/config/drum.hpp"
 
 #include <petscsys.h>
@@ -51,6 +52,8 @@ struct AnalysisParams {
   std::string      output;                  ///< -o FILE ("" = stdout)
   std::string      png_dir;                 ///< -analyze_png_dir DIR
   std::string      velocity_field;          ///< -velocity_field FILE.csv
+  std::vector<Zone> zones;                  ///< -analysis_zones (zones.hpp)
+  std::string      zones_csv;               ///< -analysis_zones_csv FILE: the counts per snapshot as a table
 };
 
 /// Reads -lacey_cell, -lacey_min_count, -lacey_layer (one reader for the solver's monitor

@@ -33,6 +33,7 @@ struct SnapshotMeasures {
   /// edge. It rises as the core narrows in cells (a smaller drum over the same 2 d cells).
   double segregated_3d = 0, segregated_visible = 0;
   bool   averaged = false; ///< time >= -analysis_average_from (or no time)
+  std::vector<double> zone_counts; ///< [zone * nspecies + species]: grains in each -analysis_zones zone
 };
 
 /// Replaces the 0 ("from the data") defaults: cell 2 d, layers 1 d, grid 1 d, min area 4 h^2.
@@ -96,6 +97,9 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text);
 
 /// Writes the plot inputs of tools/analysis_plots.py into @p dir: analysis.json,
 /// section.csv (grains of @p last), velocity_<field>.csv, fit_runs.csv. Serial.
+/// The zone counts per snapshot as CSV: file, time, then <zone>_s<species> columns (zone names as given).
+PetscErrorCode write_zone_table(const AnalysisReport &r, const std::string &path);
+
 PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable *last, const std::string &dir);
 
 } // namespace tumbler::analysis
