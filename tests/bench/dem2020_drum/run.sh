@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The DEM2020 drum benchmark (outside ctest; shared/bench/dem2020-drum/README.md): the case
+# cases/dem2020_drum.opts from the benchmark's settled bed, at our step (2.5e-6 s, 1/10 of the
+# stiffest collision) and at half of it, each to 5 s; then the benchmark's measure, the grains
+# of each species in zone 1 (x > 0, y > 0) and zone 2 (x < 0, y < 0) every 0.1 s, from the
+# snapshots (tumbler-analyze -analysis_zones "q1;q3"), and the largest difference between the
+# two steps. Resumable: each run continues from its last checkpoint (written every 0.1 s), so
+# the study may span sittings; repeat the command.
+#   bash tests/bench/dem2020_drum/run.sh RUN_DIR [BED_CSV]      RANKS=2 (default), STEPS="2.5e-6 1.25e-6"
+# Writes tests/bench/dem2020_drum/zones_dt*.csv, compare.md and the runs' summary (no machine paths).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+run_dir=$(realpath -m "${1:?give a run folder (large: snapshots and checkpoints)}")
+bed=$(realpath "${2:-$root/../shared/bench/dem2020-drum/bed.csv}")
+ranks=${RANKS:-2}
+steps=${STEPS:-2.5e-6 1.25e-6}
+bin=${EXE_DIR:-$root/build}
+mkdir -p "$run_dir"
+# a copy of the executables (the checkout may be rebuilt while this runs)
+for f in tumbler tumbler-analyze libtumbler.so; do cp "$bin/$f" "$run_dir/$f.new" && mv -f "$run_dir/$f.new" "$run_dir/$f"; done
+export LD_LIBRARY_PATH=$run_dir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+MPI="mpiexec --allow-run-as-root -n $ranks"
+for dt in $steps; do
+  d=$run_dir/dt$dt
+  mkdir -p "$d"
+  if [ -f "$d/done" ]; then echo "dt $dt: done"; continue; fi
+  extra=()
+  [ -f "$d/out/checkpoint.h5" ] && extra=(-restart "$d/out/checkpoint.h5")
+  echo "dt $dt: running on $ranks ranks ${extra:+(resumed from its checkpoint)}"
+  start=$(date +%s)
+  (cd "$d" && $MPI "$run_dir/tumbler" -options_file "$root/cases/dem2020_drum.opts" -particles_init "$bed" -dem_dt "$dt" -output_dir out "${extra[@]}" >> run.log 2>&1)
+  echo $(( $(date +%s) - start )) >> "$d/wall_seconds"
+  touch "$d/done"
+done
+# the zone counts of every finished or partial run
+for dt in $steps; do
+  d=$run_dir/dt$dt
+  ls "$d"/out/particles_*.h5 > /dev/null 2>&1 || continue
+  "$run_dir/tumbler-analyze" -drum_radius 0.1 -drum_length 0.06 -drum_rpm 19.098593171 -species_density 2500,2000 -analysis_zones "q1;q3" -analysis_zones_csv "$here/zones_dt$dt.csv" \
+    -o "$d/analysis.json" "$d"/out/particles_*.h5 2> /dev/null
+done
+/usr/bin/python3 - "$here" $steps <<'PY'
+import csv, json, os, sys
+here, steps = sys.argv[1], sys.argv[2:]
+tabs = {}
+for dt in steps:
+    p = os.path.join(here, f"zones_dt{dt}.csv")
+    if os.path.exists(p):
+        tabs[dt] = {round(float(r["time"]), 6): r for r in csv.DictReader(open(p))}
+cols = ["q1_s0", "q1_s1", "q3_s0", "q3_s1"]
+out = ["# DEM2020 drum: grains per zone (zone 1 = q1: x > 0, y > 0; zone 2 = q3: x < 0, y < 0)", "",
+       "From `bash tests/bench/dem2020_drum/run.sh RUN_DIR` (cases/dem2020_drum.opts, the benchmark's bed).",
+       "s0 = M1 (2 mm), s1 = M2 (4 mm). The benchmark's t = 0: zone 1 empty, zone 2 15,047 M1 and 3,963 M2.", ""]
+for dt, t in tabs.items():
+    out.append(f"- dt {dt} s: {len(t)} snapshots, up to t = {max(t):.1f} s")
+out.append("")
+if len(tabs) >= 2:
+    a, b = list(tabs)[:2]
+    common = sorted(set(tabs[a]) & set(tabs[b]))
+    out += [f"| t [s] | " + " | ".join(f"{c} dt {a}" for c in cols) + " | " + " | ".join(f"{c} dt {b}" for c in cols) + " |",
+            "|" + "---|" * (1 + 2 * len(cols))]
+    worst = {c: 0 for c in cols}
+    for t in common:
+        ra, rb = tabs[a][t], tabs[b][t]
+        for c in cols:
+            worst[c] = max(worst[c], abs(int(ra[c]) - int(rb[c])))
+        out.append(f"| {t:.1f} | " + " | ".join(ra[c] for c in cols) + " | " + " | ".join(rb[c] for c in cols) + " |")
+    out += ["", "Largest difference between the two steps over the common times: " + ", ".join(f"{c} {worst[c]}" for c in cols)]
+elif tabs:
+    dt, t = next(iter(tabs.items()))
+    out += ["| t [s] | " + " | ".join(cols) + " |", "|" + "---|" * (1 + len(cols))]
+    out += [f"| {k:.1f} | " + " | ".join(t[k][c] for c in cols) + " |" for k in sorted(t)]
+open(os.path.join(here, "compare.md"), "w").write("\n".join(out) + "\n")
+print("wrote", os.path.join(here, "compare.md"))
+PY
