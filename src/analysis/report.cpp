@@ -184,7 +184,7 @@ PetscErrorCode write_zone_table(const AnalysisReport &r, const std::string &path
   std::string out = "snapshot,time";
   for (const Zone &z : r.params.zones)
     for (int sp = 0; sp < r.nspecies; ++sp)
-      out += "," + z.name + "_s" + std::to_string(sp);
+      out += "," + z.label + "_s" + std::to_string(sp);
   out += "\n";
   char buf[64];
   for (std::size_t k = 0; k < r.series.size(); ++k) {

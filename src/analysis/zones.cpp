@@ -30,6 +30,7 @@ PetscErrorCode parse_zones(const char *option, const std::string &text, std::vec
   zones->clear();
   std::stringstream ss(text);
   std::string       item;
+  int               boxes = 0;
   while (std::getline(ss, item, ';')) {
     while (!item.empty() && item.front() == ' ')
       item.erase(item.begin());
@@ -38,9 +39,11 @@ PetscErrorCode parse_zones(const char *option, const std::string &text, std::vec
     TUMBLER_CHECK_INPUT(!item.empty(), "%s = '%s': an empty zone; give zones as q1..q4 or box:x0,x1,y0,y1[,z0,z1] separated by ';'", option, text.c_str());
     Zone z;
     z.name = item;
+    z.label = item;
     if (item.size() == 2 && item[0] == 'q' && item[1] >= '1' && item[1] <= '4')
       z.quadrant = item[1] - '0';
     else {
+      z.label = "box" + std::to_string(++boxes);
       TUMBLER_CHECK_INPUT(item.rfind("box:", 0) == 0, "%s: zone '%s' is neither a quadrant q1..q4 nor box:x0,x1,y0,y1[,z0,z1]", option, item.c_str());
       std::vector<double> v;
       PetscCall(options::parse_real_list(option, item.substr(4), &v));

@@ -9,7 +9,8 @@ PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
 {
   PetscFunctionBeginUser;
   r_     = r;
-  heavy_ = 0;
+  heavy_    = 0;
+  nspecies_ = (int)p.species.size();
   for (size_t s = 0; s < p.species.size(); ++s)
     if (p.species[s].density > p.species[heavy_].density) heavy_ = (int)s;
   const double d = 2.0 * p.max_radius();
@@ -45,6 +46,10 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
     if (x[2] <= layer_) bins_[1].add(x, tracer, sp);
     if (x[2] >= W - layer_) bins_[2].add(x, tracer, sp);
   }
+  row->zone_counts.assign(r_.zones.size() * (size_t)nspecies_, 0);
+  for (PetscInt i = 0; i < n && !r_.zones.empty(); ++i)
+    for (size_t z = 0; z < r_.zones.size(); ++z)
+      if (r_.zones[z].contains(r_.drum, s.x + 3 * i)) ++row->zone_counts[z * nspecies_ + s.species[i]];
   analysis::ContactCounts cc;
   const auto             &P = dem.pairs();
   for (size_t k = 0; k < P.size(); ++k) {
@@ -57,6 +62,7 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
   MPI_Comm comm;
   PetscCall(PetscObjectGetComm((PetscObject)dem.swarm(), &comm));
   for (auto &b : bins_) PetscCall(b.allreduce(comm));
+  if (!row->zone_counts.empty()) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, row->zone_counts.data(), (int)row->zone_counts.size(), MPI_LONG_LONG, MPI_SUM, comm));
   long long c3[3] = {cc.hh, cc.ll, cc.hl};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, c3, 3, MPI_LONG_LONG, MPI_SUM, comm));
   cc.hh              = c3[0];

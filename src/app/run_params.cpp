@@ -20,6 +20,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscFunctionBeginUser;
   PetscCall(drum_set_from_options(&r->drum));
   PetscCall(analysis::lacey_set_from_options(&r->lacey));
+  char zones[4096] = "";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
   PetscCall(PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
   PetscCall(PetscOptionsString("-gravity", help("gravity gx,gy,gz", "m/s2").c_str(), "", g.c_str(), buf, sizeof buf, &set));
@@ -43,6 +44,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   if (set) r->restart = buf;
   PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints (and one at the end of the run), 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
   PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval, nullptr));
+  PetscCall(PetscOptionsString("-monitor_zones", "add the grains of each species in these zones of the lab frame to the time series: q1..q4 (quadrants about the axis) or box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'", "", zones, zones, sizeof zones, nullptr));
   PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval, &r->snapshot_interval, nullptr));
   PetscCall(PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));
   PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor, &r->contact_factor, nullptr));
@@ -50,6 +52,7 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(PetscOptionsInt("-timing_warmup_steps", "DEM steps left out of the particle-steps/s figure in summary.json [-]", "", r->timing_warmup_steps, &r->timing_warmup_steps, nullptr));
   PetscOptionsEnd();
 
+  PetscCall(analysis::parse_zones("-monitor_zones", zones, &r->zones));
   std::vector<double> gv;
   PetscCall(options::parse_real_list("-gravity", g, &gv));
   TUMBLER_CHECK_INPUT(gv.size() == 3, "-gravity needs 3 components gx,gy,gz, got %zu", gv.size());

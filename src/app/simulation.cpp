@@ -86,6 +86,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
                                 "neighbor_rebuilds", "wall_seconds"};
   if (coupled_)
     for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual", "solid_volume_error"}) cols.push_back(c);
+  for (const auto &z : r_.zones) // -monitor_zones: grains of each species per zone
+    for (size_t sp = 0; sp < p_.species.size(); ++sp) cols.push_back("zone_" + z.label + "_s" + std::to_string(sp));
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
   if (snapshot_every_) PetscCall(snapshots_.open(comm, r_.output_dir, "particles", resume, time_of(step_)));
   {
@@ -154,6 +156,7 @@ PetscErrorCode Simulation::monitor_row()
     const auto &fs = fluid_.stats();
     for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, (cs.solid_volume - vg) / vg}) row.push_back(v);
   }
+  for (long long c : last_.zone_counts) row.push_back((double)c);
   PetscCall(series_.append(row));
   PetscCall(log_monitor_.end());
   PetscFunctionReturn(0);

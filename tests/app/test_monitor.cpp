@@ -1,5 +1,6 @@
 // The solver's monitor on a known lattice: contact ratios counted from the DEM's neighbour
-// list (across ranks) equal the lattice's exact pair counts.
+// list (across ranks) equal the lattice's exact pair counts, and the zone counts its exact
+// counts per quadrant and box.
 #include <catch2/catch.hpp>
 
 #include "tumbler/app/monitor.hpp"
@@ -41,6 +42,10 @@ TEST_CASE("contact ratios of a simple cubic lattice split in two species", "[reg
   REQUIRE(dem.setup(PETSC_COMM_WORLD, p, r.drum) == 0);
   REQUIRE(dem.add(t) == 0);
   REQUIRE(dem.initialize() == 0);
+  // zones: the lattice's quadrants about the axis hold 4 x 4 x 4 grains each (the lattice is
+  // centred on it, no grain on an axis line), species 0 only on the x < 0 side (q2, q3); a box
+  // over the lowest layer (z in [1 mm, 3 mm)) holds 8 x 8 grains, half of each species
+  REQUIRE(analysis::parse_zones("-monitor_zones", "q1;q2;q3;q4;box:-1,1,-1,1,1e-3,3e-3", &r.zones) == 0);
   app::Monitor m;
   REQUIRE(m.setup(r, p) == 0);
   CHECK(m.heavy_species() == 0);
@@ -52,5 +57,8 @@ TEST_CASE("contact ratios of a simple cubic lattice split in two species", "[reg
   CHECK(row.z.z_hl == Approx(32.0 / 640.0).epsilon(1e-12));
   CHECK(row.z.z_hh + row.z.z_ll + row.z.z_hl == Approx(1.0).epsilon(1e-12));
   CHECK(row.max_overlap_ratio < 1e-12); // touching, not overlapping
+  REQUIRE(row.zone_counts.size() == 10);
+  const std::vector<long long> want{0, 64, 64, 0, 64, 0, 0, 64, 32, 32}; // [zone][species], summed over the ranks
+  CHECK(row.zone_counts == want);
   REQUIRE(dem.destroy() == 0);
 }

@@ -97,7 +97,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text);
 
 /// Writes the plot inputs of tools/analysis_plots.py into @p dir: analysis.json,
 /// section.csv (grains of @p last), velocity_<field>.csv, fit_runs.csv. Serial.
-/// The zone counts per snapshot as CSV: file, time, then <zone>_s<species> columns (zone names as given).
+/// The zone counts per snapshot as CSV: snapshot, time, then <label>_s<species> columns (q1..q4, box1, ..).
 PetscErrorCode write_zone_table(const AnalysisReport &r, const std::string &path);
 
 PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable *last, const std::string &dir);

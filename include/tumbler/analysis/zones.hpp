@@ -19,6 +19,7 @@ namespace tumbler::analysis {
 
 struct Zone {
   std::string name;        ///< as given ("q1", "box:...")
+  std::string label;       ///< for column names: "q1".."q4", or "box1", "box2", .. in the order given
   int         quadrant = 0; ///< 1-4, or 0 for a box
   double      lo[3] = {-1e300, -1e300, -1e300}, hi[3] = {1e300, 1e300, 1e300};
   bool        contains(const DrumGeometry &d, const double x[3]) const;

@@ -15,6 +15,7 @@ struct MonitorRow {
   analysis::ContactRatios z{};
   double kinetic_energy = 0, max_overlap_ratio = 0;
   std::int64_t max_overlap_grain = -1;
+  std::vector<long long> zone_counts; ///< [zone * species + s] for -monitor_zones
 };
 
 class Monitor {
@@ -28,7 +29,7 @@ public:
 
 private:
   RunParams                         r_;
-  int                               heavy_ = 0;
+  int                               heavy_ = 0, nspecies_ = 0;
   double                            cell_ = 0, layer_ = 0;
   std::vector<analysis::LaceyBins>  bins_; ///< 3-D, low cap layer, high cap layer
 };

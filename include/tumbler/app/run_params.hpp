@@ -35,6 +35,7 @@ struct RunParams {
   double       checkpoint_interval = 0.0;  ///< [s] simulated, 0 = none
   double       progress_interval   = 10.0; ///< [s] wall clock
   analysis::LaceyParams lacey; ///< cells, least count, visible layer (read by analysis' reader)
+  std::vector<analysis::Zone> zones; ///< -monitor_zones: grains per species in each, in the time series
   double       contact_factor   = 1.05; ///< contact criterion l <= factor (r_i + r_j)
   double       max_overlap      = 0.2;  ///< stop when an overlap exceeds this fraction of a diameter
   PetscInt     timing_warmup_steps = 0;  ///< DEM steps left out of the particle-steps/s figure
