@@ -4,6 +4,7 @@
 #include "tumbler/dem/dem_solver.hpp"
 
 #include <cstring>
+#include <string>
 
 namespace tumbler::dem {
 
@@ -39,8 +40,19 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
   PetscCall(w->add_attribute("dem_history_slots", (std::int64_t)K));
   PetscCall(w->add_attribute("dem_slab_cells", options::format_list(lx_)));
   PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
+  PetscCall(w->add_attribute("dem_scene", scene_text()));
   request_rebuild();
   PetscFunctionReturn(0);
+}
+
+std::string DemSolver::scene_text() const
+{
+  // what a restart must share with the run that wrote the checkpoint (shortest round-trip numbers: exact)
+  auto        num = [](double v) { return options::format_list(std::vector<double>{v}); };
+  std::string out = "drum R " + num(drum_.radius) + " W " + num(drum_.length) + " centre " + num(drum_.cx) + "," + num(drum_.cy);
+  for (size_t k = 0; k < p_.species.size(); ++k)
+    out += "; species " + std::to_string(k) + " density " + num(p_.species[k].density) + " diameter " + num(p_.species[k].diameter);
+  return out;
 }
 
 PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
@@ -69,6 +81,11 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   PetscCall(r.read_array("dem_history_stretch", &stretch));
   PetscCall(r.read_attribute("dem_rebuilds", &rebuilds));
   PetscCall(r.read_attribute("dem_slab_cells", &slabs));
+  if (r.has_attribute("dem_scene")) { // checkpoints before it have none
+    std::string scene;
+    PetscCall(r.read_attribute("dem_scene", &scene));
+    TUMBLER_CHECK_INPUT(scene == scene_text(), "-restart: the checkpoint was written for another drum or other species (%s); this run has %s", scene.c_str(), scene_text().c_str());
+  }
   const PetscInt n = (PetscInt)id.size();
   for (auto sp : species)
     TUMBLER_CHECK_INPUT(sp >= 0 && sp < (int)p_.species.size(), "-restart: the checkpoint has grains of species %d but only %zu species are defined", sp, p_.species.size());

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -22,6 +24,33 @@ PetscErrorCode finish_temporary(const std::string &tmp, const std::string &path)
   PetscFunctionBeginUser;
   const int rc = std::rename(tmp.c_str(), path.c_str());
   PetscCheck(rc == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s' to '%s': %s", tmp.c_str(), path.c_str(), std::strerror(errno));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode check_room(MPI_Comm comm, const std::string &path, std::uint64_t local_bytes)
+{
+  PetscFunctionBeginUser;
+  std::uint64_t total = 0;
+  PetscCallMPI(MPI_Allreduce(&local_bytes, &total, 1, MPI_UINT64_T, MPI_SUM, comm));
+  const std::uint64_t need = total + total / 8 + (1u << 16); // the format's own structure: headers, chunk indices
+  int                 rank = 0;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  // what is left, as rank 0 sees it (the file is one file on a shared folder)
+  double info[2] = {-1.0, -1.0}; // free bytes of the folder, file-size limit (-1: none known)
+  if (rank == 0) {
+    const std::filesystem::path p(path);
+    const std::string           dir = p.has_parent_path() ? p.parent_path().string() : ".";
+    struct statvfs              fs;
+    if (statvfs(dir.c_str(), &fs) == 0) info[0] = (double)fs.f_bavail * (double)fs.f_frsize;
+    struct rlimit lim;
+    if (getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) info[1] = (double)lim.rlim_cur;
+  }
+  PetscCallMPI(MPI_Bcast(info, 2, MPI_DOUBLE, 0, comm));
+  const double mb = 1.0 / (1024.0 * 1024.0);
+  PetscCheck(info[0] < 0 || (double)need <= info[0], comm, PETSC_ERR_FILE_WRITE, "no room for '%s': it needs about %.1f MB and its folder has %.1f MB free; nothing of it was written",
+             path.c_str(), need * mb, info[0] * mb);
+  PetscCheck(info[1] < 0 || (double)need <= info[1], comm, PETSC_ERR_FILE_WRITE,
+             "'%s' would need about %.1f MB, more than the file-size limit of %.1f MB (ulimit -f); nothing of it was written", path.c_str(), need * mb, info[1] * mb);
   PetscFunctionReturn(0);
 }
 

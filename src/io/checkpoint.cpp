@@ -4,6 +4,7 @@
 #include "tumbler/io/atomic_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -292,6 +293,24 @@ PetscErrorCode make_group(hid_t file, const char *name, H5Id *g)
 
 } // namespace
 
+namespace {
+// The first error raised inside a guarded step (a write, or one step of reading).
+struct Held {
+  PetscErrorCode code = 0;
+  std::string    message;
+};
+PetscErrorCode hold(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  auto *h = static_cast<Held *>(ctx);
+  if (p == PETSC_ERROR_INITIAL && h->code == 0) {
+    h->code    = n;
+    h->message = mess ? mess : "";
+  }
+  return n;
+}
+
+} // namespace
+
 PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) const
 {
   PetscFunctionBeginUser;
@@ -302,7 +321,46 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   PetscCall(agree(comm, describe(), &same));
   PetscCheck(same, comm, PETSC_ERR_ARG_INCOMP,
              "checkpoint '%s': the ranks disagree on the arrays (names, types, components, order) or on the attributes (names, values)", path.c_str());
-  const std::string tmp = temporary_name(path);
+  const std::string tmp   = temporary_name(path);
+  std::uint64_t     bytes = 0;
+  for (const auto &a : arrays_) bytes += a.bytes.size() + 16; // the data and each rank's row count
+  PetscCall(check_room(comm, path, bytes));
+  // The file is written under a temporary name with PETSc's and HDF5's reports held back: a
+  // write that fails (a full disk, a file-size limit) becomes one short output error, the
+  // temporary file is removed, and the previous checkpoint stays as it was.
+  Held h;
+  PetscCall(PetscPushErrorHandler(hold, &h));
+  errno                   = 0;
+  PetscErrorCode body_err = 0;
+  H5E_BEGIN_TRY
+  {
+    body_err = write_file(comm, tmp, rank, size);
+  }
+  H5E_END_TRY;
+  const int saved_errno = errno;
+  PetscCall(PetscPopErrorHandler());
+  int failed = body_err != 0;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_LOR, comm));
+  if (failed) {
+    if (rank == 0) std::remove(tmp.c_str());
+    SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write the checkpoint '%s' (%s%s%s); the previous checkpoint, if any, is left as it was", path.c_str(),
+            h.message.empty() ? "write failed on another rank" : h.message.c_str(), saved_errno ? ": " : "", saved_errno ? std::strerror(saved_errno) : "");
+  }
+  PetscCallMPI(MPI_Barrier(comm));
+  PetscErrorCode status = 0;
+  if (rank == 0) {
+    status = sealed_ ? seal(tmp) : 0;
+    if (status == 0)
+      status = finish_temporary(tmp, path);
+  }
+  PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
+  PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckpointWriter::write_file(MPI_Comm comm, const std::string &tmp, int rank, int size) const
+{
+  PetscFunctionBeginUser;
   {
     H5Id fapl;
     PetscCall(detail::file_access(comm, true, &fapl));
@@ -353,36 +411,12 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
     attrs.reset();
     TUMBLER_H5CALL(file.reset(), "cannot close the checkpoint '%s'", tmp.c_str());
   }
-  PetscCallMPI(MPI_Barrier(comm));
-  PetscErrorCode status = 0;
-  if (rank == 0) {
-    status = sealed_ ? seal(tmp) : 0;
-    if (status == 0)
-      status = finish_temporary(tmp, path);
-  }
-  PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
-  PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
   PetscFunctionReturn(0);
 }
 
 // ---------------------------------------------------------------- reader
 
 namespace {
-
-// The first error raised inside a guarded reader step.
-struct Held {
-  PetscErrorCode code = 0;
-  std::string    message;
-};
-PetscErrorCode hold(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
-{
-  auto *h = static_cast<Held *>(ctx);
-  if (p == PETSC_ERROR_INITIAL && h->code == 0) {
-    h->code    = n;
-    h->message = mess ? mess : "";
-  }
-  return n;
-}
 
 // Runs @p body, one step of reading @p path, with PETSc's and HDF5's reports held back. An
 // error of the HDF5 helpers (PETSC_ERR_LIB: the library could not read what the file's own

@@ -222,6 +222,8 @@ PetscErrorCode ParticleSnapshotWriter::write(double time, PetscInt step, const P
     zeros.assign(3 * local.size(), 0.0);
     w = zeros.data();
   }
+  // id, species, radius, position, velocity, omega
+  PetscCall(check_room(comm_, path, (std::uint64_t)local.size() * (8 + 4 + 8 + 3 * 8 * 3)));
   int has_omega = local.has_omega;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &has_omega, 1, MPI_INT, MPI_LOR, comm_));
   {

@@ -29,3 +29,5 @@ set_tests_properties(app_module_order PROPERTIES LABELS "unit")
 # submerged runs: stable with and without d(eps)/dt, the projection's right-hand side compatible
 add_test(NAME app_coupled_deps_dt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_deps_dt_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
 set_tests_properties(app_coupled_deps_dt PROPERTIES LABELS "regression" TIMEOUT 300)
+add_test(NAME app_disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_check.sh $<TARGET_FILE:tumbler> ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+set_tests_properties(app_disk_full PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)

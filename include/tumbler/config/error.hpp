@@ -17,14 +17,20 @@ namespace tumbler {
 ///   <program>: input error: <message>
 ///   <program>: run with -help for every option, its unit, default and range
 /// without PETSc's banner, configure line and traceback, and the program exits non-zero;
-/// every other error keeps PETSc's full report (PetscTraceBackErrorHandler).
+/// A failed write (PETSC_ERR_FILE_WRITE: disk full, file-size limit) prints
+///   <program>: output error: <message>
+/// likewise (exit status 3, at once: see finish()). Every other error keeps PETSc's full report
+/// (PetscTraceBackErrorHandler). SIGXFSZ is ignored, so that a file-size limit fails the write.
 PetscErrorCode install_error_handler(const char *program);
+
+/// True for a failed write, reported briefly as an output error.
+bool is_write_error(PetscErrorCode ierr);
 
 /// True for the errors install_error_handler() reports briefly.
 bool is_input_error(PetscErrorCode ierr);
 
 /// The end of a program's main: finalizes PETSc and returns the exit status for @p ierr (the
-/// code its work returned): 0, 2 for an input error on one rank, else @p ierr (on several ranks
+/// code its work returned): 0, 2 for an input error and 3 for a failed write on one rank, else @p ierr (on several ranks
 /// an error may have stopped only some of them, so PETSc's exit aborts the others).
 int finish(PetscErrorCode ierr);
 

@@ -130,6 +130,7 @@ private:
   double         slab_edge(int r) const; ///< lower x edge of rank r's slab (r = size: the upper edge of the last)
   PetscErrorCode sort_local();
   PetscErrorCode unpack_history(const SwarmView &s);
+  std::string    scene_text() const; ///< drum and species, stored in checkpoints and compared on restart
 
   MPI_Comm              comm_ = MPI_COMM_NULL;
   int                   rank_ = 0, size_ = 1;

@@ -7,6 +7,7 @@
 /// is atomic. Its name is deterministic, so that every MPI rank writing one file
 /// collectively computes the same temporary.
 #pragma once
+#include <cstdint>
 #include <cstdio>
 #include <petscsys.h>
 #include <string>
@@ -24,6 +25,13 @@ PetscErrorCode finish_temporary(const std::string &tmp, const std::string &path)
 /// With @p durable the data are also fsync'ed before the rename (survives a power cut,
 /// not only a killed process; costs milliseconds). Not collective.
 PetscErrorCode write_text_atomically(const std::string &path, const std::string &content, bool durable = false);
+
+/// @brief Refuses, collectively and before any byte is written, a file of about @p local_bytes
+/// summed over @p comm (plus a margin for the format's own structure) that the folder of @p path
+/// has no room for, or that the file-size limit (ulimit -f) forbids: PETSC_ERR_FILE_WRITE naming
+/// the file, what it needs and what is left. A collective HDF5 write that fails on one rank half
+/// way cannot be unwound (the others wait in it), so disk full and size limits are caught here.
+PetscErrorCode check_room(MPI_Comm comm, const std::string &path, std::uint64_t local_bytes);
 
 /// @brief Creates @p dir and its parents if missing; errors if it exists as a non-folder.
 PetscErrorCode ensure_directory(const std::string &dir);

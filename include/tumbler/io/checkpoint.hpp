@@ -85,6 +85,7 @@ private:
   };
   PetscErrorCode add(const std::string &name, Kind kind, const void *data, std::size_t elem, PetscInt rows, PetscInt components);
   PetscErrorCode check_name(const std::string &name, bool array) const;
+  PetscErrorCode write_file(MPI_Comm comm, const std::string &tmp, int rank, int size) const; ///< the HDF5 file under its temporary name
   std::string    describe() const;
   std::string    attribute_text() const;
 
