@@ -349,6 +349,7 @@ PetscErrorCode DemSolver::step(double omega)
   SwarmView s;
   PetscFunctionBeginUser;
   omega_now_ = omega;
+  ++steps_;
   const double   dt = p_.dt, hdt = 0.5 * dt;
   const PetscInt n  = n_local_;
   PetscCall(log.integrate.begin());
@@ -531,6 +532,9 @@ PetscErrorCode DemSolver::rebuild()
 {
   SwarmView s;
   PetscFunctionBeginUser;
+  // a grain that left the drum or is not finite would wreck the cell binning (a bed gone
+  // unstable between two monitor rows): stop here, naming it (O(n), once per rebuild)
+  PetscCall(check_state(steps_));
   PetscCall(log.migrate.begin());
   PetscCall(pack_history()); // reads the ghosts' ids: before they are dropped
   PetscCall(DMSwarmSetLocalSizes(sw_, n_local_, 1024)); // drop the ghosts

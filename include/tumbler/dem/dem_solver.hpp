@@ -149,6 +149,7 @@ private:
   bool                  force_rebuild_ = true;
   bool                  history_in_slots_ = false; ///< slots hold the history (after add/read_state), not pairs_
   PetscInt64            rebuilds_ = 0;
+  PetscInt64            steps_    = 0; ///< steps taken by this solver (since set-up), for messages
   double                omega_now_ = 0;
   GrainForce           *grain_force_ = nullptr;
 };
