@@ -72,7 +72,9 @@ def fit(rows, analyze, out_dir):
         for r in pts:
             w.writerow([repr(r["D"]), repr(r["M_visible"]), repr(re_of[r["rpm"]]), repr(r["rpm"])])
     out = os.path.join(out_dir, "fit.json")
-    r = subprocess.run([analyze, "-analyze_fit", src, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    # run in the table's folder with relative names: the report then names no machine path
+    r = subprocess.run([os.path.abspath(analyze), "-analyze_fit", os.path.basename(src), "-o", "fit.json"], cwd=out_dir, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"tumbler-analyze -analyze_fit failed: {r.stdout[-1500:]}")
     with open(out) as f:

@@ -37,7 +37,7 @@ one() { # name case rpm revs
   fi
   mkdir -p "$here/runs"
   cp "$d/timeseries.csv" "$here/runs/$1_rpm$3.csv"
-  cp "$d/summary.json" "$here/runs/$1_rpm$3.json"
+  sed "s|$root/||g" "$d/summary.json" > "$here/runs/$1_rpm$3.json"   # no machine path in the committed copy
 }
 if [ "$mode" != plot ]; then
   [ -x "$exe" ] || { echo "build tumbler first ($exe)" >&2; exit 2; }
