@@ -80,7 +80,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   derived_.steps_per_collision = derived_.collision_time / p.dt;
   TUMBLER_CHECK_INPUT(derived_.steps_per_collision >= p.min_steps_per_collision,
                       "-dem_dt = %g s is too large: the Hertz collision time of the stiffest pair (%s) at the largest expected impact speed %.3g m/s is %.4g s, "
-                      "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or -contact_young",
+                      "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or the moduli (-contact_young, -species_young, -wall_young)",
                       p.dt, worst_name.c_str(), derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
   const double wall_speed = std::max(std::fabs(drum.omega()) * drum.radius, 1e-3);
   for (size_t k = 0; k < derived_.pairs.size(); ++k) {
