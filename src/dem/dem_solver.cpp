@@ -532,9 +532,10 @@ PetscErrorCode DemSolver::rebuild()
 {
   SwarmView s;
   PetscFunctionBeginUser;
-  // a grain that left the drum or is not finite would wreck the cell binning (a bed gone
-  // unstable between two monitor rows): stop here, naming it (O(n), once per rebuild)
-  PetscCall(check_state(steps_));
+  // a grain that is not finite or flew far off would wreck the cell binning (a bed gone
+  // unstable between two monitor rows): stop here, naming it (O(n), once per rebuild; the
+  // monitor rows check the drum itself, check_state())
+  PetscCall(check_state(steps_, 10.0));
   PetscCall(log.migrate.begin());
   PetscCall(pack_history()); // reads the ghosts' ids: before they are dropped
   PetscCall(DMSwarmSetLocalSizes(sw_, n_local_, 1024)); // drop the ghosts
@@ -647,7 +648,7 @@ PetscErrorCode DemSolver::max_overlap(double *ratio, std::int64_t *where) const
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode DemSolver::check_state(PetscInt64 step) const
+PetscErrorCode DemSolver::check_state(PetscInt64 step, double reach) const
 {
   SwarmView s;
   PetscFunctionBeginUser;
@@ -656,7 +657,8 @@ PetscErrorCode DemSolver::check_state(PetscInt64 step) const
   for (PetscInt i = 0; i < n_local_ && bad < 0; ++i) {
     const double dx = s.x[3 * i] - drum_.cx, dy = s.x[3 * i + 1] - drum_.cy, z = s.x[3 * i + 2];
     bool ok = std::isfinite(dx) && std::isfinite(dy) && std::isfinite(z) && std::isfinite(s.v[3 * i]) && std::isfinite(s.v[3 * i + 1]) && std::isfinite(s.v[3 * i + 2]);
-    ok      = ok && dx * dx + dy * dy <= drum_.radius * drum_.radius && z >= -s.radius[i] && z <= drum_.length + s.radius[i];
+    const double R = reach * drum_.radius, pad = (reach - 1.0) * drum_.length + s.radius[i];
+    ok = ok && dx * dx + dy * dy <= R * R && z >= -pad && z <= drum_.length + pad;
     if (!ok) bad = i;
   }
   char msg[512] = "";

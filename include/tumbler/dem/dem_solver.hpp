@@ -96,9 +96,10 @@ public:
   PetscErrorCode kinetic_energy(double *ke) const;
   /// Largest overlap over the contacts divided by the smaller diameter, and the grain where.
   PetscErrorCode max_overlap(double *ratio, std::int64_t *where) const;
-  /// Checks that every local grain is finite and inside the drum (grown by one radius);
-  /// on failure names the grain, its position and the step.
-  PetscErrorCode check_state(PetscInt64 step) const;
+  /// Checks that every local grain is finite and inside the drum (its caps moved out by one
+  /// radius), or with @p reach > 1 inside the drum scaled by reach about its axis and mid-plane
+  /// (the rebuild's check that binning is safe); on failure names the grain, its position and the step.
+  PetscErrorCode check_state(PetscInt64 step, double reach = 1.0) const;
 
   DM        swarm() const { return sw_; }
   PetscInt  local_count() const { return n_local_; }
