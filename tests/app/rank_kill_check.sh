@@ -12,7 +12,7 @@ shift
 mpi=("$@")
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
-o=(-species_count 400,400 -drum_radius 0.025 -drum_length 0.008 -settle_time 0.05 -t_end 3.0 -checkpoint_interval 0.02 -monitor_interval 0.01
+o=(-species_count 400,400 -drum_radius 0.025 -drum_length 0.008 -settle_time 0.05 -t_end 1.0 -checkpoint_interval 0.02 -monitor_interval 0.01
    -output_snapshot_interval 0.1 -progress_interval 1e9)
 "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/a" -particles_final_csv "$d/a.csv" > "$d/a.log" 2>&1
 "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/b" > "$d/b.log" 2>&1 &

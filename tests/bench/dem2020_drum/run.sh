@@ -7,6 +7,7 @@
 # two steps. Resumable: each run continues from its last checkpoint (written every 0.1 s), so
 # the study may span sittings; repeat the command.
 #   bash tests/bench/dem2020_drum/run.sh RUN_DIR [BED_CSV]      RANKS=2 (default), STEPS="2.5e-6 1.25e-6"
+#   COLLECT_ONLY=1 bash tests/bench/dem2020_drum/run.sh RUN_DIR  the tables of what the runs have so far
 # Writes tests/bench/dem2020_drum/zones_dt*.csv, compare.md and the runs' summary (no machine paths).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -17,11 +18,12 @@ ranks=${RANKS:-2}
 steps=${STEPS:-2.5e-6 1.25e-6}
 bin=${EXE_DIR:-$root/build}
 mkdir -p "$run_dir"
+if [ -n "${COLLECT_ONLY:-}" ]; then steps_run=""; else steps_run=$steps; fi
 # a copy of the executables (the checkout may be rebuilt while this runs)
-for f in tumbler tumbler-analyze libtumbler.so; do cp "$bin/$f" "$run_dir/$f.new" && mv -f "$run_dir/$f.new" "$run_dir/$f"; done
+[ -z "${COLLECT_ONLY:-}" ] || [ ! -x "$run_dir/tumbler" ] && for f in tumbler tumbler-analyze libtumbler.so; do cp "$bin/$f" "$run_dir/$f.new" && mv -f "$run_dir/$f.new" "$run_dir/$f"; done
 export LD_LIBRARY_PATH=$run_dir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 MPI="mpiexec --allow-run-as-root -n $ranks"
-for dt in $steps; do
+for dt in $steps_run; do
   d=$run_dir/dt$dt
   mkdir -p "$d"
   if [ -f "$d/done" ]; then echo "dt $dt: done"; continue; fi
