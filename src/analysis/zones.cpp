@@ -60,16 +60,4 @@ PetscErrorCode parse_zones(const char *option, const std::string &text, std::vec
   PetscFunctionReturn(0);
 }
 
-void count_in_zones(const io::ParticleTable &t, const DrumGeometry &d, const std::vector<Zone> &zones, int nspecies, double *counts)
-{
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const int s = t.species[i];
-    if (s < 0 || s >= nspecies)
-      continue;
-    for (std::size_t z = 0; z < zones.size(); ++z)
-      if (zones[z].contains(d, &t.x[3 * i]))
-        counts[z * nspecies + s] += 1.0;
-  }
-}
-
 } // namespace tumbler::analysis

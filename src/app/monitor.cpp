@@ -47,9 +47,7 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
     if (x[2] >= W - layer_) bins_[2].add(x, tracer, sp);
   }
   row->zone_counts.assign(r_.zones.size() * (size_t)nspecies_, 0);
-  for (PetscInt i = 0; i < n && !r_.zones.empty(); ++i)
-    for (size_t z = 0; z < r_.zones.size(); ++z)
-      if (r_.zones[z].contains(r_.drum, s.x + 3 * i)) ++row->zone_counts[z * nspecies_ + s.species[i]];
+  analysis::count_in_zones(s.x, s.species, (size_t)n, r_.drum, r_.zones, nspecies_, row->zone_counts.data());
   analysis::ContactCounts cc;
   const auto             &P = dem.pairs();
   for (size_t k = 0; k < P.size(); ++k) {

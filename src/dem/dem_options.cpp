@@ -75,12 +75,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
     if (set) *out = buf;
     return 0;
   };
-  PetscCall(PetscOptionsString("-species_density", options::help("grain density per species, comma separated", "kg/m3").c_str(), "", rho_s.c_str(), buf, sizeof buf, &set));
-  if (set) rho_s = buf;
-  PetscCall(PetscOptionsString("-species_diameter", options::help("grain diameter per species", "m").c_str(), "", diam_s.c_str(), buf, sizeof buf, &set));
-  if (set) diam_s = buf;
-  PetscCall(PetscOptionsString("-species_count", options::help("grains per species", "-").c_str(), "", count_s.c_str(), buf, sizeof buf, &set));
-  if (set) count_s = buf;
+  PetscCall(read_list("-species_density", "grain density per species, comma separated", "kg/m3", &rho_s));
+  PetscCall(read_list("-species_diameter", "grain diameter per species", "m", &diam_s));
+  PetscCall(read_list("-species_count", "grains per species", "-", &count_s));
   PetscCall(PetscOptionsReal("-contact_young", options::help("Young's modulus E of every species (and of the walls, unless -wall_young)", "Pa").c_str(), "", p->material.young, &p->material.young, nullptr));
   PetscCall(PetscOptionsReal("-contact_poisson", options::help("Poisson's ratio of every species (and of the walls, unless -wall_poisson)", "-").c_str(), "", p->material.poisson, &p->material.poisson, nullptr));
   PetscCall(read_list("-species_young", "Young's modulus per species (default: -contact_young)", "Pa", &young_s));

@@ -275,6 +275,18 @@ std::string bytes_of(const double *v, std::size_t n)
   return std::string(reinterpret_cast<const char *>(v), n * sizeof(double)); // the file is little-endian, as this machine
 }
 
+// Rank 0 moves the checkpoint's scalar 1/3 by one ulp (collective); true on every rank if it was found once.
+bool nudge_scalar(const std::string &path, int rank)
+{
+  int ok = 1;
+  if (rank == 0) {
+    const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
+    ok             = replace_once(path, bytes_of(&t, 1), bytes_of(&u, 1));
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  return ok != 0;
+}
+
 } // namespace
 
 TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[unit][mpi][io]")
@@ -362,13 +374,7 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
       CHECK(r.verified());
     }
     MPI_Barrier(PETSC_COMM_WORLD);
-    int ok = 1;
-    if (rank == 0) {
-      const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
-      ok             = replace_once(p, bytes_of(&t, 1), bytes_of(&u, 1));
-    }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-    REQUIRE(ok);
+    REQUIRE(nudge_scalar(p, rank));
     CheckpointReader r;
     err.clear();
     CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
@@ -388,13 +394,7 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
   SECTION("a changed scalar")
   {
     write_fresh();
-    int ok = 1;
-    if (rank == 0) {
-      const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
-      ok             = replace_once(p, bytes_of(&t, 1), bytes_of(&u, 1));
-    }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
-    REQUIRE(ok);
+    REQUIRE(nudge_scalar(p, rank));
     CheckpointReader r;
     err.clear();
     CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);

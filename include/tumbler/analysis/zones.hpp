@@ -28,7 +28,26 @@ struct Zone {
 /// Parses the -analysis_zones text; errors name the option, the entry and the expected form.
 PetscErrorCode parse_zones(const char *option, const std::string &text, std::vector<Zone> *zones);
 
-/// counts[z * nspecies + s] += grains of species s in zone z (species outside [0, nspecies) are skipped).
-void count_in_zones(const io::ParticleTable &t, const DrumGeometry &d, const std::vector<Zone> &zones, int nspecies, double *counts);
+/// counts[z * nspecies + s] += grains of species s in zone z, over @p n grains at x (3 per grain)
+/// of the given species (species outside [0, nspecies) are skipped). One loop for the solver's
+/// monitor (swarm fields) and tumbler-analyze (tables).
+template <class Species, class Count>
+void count_in_zones(const double *x, const Species *species, std::size_t n, const DrumGeometry &d, const std::vector<Zone> &zones, int nspecies, Count *counts)
+{
+  for (std::size_t i = 0; i < n && !zones.empty(); ++i) {
+    const int s = (int)species[i];
+    if (s < 0 || s >= nspecies)
+      continue;
+    for (std::size_t z = 0; z < zones.size(); ++z)
+      if (zones[z].contains(d, x + 3 * i))
+        counts[z * nspecies + s] += 1;
+  }
+}
+
+/// The same over a particle table.
+inline void count_in_zones(const io::ParticleTable &t, const DrumGeometry &d, const std::vector<Zone> &zones, int nspecies, double *counts)
+{
+  count_in_zones(t.x.data(), t.species.data(), t.size(), d, zones, nspecies, counts);
+}
 
 } // namespace tumbler::analysis
