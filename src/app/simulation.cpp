@@ -171,6 +171,9 @@ PetscErrorCode Simulation::run()
   if (step_ == 0) {
     PetscCall(monitor_row());
     if (snapshot_every_) PetscCall(write_snapshot());
+  } else {
+    // a restarted run: the progress line shows the restarted state's M until the first row
+    PetscCall(monitor_.measure(dem_, &last_));
   }
   const double   run_t0 = now();
   const PetscInt64 step0 = step_;
