@@ -280,7 +280,7 @@ PetscErrorCode Simulation::write_summary()
     j.field("impact_speed", d.impact_speed).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
     j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
-    j.field("stiffest_pair", d.pair_name(d.stiffest)).field("history_slots", (std::int64_t)dem_.params().history_slots);
+    j.field("stiffest_pair", d.pair_name(d.stiffest));
     j.key("contact_pairs").begin_array();
     for (size_t k = 0; k < d.pairs.size(); ++k) {
       const auto &e = d.pairs[k];

@@ -1,4 +1,5 @@
-// The DEM's part of a checkpoint: every swarm field of the local grains, bit for bit.
+// The DEM's part of a checkpoint: every swarm field of the local grains and their contact
+// history, bit for bit.
 #include "tumbler/config/error.hpp"
 #include "tumbler/config/options.hpp"
 #include "tumbler/dem/dem_solver.hpp"
@@ -16,7 +17,7 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
   PetscFunctionBeginUser;
   PetscCall(pack_history());
   PetscCall(swarm_get_view(sw_, &s));
-  const PetscInt n = n_local_, K = p_.history_slots;
+  const PetscInt n = n_local_;
   PetscCall(w->add_array("dem_id", s.id, n, 1));
   PetscCall(w->add_array("dem_species", (const std::int32_t *)s.species, n, 1));
   PetscCall(w->add_array("dem_radius", s.radius, n, 1));
@@ -27,9 +28,10 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
   PetscCall(w->add_array("dem_force", s.f, n, 3));
   PetscCall(w->add_array("dem_torque", s.t, n, 3));
   PetscCall(w->add_array("dem_wall_history", s.wall_history, n, 9));
-  PetscCall(w->add_array("dem_history_count", (const std::int32_t *)s.history_count, n, 1));
-  PetscCall(w->add_array("dem_history_partner", s.history_partner, n, K));
-  PetscCall(w->add_array("dem_history_stretch", s.history_stretch, n, 3 * K));
+  // the contact history: entries per grain, then each grain's entries in grain order
+  PetscCall(w->add_array("dem_history_count", history_.counts(), 1));
+  PetscCall(w->add_array("dem_history_partner", history_.partners(), 1));
+  PetscCall(w->add_array("dem_history_stretch", history_.stretches(), 3));
   PetscCall(swarm_restore_view(sw_, &s));
   for (const auto &ef : p_.extra_fields) {
     double *e;
@@ -37,11 +39,46 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
     PetscCall(w->add_array("dem_extra_" + ef.first, e, n, ef.second));
     PetscCall(DMSwarmRestoreField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
   }
-  PetscCall(w->add_attribute("dem_history_slots", (std::int64_t)K));
   PetscCall(w->add_attribute("dem_slab_cells", options::format_list(lx_)));
   PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
   PetscCall(w->add_attribute("dem_scene", scene_text()));
   request_rebuild();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DemSolver::read_history(const io::CheckpointReader &r, std::vector<std::int32_t> &count, std::vector<std::int64_t> *partner,
+                                       std::vector<double> *stretch) const
+{
+  PetscFunctionBeginUser;
+  if (r.has_attribute("dem_history_slots")) {
+    // written before the store had entries: K slots per grain, the first count of them used
+    std::int64_t        K = 0;
+    std::vector<std::int64_t> p;
+    std::vector<double> s;
+    PetscCall(r.read_attribute("dem_history_slots", &K));
+    PetscCall(r.read_array("dem_history_partner", &p));
+    PetscCall(r.read_array("dem_history_stretch", &s));
+    TUMBLER_CHECK_INPUT(K > 0 && p.size() == count.size() * (size_t)K && s.size() == 3 * p.size(), "-restart: the checkpoint's history slots (%lld per grain) do not match its grains",
+                        (long long)K);
+    partner->clear();
+    stretch->clear();
+    for (size_t i = 0; i < count.size(); ++i) {
+      TUMBLER_CHECK_INPUT(count[i] >= 0 && count[i] <= K, "-restart: the checkpoint's grain row %zu uses %d of %lld history slots: the file is damaged", i, count[i], (long long)K);
+      partner->insert(partner->end(), p.begin() + K * i, p.begin() + K * i + count[i]);
+      stretch->insert(stretch->end(), s.begin() + 3 * K * i, s.begin() + 3 * (K * i + count[i]));
+    }
+    PetscFunctionReturn(0);
+  }
+  // entries in grain order: this rank's grains' entries start after those of the ranks before
+  std::int64_t mine = 0, first = 0;
+  for (auto c : count) {
+    TUMBLER_CHECK_INPUT(c >= 0, "-restart: the checkpoint has a negative contact-history count: the file is damaged");
+    mine += c;
+  }
+  PetscCallMPI(MPI_Exscan(&mine, &first, 1, MPI_INT64_T, MPI_SUM, comm_));
+  if (rank_ == 0) first = 0;
+  PetscCall(r.read_array_rows("dem_history_partner", first, mine, partner));
+  PetscCall(r.read_array_rows("dem_history_stretch", first, mine, stretch));
   PetscFunctionReturn(0);
 }
 
@@ -60,12 +97,9 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   std::vector<std::int64_t> id, partner;
   std::vector<std::int32_t> species, count;
   std::vector<double>       radius, mass, x, v, w, f, t, wh, stretch;
-  std::int64_t              K = 0, rebuilds = 0;
+  std::int64_t              rebuilds = 0;
   std::string               slabs;
   PetscFunctionBeginUser;
-  PetscCall(r.read_attribute("dem_history_slots", &K));
-  TUMBLER_CHECK_INPUT(K == p_.history_slots, "-restart: the checkpoint has %lld history slots per grain but -dem_history_slots is %" PetscInt_FMT, (long long)K,
-                      p_.history_slots);
   PetscCall(r.read_array("dem_id", &id));
   PetscCall(r.read_array("dem_species", &species));
   PetscCall(r.read_array("dem_radius", &radius));
@@ -77,8 +111,7 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   PetscCall(r.read_array("dem_torque", &t));
   PetscCall(r.read_array("dem_wall_history", &wh));
   PetscCall(r.read_array("dem_history_count", &count));
-  PetscCall(r.read_array("dem_history_partner", &partner));
-  PetscCall(r.read_array("dem_history_stretch", &stretch));
+  PetscCall(read_history(r, count, &partner, &stretch));
   PetscCall(r.read_attribute("dem_rebuilds", &rebuilds));
   PetscCall(r.read_attribute("dem_slab_cells", &slabs));
   if (r.has_attribute("dem_scene")) { // checkpoints before it have none
@@ -109,9 +142,6 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   copy(s.f, f.data(), 3 * sizeof(double));
   copy(s.t, t.data(), 3 * sizeof(double));
   copy(s.wall_history, wh.data(), 9 * sizeof(double));
-  copy(s.history_count, count.data(), sizeof(PetscInt));
-  copy(s.history_partner, partner.data(), K * sizeof(std::int64_t));
-  copy(s.history_stretch, stretch.data(), 3 * K * sizeof(double));
   PetscCall(swarm_restore_view(sw_, &s));
   // the per-grain fields a model adds (added mass: the grain's last fluid reads) must be there, and
   // ones this run does not use are said, not silently dropped
@@ -141,7 +171,9 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   n_local_  = n;
   rebuilds_ = rebuilds;
   pairs_    = PairList{};
-  history_in_slots_ = true;
+  TUMBLER_CHECK_INPUT(count.size() == (size_t)n && history_.assign(count, std::move(partner), std::move(stretch)),
+                      "-restart: the checkpoint's contact history does not match its grains (%zu counts for %lld grains): the file is damaged", count.size(), (long long)n);
+  history_packed_ = true;
   request_rebuild();
   PetscFunctionReturn(0);
 }

@@ -100,7 +100,6 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(PetscOptionsReal("-dem_dt", options::help("DEM time step", "s").c_str(), "", p->dt, &p->dt, nullptr));
   PetscCall(PetscOptionsReal("-dem_skin", options::help("Verlet skin of the neighbour list", "m").c_str(), "", p->skin, &p->skin, nullptr));
   PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
-  PetscCall(PetscOptionsInt("-dem_history_slots", "contact-history slots per grain, 0 = sized from the species' diameters [-]", "", p->history_slots, &p->history_slots, nullptr));
   PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "rebalance when the largest rank holds this times the mean grain count [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
   PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
   PetscOptionsEnd();
@@ -151,7 +150,6 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(check_range("-dem_min_steps_per_collision", p->min_steps_per_collision, Range::positive(), "-"));
   PetscCall(check_range("-dem_rebalance_tolerance", p->rebalance_tolerance, {1.0, 1e300, false, false}, "-"));
   PetscCall(options::check_int_range("-dem_sort_every", p->sort_every, 1, 1000000000));
-  if (p->history_slots != 0) PetscCall(options::check_int_range("-dem_history_slots", p->history_slots, 4, 1024));
   TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
   p->damping_discrete = calib == "discrete";
   PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));

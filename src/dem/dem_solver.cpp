@@ -2,7 +2,6 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/dem/collision_time.hpp"
 #include "tumbler/dem/drum_walls.hpp"
-#include "tumbler/dem/history_capacity.hpp"
 
 #include <petsc/private/dmswarmimpl.h>
 
@@ -29,7 +28,6 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
                         drum.radius, drum.length);
 
   // --- physics checks before any work ---------------------------------------------------
-  if (p_.history_slots == 0) p_.history_slots = history_slots_for(p.species);
   table_ = contact_table(p);
   const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
   // a grain can at most fall across the drum, or be hit by the wall at twice its speed
@@ -131,7 +129,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(DMSwarmSetType(sw_, DMSWARM_PIC));
   PetscCall(create_cell_dm(lx));
   PetscCall(DMSwarmInitializeFieldRegister(sw_));
-  PetscCall(swarm_register_fields(sw_, p_.history_slots));
+  PetscCall(swarm_register_fields(sw_));
   for (const auto &ef : p.extra_fields) PetscCall(DMSwarmRegisterPetscDatatypeField(sw_, ef.first.c_str(), ef.second, PETSC_REAL));
   PetscCall(DMSwarmFinalizeFieldRegister(sw_));
   PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
@@ -148,10 +146,11 @@ PetscErrorCode DemSolver::create_cell_dm(const std::vector<PetscInt> &lx)
 {
   PetscFunctionBeginUser;
   if (da_) PetscCall(DMDestroy(&da_));
-  const PetscInt my = std::max<PetscInt>(1, (PetscInt)std::floor(2.0 * drum_.radius / cut_)); // y, z: not decomposed
-  const PetscInt mz = std::max<PetscInt>(1, (PetscInt)std::floor(drum_.length / cut_));
-  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, mx_, my, mz, size_, 1, 1, 1, 1, lx.data(), nullptr, nullptr,
-                         &da_));
+  // The swarm's cell DM records the slab layout: mx_ columns of cells along x, split over the
+  // ranks by lx. y and z are not decomposed and the grains are not located in it (migration is
+  // by the rank field), so one cell spans them: a grid of the drum's volume in cut-sized cells
+  // cost about 300 B per grain in coordinates and scatters for nothing.
+  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, mx_, 1, 1, size_, 1, 1, 1, 1, lx.data(), nullptr, nullptr, &da_));
   PetscCall(DMSetUp(da_));
   PetscCall(DMDASetUniformCoordinates(da_, drum_.cx - drum_.radius, drum_.cx + drum_.radius, drum_.cy - drum_.radius, drum_.cy + drum_.radius, 0.0, drum_.length));
   PetscCall(DMSwarmSetCellDM(sw_, da_));
@@ -194,7 +193,6 @@ PetscErrorCode DemSolver::add(const io::ParticleTable &t)
   PetscCheck(n0 == n_local_, comm_, PETSC_ERR_ARG_WRONGSTATE, "add() after ghosts were built");
   PetscCall(DMSwarmAddNPoints(sw_, (PetscInt)t.size()));
   PetscCall(swarm_get_view(sw_, &s));
-  const PetscInt K = p_.history_slots;
   for (size_t k = 0; k < t.size(); ++k) {
     const PetscInt i = n0 + (PetscInt)k;
     PetscCheck(t.species[k] >= 0 && t.species[k] < (int)p_.species.size(), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
@@ -203,7 +201,6 @@ PetscErrorCode DemSolver::add(const io::ParticleTable &t)
     s.species[i]       = t.species[k];
     s.radius[i]        = t.radius[k];
     s.mass[i]          = grain_mass(p_.species[t.species[k]].density, t.radius[k]);
-    s.history_count[i] = 0;
     for (int d = 0; d < 3; ++d) {
       s.x[3 * i + d]     = t.x[3 * k + d];
       s.v[3 * i + d]     = t.v[3 * k + d];
@@ -213,11 +210,10 @@ PetscErrorCode DemSolver::add(const io::ParticleTable &t)
       s.x_ref[3 * i + d] = t.x[3 * k + d];
     }
     std::fill(s.wall_history + 9 * i, s.wall_history + 9 * i + 9, 0.0);
-    std::fill(s.history_partner + K * i, s.history_partner + K * (i + 1), -1);
-    std::fill(s.history_stretch + 3 * K * i, s.history_stretch + 3 * K * (i + 1), 0.0);
   }
   PetscCall(swarm_restore_view(sw_, &s));
   n_local_ += (PetscInt)t.size();
+  if (history_packed_) history_.append((PetscInt)t.size()); // the store is the record (after read_state)
   force_rebuild_ = true;
   PetscFunctionReturn(0);
 }
@@ -399,44 +395,11 @@ PetscErrorCode DemSolver::pack_history()
 {
   SwarmView s;
   PetscFunctionBeginUser;
-  if (history_in_slots_) PetscFunctionReturn(0); // restored from a checkpoint: the slots are the record
+  if (history_packed_) PetscFunctionReturn(0); // packed already, or restored from a checkpoint: the store is the record
   PetscCall(swarm_get_view(sw_, &s));
-  const PetscInt K = p_.history_slots;
-  for (PetscInt i = 0; i < n_local_; ++i) s.history_count[i] = 0;
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const double *h = pairs_.stretch.data() + 3 * k;
-    if (h[0] == 0.0 && h[1] == 0.0 && h[2] == 0.0) continue;
-    const int ends[2] = {pairs_.a[k], pairs_.b[k]};
-    for (int e = 0; e < 2; ++e) {
-      const int i = ends[e], j = ends[1 - e];
-      if (i >= n_local_) continue;
-      PetscInt &c = s.history_count[i];
-      PetscCheck(c < K, PETSC_COMM_SELF, PETSC_ERR_PLIB,
-                 "grain %lld touches more than %" PetscInt_FMT " grains at once, more than its size allows (history_capacity.hpp): the overlaps must be huge (unstable run?), or give -dem_history_slots",
-                 (long long)s.id[i], K);
-      s.history_partner[K * i + c] = s.id[j];
-      std::memcpy(s.history_stretch + 3 * (K * i + c), h, 3 * sizeof(double));
-      ++c;
-    }
-  }
+  history_.pack(pairs_, s.id, n_local_);
   PetscCall(swarm_restore_view(sw_, &s));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode DemSolver::unpack_history(const SwarmView &s)
-{
-  PetscFunctionBeginUser;
-  const PetscInt K = p_.history_slots;
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const int a = pairs_.a[k], b = pairs_.b[k];
-    const int i = a < n_local_ ? a : b, j = i == a ? b : a;
-    const std::int64_t want = s.id[j];
-    for (PetscInt c = 0; c < s.history_count[i]; ++c)
-      if (s.history_partner[K * i + c] == want) {
-        std::memcpy(pairs_.stretch.data() + 3 * k, s.history_stretch + 3 * (K * i + c), 3 * sizeof(double));
-        break;
-      }
-  }
+  history_packed_ = true;
   PetscFunctionReturn(0);
 }
 
@@ -494,6 +457,8 @@ PetscErrorCode DemSolver::sort_local()
   std::vector<PetscInt> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
   std::sort(perm.begin(), perm.end(), [&](PetscInt a, PetscInt b) { return key[a] < key[b]; });
+  PetscCheck(history_packed_, PETSC_COMM_SELF, PETSC_ERR_PLIB, "sort_local() with the contact history still in the pairs");
+  history_.permute(perm);
   // note: the grid's origin is the grains' bounding box, so the order depends only on the grains
   std::vector<char> tmp;
   auto              apply = [&](void *base, size_t rec) {
@@ -503,7 +468,6 @@ PetscErrorCode DemSolver::sort_local()
     for (PetscInt i = 0; i < n; ++i) std::memcpy(tmp.data() + rec * i, src + rec * perm[i], rec);
     std::memcpy(src, tmp.data(), rec * n);
   };
-  const size_t K = p_.history_slots;
   apply(s.id, sizeof(std::int64_t));
   apply(s.species, sizeof(PetscInt));
   apply(s.radius, sizeof(double));
@@ -515,9 +479,6 @@ PetscErrorCode DemSolver::sort_local()
   apply(s.t, 3 * sizeof(double));
   apply(s.x_ref, 3 * sizeof(double));
   apply(s.wall_history, 9 * sizeof(double));
-  apply(s.history_count, sizeof(PetscInt));
-  apply(s.history_partner, K * sizeof(std::int64_t));
-  apply(s.history_stretch, 3 * K * sizeof(double));
   for (const auto &ef : p_.extra_fields) {
     double *e;
     PetscCall(DMSwarmGetField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
@@ -551,10 +512,17 @@ PetscErrorCode DemSolver::rebuild()
       const int r   = (int)(std::upper_bound(bounds.begin(), bounds.end(), x[3 * i]) - bounds.begin()) - 1;
       rank_field[i] = std::min(size_ - 1, std::max(0, r));
     }
+    std::int64_t *ticket;
+    PetscCall(DMSwarmGetField(sw_, field::history_ticket, nullptr, nullptr, (void **)&ticket));
+    PetscCall(history_.send_migrating(comm_, rank_field, n_local_, ticket));
+    PetscCall(DMSwarmRestoreField(sw_, field::history_ticket, nullptr, nullptr, (void **)&ticket));
     PetscCall(DMSwarmRestoreField(sw_, DMSwarmPICField_coor, nullptr, nullptr, (void **)&x));
     PetscCall(DMSwarmRestoreField(sw_, DMSwarmField_rank, nullptr, nullptr, (void **)&rank_field));
     PetscCall(DMSwarmMigrate(sw_, PETSC_TRUE));
     PetscCall(DMSwarmGetLocalSize(sw_, &n_local_));
+    PetscCall(DMSwarmGetField(sw_, field::history_ticket, nullptr, nullptr, (void **)&ticket));
+    PetscCall(history_.receive_migrated(ticket, n_local_));
+    PetscCall(DMSwarmRestoreField(sw_, field::history_ticket, nullptr, nullptr, (void **)&ticket));
   }
   if (rebuilds_ % p_.sort_every == 0) PetscCall(sort_local()); // the counter is checkpointed: restarts sort alike
   PetscCall(log.migrate.end());
@@ -576,7 +544,6 @@ PetscErrorCode DemSolver::rebuild()
       std::memcpy(s.x + 3 * i, recv[k].x, 3 * sizeof(double));
       std::memcpy(s.v + 3 * i, recv[k].v, 3 * sizeof(double));
       std::memcpy(s.w + 3 * i, recv[k].w, 3 * sizeof(double));
-      s.history_count[i] = 0;
     }
     PetscCall(swarm_restore_view(sw_, &s));
   }
@@ -585,8 +552,8 @@ PetscErrorCode DemSolver::rebuild()
   PetscCall(log.neighbor.begin());
   PetscCall(swarm_get_view(sw_, &s));
   build_pairs(s.x, s.radius, s.id, n_local_, s.n, p_.skin, p_.max_radius(), grid_, &pairs_);
-  PetscCall(unpack_history(s));
-  history_in_slots_ = false;
+  history_.unpack(s.id, n_local_, &pairs_);
+  history_packed_ = false;
   std::memcpy(s.x_ref, s.x, 3 * sizeof(double) * n_local_);
   PetscCall(swarm_restore_view(sw_, &s));
   PetscCall(log.neighbor.end());

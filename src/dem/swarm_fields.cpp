@@ -2,7 +2,7 @@
 
 namespace tumbler::dem {
 
-PetscErrorCode swarm_register_fields(DM sw, PetscInt K)
+PetscErrorCode swarm_register_fields(DM sw)
 {
   PetscFunctionBeginUser;
   PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::id, 1, PETSC_INT64));
@@ -15,9 +15,7 @@ PetscErrorCode swarm_register_fields(DM sw, PetscInt K)
   PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::torque, 3, PETSC_REAL));
   PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::x_ref, 3, PETSC_REAL));
   PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::wall_history, 9, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::history_count, 1, PETSC_INT));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::history_partner, K, PETSC_INT64));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::history_stretch, 3 * K, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(sw, field::history_ticket, 1, PETSC_INT64));
   PetscFunctionReturn(0);
 }
 
@@ -45,9 +43,6 @@ PetscErrorCode swarm_get_view(DM sw, SwarmView *v)
   PetscCall(get(sw, field::torque, &v->t));
   PetscCall(get(sw, field::x_ref, &v->x_ref));
   PetscCall(get(sw, field::wall_history, &v->wall_history));
-  PetscCall(get(sw, field::history_count, &v->history_count));
-  PetscCall(get(sw, field::history_partner, &v->history_partner));
-  PetscCall(get(sw, field::history_stretch, &v->history_stretch));
   PetscFunctionReturn(0);
 }
 
@@ -65,9 +60,6 @@ PetscErrorCode swarm_restore_view(DM sw, SwarmView *v)
   PetscCall(put(sw, field::torque, &v->t));
   PetscCall(put(sw, field::x_ref, &v->x_ref));
   PetscCall(put(sw, field::wall_history, &v->wall_history));
-  PetscCall(put(sw, field::history_count, &v->history_count));
-  PetscCall(put(sw, field::history_partner, &v->history_partner));
-  PetscCall(put(sw, field::history_stretch, &v->history_stretch));
   PetscFunctionReturn(0);
 }
 

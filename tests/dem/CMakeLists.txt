@@ -10,3 +10,5 @@ tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 2 LABELS verification M
 tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_damping_calibration SOURCES test_damping_calibration.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_materials SOURCES test_materials.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp LABELS unit MODULES config io dem)
+tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp RANKS 2 MODULES config io dem)

@@ -13,7 +13,6 @@
 // Delta v_t (the impulse of the capped force is mu times the normal impulse step by step).
 #include "dem_test_util.hpp"
 #include "tumbler/dem/contact_table.hpp"
-#include "tumbler/dem/history_capacity.hpp"
 
 #include <cstdio>
 
@@ -196,20 +195,4 @@ TEST_CASE("sliding impacts take the tangential impulse of the pair's and the wal
     std::printf("pair %d-%d: Delta v_t / v_n = %.4f, mu (1 + e) = %.4f\n", ab[0], ab[1], c.dvt_over_vn, want);
     CHECK(c.dvt_over_vn == Approx(want).epsilon(0.02));
   }
-}
-
-TEST_CASE("history slots are sized from the species' diameters", "[unit][dem]")
-{
-  using tumbler::dem::history_slots_for;
-  using tumbler::dem::touching_bound;
-  // equal spheres: the kissing number is 12, the cap-packing bound a little above it
-  CHECK(touching_bound(1.0, 1.0) > 12.0);
-  CHECK(touching_bound(1.0, 1.0) < 14.0);
-  // a grain twice its neighbours' size: far more than 16 can touch it
-  CHECK(touching_bound(2.0, 1.0) > 24.0);
-  // many small grains on a large one: the bound tends to the hexagonal covering of its surface
-  const double R = 100.0, r = 1.0;
-  CHECK(touching_bound(R, r) == Approx(M_PI / (2 * std::sqrt(3.0)) * 4 * (R + r) * (R + r) / (r * r)).epsilon(0.01));
-  CHECK(history_slots_for({{2500, 2e-3, 0}, {1382, 2e-3, 0}}) == 16); // mono-sized: unchanged layout
-  CHECK(history_slots_for({{2500, 2e-3, 0}, {2000, 4e-3, 0}}) >= 32);
 }

@@ -35,9 +35,6 @@ struct DemParams {
   double               gravity[3] = {0.0, -9.81, 0.0}; ///< [m/s2]
   /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
   double               min_steps_per_collision = 3.5;
-  /// contact-history slots per grain (partners remembered across rebuilds); 0 = sized at set-up
-  /// from the species' diameters (history_slots_for())
-  PetscInt             history_slots = 0;
   PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
   double               rebalance_tolerance = 1.05; ///< rebalance when max/mean local count exceeds this
   /// Extra real per-grain fields (name, components) kept for another module (the fluid

@@ -11,6 +11,7 @@
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
+#include "tumbler/dem/contact_history.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/contact_table.hpp"
 #include "tumbler/dem/dem_params.hpp"
@@ -87,7 +88,7 @@ public:
   /// A force added to every local grain after the contacts of each step (nullptr: none).
   /// The solver does not own it.
   void set_grain_force(GrainForce *f) { grain_force_ = f; }
-  /// Writes the pair contact history into the grains' history slots (before output of the swarm).
+  /// Moves the pair contact history into the store that carries it across a rebuild (before a checkpoint).
   PetscErrorCode pack_history();
 
   /// Local grains as a table (ghosts excluded).
@@ -130,7 +131,8 @@ private:
   PetscErrorCode rebalance();
   double         slab_edge(int r) const; ///< lower x edge of rank r's slab (r = size: the upper edge of the last)
   PetscErrorCode sort_local();
-  PetscErrorCode unpack_history(const SwarmView &s);
+  /// The checkpoint's contact history of this rank's grains (count: entries per grain, read already).
+  PetscErrorCode read_history(const io::CheckpointReader &r, std::vector<std::int32_t> &count, std::vector<std::int64_t> *partner, std::vector<double> *stretch) const;
   std::string    scene_text() const; ///< drum and species, stored in checkpoints and compared on restart
 
   MPI_Comm              comm_ = MPI_COMM_NULL;
@@ -148,7 +150,8 @@ private:
   CellGrid              grid_;
   SlabGhosts            ghosts_;
   bool                  force_rebuild_ = true;
-  bool                  history_in_slots_ = false; ///< slots hold the history (after add/read_state), not pairs_
+  ContactHistory        history_;                ///< the contact history across rebuilds
+  bool                  history_packed_ = false; ///< history_ is the record (packed, or read from a checkpoint), not pairs_
   PetscInt64            rebuilds_ = 0;
   PetscInt64            steps_    = 0; ///< steps taken by this solver (since set-up), for messages
   double                omega_now_ = 0;
