@@ -8,6 +8,7 @@
 # the study may span sittings; repeat the command.
 #   bash tests/bench/dem2020_drum/run.sh RUN_DIR [BED_CSV]      RANKS=2 (default), STEPS="2.5e-6 1.25e-6"
 #   COLLECT_ONLY=1 bash tests/bench/dem2020_drum/run.sh RUN_DIR  the tables of what the runs have so far
+#   T_END=1.0 ...   stop this sitting's runs at that time (resumable later without it)
 # Writes tests/bench/dem2020_drum/zones_dt*.csv, compare.md and the runs' summary (no machine paths).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -29,20 +30,22 @@ for dt in $steps_run; do
   if [ -f "$d/done" ]; then echo "dt $dt: done"; continue; fi
   extra=()
   [ -f "$d/out/checkpoint.h5" ] && extra=(-restart "$d/out/checkpoint.h5")
+  [ -n "${T_END:-}" ] && extra+=(-t_end "$T_END")
   echo "dt $dt: running on $ranks ranks ${extra:+(resumed from its checkpoint)}"
   start=$(date +%s)
   (cd "$d" && $MPI "$run_dir/tumbler" -options_file "$root/cases/dem2020_drum.opts" -particles_init "$bed" -dem_dt "$dt" -output_dir out "${extra[@]}" >> run.log 2>&1)
   echo $(( $(date +%s) - start )) >> "$d/wall_seconds"
-  touch "$d/done"
+  [ -n "${T_END:-}" ] || touch "$d/done"
 done
-# the zone counts of every finished or partial run
-for dt in $steps; do
+# the zone counts of every finished or partial run (of either step, whichever this sitting ran)
+all_steps="2.5e-6 1.25e-6"
+for dt in $all_steps; do
   d=$run_dir/dt$dt
   ls "$d"/out/particles_*.h5 > /dev/null 2>&1 || continue
   "$run_dir/tumbler-analyze" -drum_radius 0.1 -drum_length 0.06 -drum_rpm 19.098593171 -species_density 2500,2000 -analysis_zones "q1;q3" -analysis_zones_csv "$here/zones_dt$dt.csv" \
     -o "$d/analysis.json" "$d"/out/particles_*.h5 2> /dev/null
 done
-/usr/bin/python3 - "$here" $steps <<'PY'
+/usr/bin/python3 - "$here" $all_steps <<'PY'
 import csv, json, os, sys
 here, steps = sys.argv[1], sys.argv[2:]
 tabs = {}
@@ -75,4 +78,22 @@ elif tabs:
     out += [f"| {k:.1f} | " + " | ".join(t[k][c] for c in cols) + " |" for k in sorted(t)]
 open(os.path.join(here, "compare.md"), "w").write("\n".join(out) + "\n")
 print("wrote", os.path.join(here, "compare.md"))
+# the four counts against time, each step its own line style
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+fig, ax = plt.subplots(figsize=(8, 4.5))
+names = {"q1_s0": "zone 1, M1 (2 mm)", "q1_s1": "zone 1, M2 (4 mm)", "q3_s0": "zone 2, M1 (2 mm)", "q3_s1": "zone 2, M2 (4 mm)"}
+colours = {"q1_s0": "tab:blue", "q1_s1": "tab:orange", "q3_s0": "tab:green", "q3_s1": "tab:red"}
+for (dt, t), style in zip(tabs.items(), ["-", "--"]):
+    ts = sorted(t)
+    for c in cols:
+        ax.plot(ts, [int(t[k][c]) for k in ts], style, color=colours[c], label=f"{names[c]}, dt {dt} s")
+ax.set_xlabel("t [s]")
+ax.set_ylabel("grains in the zone")
+ax.set_title("DEM2020 drum (case 2): grains per zone")
+ax.legend(fontsize=7, ncol=2)
+fig.tight_layout()
+fig.savefig(os.path.join(here, "zones.png"), dpi=120)
+print("wrote", os.path.join(here, "zones.png"))
 PY
