@@ -9,7 +9,8 @@
 #   bash tests/bench/dem2020_drum/run.sh RUN_DIR [BED_CSV]      RANKS=2 (default), STEPS="2.5e-6 1.25e-6"
 #   COLLECT_ONLY=1 bash tests/bench/dem2020_drum/run.sh RUN_DIR  the tables of what the runs have so far
 #   T_END=1.0 ...   stop this sitting's runs at that time (resumable later without it)
-# Writes tests/bench/dem2020_drum/zones_dt*.csv, compare.md and the runs' summary (no machine paths).
+# Writes tests/bench/dem2020_drum/zones_dt*.csv, bed_motion_dt*.csv (bed_motion.py: the bed's
+# centre-of-mass angle, the small grains' and the slip at the wall), compare.md and zones.png.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../.." && pwd)
@@ -44,6 +45,8 @@ for dt in $all_steps; do
   ls "$d"/out/particles_*.h5 > /dev/null 2>&1 || continue
   "$run_dir/tumbler-analyze" -drum_radius 0.1 -drum_length 0.06 -drum_rpm 19.098593171 -species_density 2500,2000 -analysis_zones "q1;q3" -analysis_zones_csv "$here/zones_dt$dt.csv" \
     -o "$d/analysis.json" "$d"/out/particles_*.h5 2> /dev/null
+  /usr/bin/python3 -c "import h5py" 2> /dev/null || apt-get install -y -qq python3-h5py > /dev/null
+  /usr/bin/python3 "$here/bed_motion.py" "$d/out" "$here/bed_motion_dt$dt.csv"
 done
 /usr/bin/python3 - "$here" $all_steps <<'PY'
 import csv, json, os, sys
