@@ -47,6 +47,28 @@ function(tumbler_test)
   endif()
 endfunction()
 
+# Sanitized builds (-DTUMBLER_SANITIZE=ON) run several times slower: each directory ends with
+# tumbler_scale_timeouts(), which gives its tests this many times their limit there.
+if(TUMBLER_SANITIZE)
+  set(TUMBLER_TIMEOUT_SCALE 5)
+else()
+  set(TUMBLER_TIMEOUT_SCALE 1)
+endif()
+function(tumbler_scale_timeouts)
+  if(TUMBLER_TIMEOUT_SCALE EQUAL 1)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${tests})
+    get_test_property(${t} TIMEOUT limit)
+    if(NOT limit)
+      set(limit 1500) # ctest's default
+    endif()
+    math(EXPR limit "${limit} * ${TUMBLER_TIMEOUT_SCALE}")
+    set_tests_properties(${t} PROPERTIES TIMEOUT ${limit})
+  endforeach()
+endfunction()
+
 foreach(d config analysis io dem fluid coupling app tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

@@ -33,3 +33,4 @@ add_test(NAME app_disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_c
 set_tests_properties(app_disk_full PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_rank_kill_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rank_kill_check.sh $<TARGET_FILE:tumbler> ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_rank_kill_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
+tumbler_scale_timeouts()

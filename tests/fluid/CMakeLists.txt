@@ -12,3 +12,4 @@ tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regressi
 # Benchmarks (outside ctest): tests/bench/fluid/run_fluid_bench.py drives this program.
 add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/bench/fluid/bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE libtumbler)
+tumbler_scale_timeouts()
