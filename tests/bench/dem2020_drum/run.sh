@@ -69,12 +69,27 @@ if len(tabs) >= 2:
     out += [f"| t [s] | " + " | ".join(f"{c} dt {a}" for c in cols) + " | " + " | ".join(f"{c} dt {b}" for c in cols) + " |",
             "|" + "---|" * (1 + 2 * len(cols))]
     worst = {c: 0 for c in cols}
-    for t in common:
-        ra, rb = tabs[a][t], tabs[b][t]
-        for c in cols:
-            worst[c] = max(worst[c], abs(int(ra[c]) - int(rb[c])))
-        out.append(f"| {t:.1f} | " + " | ".join(ra[c] for c in cols) + " | " + " | ".join(rb[c] for c in cols) + " |")
-    out += ["", "Largest difference between the two steps over the common times: " + ", ".join(f"{c} {worst[c]}" for c in cols)]
+    for t in sorted(set(tabs[a]) | set(tabs[b])):
+        ra, rb = tabs[a].get(t), tabs[b].get(t)
+        if ra and rb:
+            for c in cols:
+                worst[c] = max(worst[c], abs(int(ra[c]) - int(rb[c])))
+        out.append(f"| {t:.1f} | " + " | ".join(ra[c] if ra else "" for c in cols) + " | " + " | ".join(rb[c] if rb else "" for c in cols) + " |")
+    # the difference against the size of the swing itself (the largest count of that column)
+    span = {c: max(max(int(tabs[a][t][c]), int(tabs[b][t][c])) for t in common) for c in cols}
+    out += ["", f"Largest difference between the two steps over their {len(common)} common times (t <= {max(common):.1f} s), "
+            "and as a share of the largest count of that column: "
+            + ", ".join(f"{c} {worst[c]} ({100.0 * worst[c] / max(span[c], 1):.1f} %)" for c in cols)]
+    motion = {}
+    for dt in (a, b):
+        p = os.path.join(here, f"bed_motion_dt{dt}.csv")
+        if os.path.exists(p):
+            motion[dt] = {round(float(r["time"]), 6): r for r in csv.DictReader(open(p))}
+    if len(motion) == 2:
+        both = sorted(set(motion[a]) & set(motion[b]))
+        for key, what in (("com_angle_deg", "the bed's centre-of-mass angle"), ("m1_angle_deg", "the small grains' centre angle")):
+            d = max(abs(float(motion[a][t][key]) - float(motion[b][t][key])) for t in both)
+            out.append(f"Largest difference of {what} between the steps: {d:.2f} degrees.")
 elif tabs:
     dt, t = next(iter(tabs.items()))
     out += ["| t [s] | " + " | ".join(cols) + " |", "|" + "---|" * (1 + len(cols))]
