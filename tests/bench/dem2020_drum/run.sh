@@ -30,9 +30,10 @@ for dt in $steps_run; do
   mkdir -p "$d"
   if [ -f "$d/done" ]; then echo "dt $dt: done"; continue; fi
   extra=()
-  [ -f "$d/out/checkpoint.h5" ] && extra=(-restart "$d/out/checkpoint.h5")
-  [ -n "${T_END:-}" ] && extra+=(-t_end "$T_END")
-  echo "dt $dt: running on $ranks ranks ${extra:+(resumed from its checkpoint)}"
+  how="from the bed"
+  [ -f "$d/out/checkpoint.h5" ] && extra=(-restart "$d/out/checkpoint.h5") && how="resumed from its checkpoint"
+  [ -n "${T_END:-}" ] && extra+=(-t_end "$T_END") && how="$how, to t = $T_END s"
+  echo "dt $dt: running on $ranks ranks ($how)"
   start=$(date +%s)
   (cd "$d" && $MPI "$run_dir/tumbler" -options_file "$root/cases/dem2020_drum.opts" -particles_init "$bed" -dem_dt "$dt" -output_dir out "${extra[@]}" >> run.log 2>&1)
   echo $(( $(date +%s) - start )) >> "$d/wall_seconds"
