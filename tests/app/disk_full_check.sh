@@ -14,8 +14,9 @@ shift
 mpi=("$@")
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
-# 6000 grains: a checkpoint of about 4.4 MB, snapshots of 0.6 MB
-o=(-species_count 3000,3000 -drum_radius 0.05 -drum_length 0.016 -settle_time 0.02 -checkpoint_interval 0.01 -monitor_interval 0.005
+# 24,000 grains: checkpoints of 5.4 MB and more (about 230 B per grain and 32 B per spring end),
+# snapshots of 2.2 MB: the checkpoint passes the limit, the snapshot does not
+o=(-species_count 12000,12000 -drum_radius 0.05 -drum_length 0.06 -settle_time 0.02 -checkpoint_interval 0.01 -monitor_interval 0.005
    -output_snapshot_interval 0.01 -progress_interval 1e9)
 fail=0
 "$exe" "${o[@]}" -t_end 0.01 -output_dir "$d/a" > "$d/a.log" 2>&1
