@@ -6,14 +6,6 @@
 
 namespace tumbler::dem {
 
-void ContactHistory::reset(PetscInt n)
-{
-  start_.assign((size_t)n, 0);
-  count_.assign((size_t)n, 0);
-  partner_.clear();
-  stretch_.clear();
-}
-
 void ContactHistory::append(PetscInt n)
 {
   start_.insert(start_.end(), (size_t)n, 0);

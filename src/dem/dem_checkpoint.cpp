@@ -69,16 +69,14 @@ PetscErrorCode DemSolver::read_history(const io::CheckpointReader &r, std::vecto
     }
     PetscFunctionReturn(0);
   }
-  // entries in grain order: this rank's grains' entries start after those of the ranks before
-  std::int64_t mine = 0, first = 0;
+  // entries in grain order: this rank's grains' entries follow those of the ranks before
+  std::int64_t mine = 0;
   for (auto c : count) {
     TUMBLER_CHECK_INPUT(c >= 0, "-restart: the checkpoint has a negative contact-history count: the file is damaged");
     mine += c;
   }
-  PetscCallMPI(MPI_Exscan(&mine, &first, 1, MPI_INT64_T, MPI_SUM, comm_));
-  if (rank_ == 0) first = 0;
-  PetscCall(r.read_array_rows("dem_history_partner", first, mine, partner));
-  PetscCall(r.read_array_rows("dem_history_stretch", first, mine, stretch));
+  PetscCall(r.read_array_rows("dem_history_partner", mine, partner));
+  PetscCall(r.read_array_rows("dem_history_stretch", mine, stretch));
   PetscFunctionReturn(0);
 }
 

@@ -44,11 +44,8 @@ void build_pairs(const double *x, const double *r, const std::int64_t *id, int n
                  PairList *out)
 {
   grid.bin(x, n_total, 2.0 * max_radius + skin);
-  const size_t before = out->a.size(); // the list changes little from one rebuild to the next
   out->a.clear();
   out->b.clear();
-  make_room(out->a, before);
-  make_room(out->b, before);
   const int nx = grid.ncell[0], ny = grid.ncell[1], nz = grid.ncell[2];
   // half stencil: the cell itself (later items only) and the 13 "forward" neighbours
   static const int stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},  {-1, -1, 1}, {0, -1, 1}, {1, -1, 1},

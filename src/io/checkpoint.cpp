@@ -671,7 +671,7 @@ template <> struct Stored<std::int32_t> {
 
 } // namespace
 
-template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string &name, std::vector<T> *local, PetscInt *components, std::int64_t first, std::int64_t rows) const
+template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string &name, std::vector<T> *local, PetscInt *components, std::int64_t rows) const
 {
   PetscFunctionBeginUser;
   PetscCheck(file_ >= 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "CheckpointReader used before open()");
@@ -689,15 +689,13 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
   PetscCall(array_shape_unguarded(name, nullptr, &c));
   detail::RowBlock b;
   b.total = total;
-  if (first >= 0) {
-    // the blocks must tile the array in rank order: each starts where the ranks before end
-    std::int64_t before = 0, all = 0;
-    PetscCallMPI(MPI_Exscan(&rows, &before, 1, MPI_INT64_T, MPI_SUM, comm_));
-    if (rank_ == 0) before = 0;
+  if (rows >= 0) {
+    // consecutive blocks in rank order: each starts where the ranks before end
+    std::int64_t first = 0, all = 0;
+    PetscCallMPI(MPI_Exscan(&rows, &first, 1, MPI_INT64_T, MPI_SUM, comm_));
+    if (rank_ == 0) first = 0;
     PetscCallMPI(MPI_Allreduce(&rows, &all, 1, MPI_INT64_T, MPI_SUM, comm_));
-    int bad = before != first || rows < 0, any = 0;
-    PetscCallMPI(MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm_));
-    PetscCheck(!any && all == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+    PetscCheck(all == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "checkpoint '%s': array '%s' has %llu rows where the arrays it follows ask for %" PRId64 "; the file is damaged", path_.c_str(), name.c_str(),
                (unsigned long long)total, all);
     b.offset = static_cast<hsize_t>(first);
@@ -760,13 +758,13 @@ PetscErrorCode CheckpointReader::read_array(const std::string &name, std::vector
 {
   return guarded(path_, [&] { return read_typed(name, local, components); });
 }
-PetscErrorCode CheckpointReader::read_array_rows(const std::string &name, std::int64_t first, std::int64_t rows, std::vector<double> *local) const
+PetscErrorCode CheckpointReader::read_array_rows(const std::string &name, std::int64_t rows, std::vector<double> *local) const
 {
-  return guarded(path_, [&] { return read_typed(name, local, nullptr, first, rows); });
+  return guarded(path_, [&] { return read_typed(name, local, nullptr, rows); });
 }
-PetscErrorCode CheckpointReader::read_array_rows(const std::string &name, std::int64_t first, std::int64_t rows, std::vector<std::int64_t> *local) const
+PetscErrorCode CheckpointReader::read_array_rows(const std::string &name, std::int64_t rows, std::vector<std::int64_t> *local) const
 {
-  return guarded(path_, [&] { return read_typed(name, local, nullptr, first, rows); });
+  return guarded(path_, [&] { return read_typed(name, local, nullptr, rows); });
 }
 
 namespace {

@@ -27,8 +27,6 @@ namespace tumbler::dem {
 
 class ContactHistory {
 public:
-  /// n grains without history.
-  void reset(PetscInt n);
   /// n more grains, without history, after the present ones.
   void append(PetscInt n);
   /// Grains in the store.

@@ -127,11 +127,12 @@ public:
   PetscErrorCode read_array(const std::string &name, std::vector<double> *local, PetscInt *components = nullptr) const;
   PetscErrorCode read_array(const std::string &name, std::vector<std::int64_t> *local, PetscInt *components = nullptr) const;
   PetscErrorCode read_array(const std::string &name, std::vector<std::int32_t> *local, PetscInt *components = nullptr) const;
-  /// @brief Collective: rows [first, first + rows) of array @p name, on any rank count. The
-  /// ranks' blocks must tile the array in rank order (the rows of an array whose rows follow
-  /// another's, as the contact-history entries of each grain do); else PETSC_ERR_FILE_UNEXPECTED.
-  PetscErrorCode read_array_rows(const std::string &name, std::int64_t first, std::int64_t rows, std::vector<double> *local) const;
-  PetscErrorCode read_array_rows(const std::string &name, std::int64_t first, std::int64_t rows, std::vector<std::int64_t> *local) const;
+  /// @brief Collective: @p rows rows of array @p name on this rank, on any rank count, the
+  /// ranks taking consecutive blocks in rank order (the rows of an array whose rows follow
+  /// another's, as the contact-history entries of each grain do). The rows of all ranks must
+  /// add up to the array's; else PETSC_ERR_FILE_UNEXPECTED.
+  PetscErrorCode read_array_rows(const std::string &name, std::int64_t rows, std::vector<double> *local) const;
+  PetscErrorCode read_array_rows(const std::string &name, std::int64_t rows, std::vector<std::int64_t> *local) const;
 
   /// @brief Reads a scalar attribute (not collective); a missing one or another type is an error.
   PetscErrorCode read_attribute(const std::string &name, double *v) const;
@@ -141,8 +142,8 @@ public:
 private:
   PetscErrorCode                    open_unguarded(MPI_Comm comm, const std::string &path);
   PetscErrorCode                    array_shape_unguarded(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
-  /// first < 0: the rows this rank wrote (same layout) or its even share; else the given block
-  template <class T> PetscErrorCode read_typed(const std::string &name, std::vector<T> *local, PetscInt *components, std::int64_t first = -1, std::int64_t rows = 0) const;
+  /// rows < 0: the rows this rank wrote (same layout) or its even share; else that many, after those of the ranks before
+  template <class T> PetscErrorCode read_typed(const std::string &name, std::vector<T> *local, PetscInt *components, std::int64_t rows = -1) const;
 
   MPI_Comm     comm_ = MPI_COMM_NULL;
   int          rank_ = 0, size_ = 1;
