@@ -5,8 +5,10 @@
 #     before writing any of it, on 1 and on 2 ranks (no rank left waiting in a collective write);
 #   - leave the checkpoint it started from byte for byte as it was, and no temporary file;
 # and that checkpoint, restarted without the limit, must end bit for bit where the run left
-# alone ends. The limit (4 MB) must leave room for MPI's own start-up files (it does for one
-# rank and for two over TCP; shared-memory transport files are larger).
+# alone ends. The limit is set between the sizes measured on the first run (above its snapshot,
+# below its checkpoint) and never below 4 MB, the room MPI's own start-up files need (for one
+# rank and for two over TCP; shared-memory transport files are larger); a scene whose files no
+# longer straddle it fails here with the sizes, instead of testing nothing.
 # Args: tumbler-executable [mpiexec flags...]
 set -euo pipefail
 exe=$1
@@ -21,12 +23,21 @@ o=(-species_count 12000,12000 -drum_radius 0.05 -drum_length 0.06 -settle_time 0
 fail=0
 "$exe" "${o[@]}" -t_end 0.01 -output_dir "$d/a" > "$d/a.log" 2>&1
 cp "$d/a/checkpoint.h5" "$d/start.h5"
+ckpt_kb=$(( $(stat -c %s "$d/a/checkpoint.h5") / 1024 ))
+snap_kb=$(( $(stat -c %s "$(ls "$d"/a/particles_*.h5 | tail -n 1)") / 1024 ))
+limit_kb=$(( (ckpt_kb + snap_kb) / 2 ))
+[ "$limit_kb" -ge 4096 ] || limit_kb=4096
+if [ "$snap_kb" -ge "$limit_kb" ] || [ "$ckpt_kb" -le "$limit_kb" ]; then
+  echo "FAIL: the scene no longer fits the test: snapshot $snap_kb kB, checkpoint $ckpt_kb kB, limit $limit_kb kB (snapshot < limit < checkpoint, limit >= 4096 kB); change the grain count"
+  exit 1
+fi
+echo "file-size limit $limit_kb kB between the snapshot ($snap_kb kB) and the checkpoint ($ckpt_kb kB)"
 "$exe" "${o[@]}" -t_end 0.03 -output_dir "$d/whole" -particles_final_csv "$d/whole.csv" > "$d/whole.log" 2>&1
 check_limited() { # label command... : run under the limit, expect the output error
   local label=$1
   shift
   set +e
-  (ulimit -f 4096; "$@" > "$d/$label.log" 2>&1)
+  (ulimit -f "$limit_kb"; "$@" > "$d/$label.log" 2>&1)
   local rc=$?
   set -e
   if ! grep -q "output error: .*checkpoint.h5.*file-size limit" "$d/$label.log"; then
