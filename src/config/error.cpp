@@ -4,10 +4,21 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace tumbler {
 
 namespace {
+
+const char *program_name = "tumbler";
+// the first input error's message, for a rank other than 0 that may have to say it itself
+char     first_message[1024] = "";
+// a communicator of the error path alone: the wait in finish() can never be matched by, or
+// mismatch, a collective call of the program's own on PETSC_COMM_WORLD
+MPI_Comm error_comm = MPI_COMM_NULL;
+// how long the ranks of a failed input check wait for one another in finish(): a check that
+// every rank makes fails on all of them within this time, even oversubscribed
+constexpr double gather_seconds = 5.0;
 
 PetscErrorCode handler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
@@ -16,6 +27,7 @@ PetscErrorCode handler(MPI_Comm comm, int line, const char *fun, const char *fil
   if (p != PETSC_ERROR_INITIAL) return n; // the same error passing up the call stack: said once
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (!write && !first_message[0]) std::snprintf(first_message, sizeof first_message, "%s", mess ? mess : "(no message)");
   if (rank == 0) {
     const char *program = static_cast<const char *>(ctx);
     if (write) std::fprintf(stderr, "%s: output error: %s\n", program, mess ? mess : "(no message)");
@@ -36,12 +48,36 @@ bool is_write_error(PetscErrorCode ierr) { return ierr == PETSC_ERR_FILE_WRITE; 
 
 int finish(PetscErrorCode ierr)
 {
-  if (!ierr) return PetscFinalize() ? 1 : 0;
-  int size = 1;
+  if (!ierr) {
+    if (error_comm != MPI_COMM_NULL) MPI_Comm_free(&error_comm);
+    return PetscFinalize() ? 1 : 0;
+  }
+  int size = 1, rank = 0;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (is_input_error(ierr) && size == 1) {
     PetscFinalize();
     return 2;
+  }
+  if (is_input_error(ierr) && error_comm != MPI_COMM_NULL) {
+    // A check that every rank makes (an option, a file) fails on all of them: they meet here,
+    // rank 0 has said it, and all finish cleanly with status 2. A check of one rank's own data
+    // fails there alone: after the wait that rank says it (rank 0 may be working on) and stops
+    // the run, so that no rank is left waiting for it in a collective call.
+    MPI_Request req;
+    int         met = 0;
+    MPI_Ibarrier(error_comm, &req);
+    const double t0 = MPI_Wtime();
+    while (!met && MPI_Wtime() - t0 < gather_seconds) MPI_Test(&req, &met, MPI_STATUS_IGNORE);
+    if (met) {
+      MPI_Comm_free(&error_comm);
+      PetscFinalize();
+      return 2;
+    }
+    if (rank != 0) std::fprintf(stderr, "%s: input error (found on rank %d alone): %s\n", program_name, rank, first_message);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    MPI_Abort(PETSC_COMM_WORLD, 2);
   }
   if (is_write_error(ierr)) {
     // HDF5 1.10 leaves a file whose close failed (a full disk, a file-size limit) half-closed,
@@ -57,6 +93,8 @@ int finish(PetscErrorCode ierr)
 PetscErrorCode install_error_handler(const char *program)
 {
   PetscFunctionBeginUser;
+  program_name = program;
+  PetscCallMPI(MPI_Comm_dup(PETSC_COMM_WORLD, &error_comm));
   PetscCall(PetscPushErrorHandler(handler, const_cast<char *>(program)));
   // a file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
   // instead of killing the program with SIGXFSZ halfway through a file

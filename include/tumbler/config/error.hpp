@@ -30,8 +30,11 @@ bool is_write_error(PetscErrorCode ierr);
 bool is_input_error(PetscErrorCode ierr);
 
 /// The end of a program's main: finalizes PETSc and returns the exit status for @p ierr (the
-/// code its work returned): 0, 2 for an input error and 3 for a failed write on one rank, else @p ierr (on several ranks
-/// an error may have stopped only some of them, so PETSc's exit aborts the others).
+/// code its work returned): 0; 2 for an input error; 3 for a failed write (at once); else @p ierr
+/// (PETSc's exit then aborts the other ranks). On several ranks an input error waits up to 5 s
+/// for every rank to fail the same check (then all finalize and return 2: one message, from
+/// rank 0); a rank that failed a check of its own alone says it after the wait, with its rank,
+/// and aborts the run (MPI_Abort, status 2), so no rank hangs in a collective call.
 int finish(PetscErrorCode ierr);
 
 } // namespace tumbler

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Bad input on several ranks (issues 9 and 10): every rank fails the same check, and the run must
+#   - say it once (one "input error:" line, from rank 0, and no PETSc report),
+#   - exit with status 2, all ranks together, within seconds (no rank left waiting),
+# for an option out of range, a step the start-up check refuses, a missing file, and more ranks
+# than the slab decomposition of a small drum can take (6 ranks, at most 4 slabs fit).
+# Args: tumbler-executable mpiexec [mpiexec flags...]
+set -uo pipefail
+exe=$1
+shift
+mpi=("$@")
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+pass=0 fail=0
+expect() { # ranks expected-text option...
+  local n=$1 want=$2
+  shift 2
+  rm -rf "$d/out"
+  local t0=$SECONDS
+  timeout 60 "${mpi[@]}" -n "$n" "$exe" -output_dir "$d/out" -progress_interval 1e9 "$@" > "$d/log" 2>&1
+  local rc=$? took=$((SECONDS - t0)) said
+  said=$(grep -c "input error" "$d/log")
+  if [ "$rc" -ne 2 ]; then echo "FAIL: $n ranks, '$*': exit status $rc, expected 2"; fail=$((fail + 1)); return; fi
+  if [ "$said" -ne 1 ] || ! grep -q -- "input error: .*$want" "$d/log"; then
+    echo "FAIL: $n ranks, '$*': $said input-error lines, expected one saying '$want':"; grep -v "^-\|^ *$" "$d/log" | head -5; fail=$((fail + 1)); return
+  fi
+  if grep -q "PETSC ERROR" "$d/log"; then echo "FAIL: $n ranks, '$*': PETSc's error report printed"; fail=$((fail + 1)); return; fi
+  echo "$n ranks, $*: exit 2 after ${took} s: $(grep -o 'input error: .*' "$d/log" | cut -c1-110)"
+  pass=$((pass + 1))
+}
+small=(-drum_radius 0.006 -drum_length 0.01 -species_count 20,20 -t_end 0.01)
+expect 2 "-drum_radius = -1. m is out of range" -drum_radius -1
+expect 2 "-dem_dt = 0.001 s is too large" -dem_dt 1e-3
+expect 2 "cannot open" -particles_init "$d/missing.csv"
+expect 6 "6 ranks cut the drum .* use at most 4 ranks" "${small[@]}"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
