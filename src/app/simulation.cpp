@@ -81,6 +81,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     coupling_.set_accumulate(false);
   }
   if (!resume) PetscCall(dem_.initialize()); // a restart takes forces and history from the file
+  // a bed from a file may hold deeper overlaps than the step check planned for (a restart holds
+  // what this run's own step made: not checked again)
+  if (!resume && !r_.particles_init.empty()) PetscCall(dem_.check_start_overlaps("-particles_init " + r_.particles_init));
   coupling_.set_accumulate(true);
   std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
                                 "neighbor_rebuilds", "wall_seconds"};

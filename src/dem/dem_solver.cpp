@@ -615,6 +615,48 @@ PetscErrorCode DemSolver::max_overlap(double *ratio, std::int64_t *where) const
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode DemSolver::check_start_overlaps(const std::string &source) const
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  const int           n = (int)p_.species.size();
+  std::vector<double> deepest(derived_.pairs.size(), 0.0); // per entry of derived_.pairs [m]
+  auto                entry = [&](int a, int b) {             // index in derived_.pairs (b = -1: the wall)
+    if (b < 0) return (size_t)(n * (n + 1) / 2 + a);
+    if (a > b) std::swap(a, b);
+    return (size_t)(a * n - a * (a - 1) / 2 + (b - a));
+  };
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const int    a = pairs_.a[k], b = pairs_.b[k];
+    const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
+    const double ov = s.radius[a] + s.radius[b] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    double      &d  = deepest[entry(s.species[a], s.species[b])];
+    d               = std::max(d, ov);
+  }
+  for (PetscInt i = 0; i < n_local_; ++i)
+    for (int k = 0; k < n_walls; ++k) {
+      WallTouch t;
+      if (wall_touch(drum_, k, load3(s.x + 3 * i), s.radius[i], &t)) deepest[entry(s.species[i], -1)] = std::max(deepest[entry(s.species[i], -1)], t.delta);
+    }
+  PetscCall(swarm_restore_view(sw_, &s));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, deepest.data(), (int)deepest.size(), MPI_DOUBLE, MPI_MAX, comm_));
+  for (size_t k = 0; k < derived_.pairs.size(); ++k) {
+    const PairDerived &e = derived_.pairs[k];
+    const double       d = deepest[k];
+    // the approach speed whose elastic impact reaches d: d = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)
+    const double v = std::sqrt(16.0 * e.law.e_star * std::sqrt(e.r_star) * std::pow(d, 2.5) / (15.0 * e.m_star));
+    if (v <= derived_.impact_speed) continue;
+    const double tc = hertz_collision_time(e.m_star, e.r_star, e.law.e_star, v);
+    TUMBLER_CHECK_INPUT(tc / p_.dt >= p_.min_steps_per_collision,
+                        "%s: the grains overlap by up to %.3g m (%s), as deep as an impact at %.3g m/s reaches, faster than the %.3g m/s the step check plans for "
+                        "(the bed was settled with softer contacts?): there the collision time is %.4g s, so -dem_dt must lie in (0, %.4g] s (%g steps per collision, "
+                        "-dem_min_steps_per_collision); lower -dem_dt, or relax the bed at this modulus first (a short run with a smaller -dem_dt and -particles_final_csv)",
+                        source.c_str(), d, derived_.pair_name(k).c_str(), v, derived_.impact_speed, tc, tc / p_.min_steps_per_collision, p_.min_steps_per_collision);
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode DemSolver::check_state(PetscInt64 step, double reach) const
 {
   SwarmView s;

@@ -31,6 +31,11 @@ expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,1,0.001,0.05,0,0.005,0,0,0\n' > "$d/outside.csv"
 expect "grain in data row 2 has its centre outside the drum" -particles_init "$d/outside.csv"
+# two light grains 15 % of a diameter into each other: as deep as a 5.9 m/s impact, where the
+# default step gives 3.0 steps per collision (the check's 1.08 m/s: 4.2)
+printf 'id,species,radius,x,y,z,vx,vy,vz\n0,1,0.001,0,-0.01,0.005,0,0,0\n1,1,0.001,0.0017,-0.01,0.005,0,0,0\n' > "$d/deep.csv"
+expect "overlap by up to 0.0003 m (species 1 - species 1), as deep as an impact at 5.94 m/s reaches" -particles_init "$d/deep.csv"
+expect "so -dem_dt must lie in (0, 4.247e-05] s" -particles_init "$d/deep.csv"
 # an option nobody reads: a spelling mistake, or an option of a part the run does not build
 expect "-drum_rmp 5: an option that no part of this run reads" -drum_rmp 5
 expect "-fluid_viscosity 0.002: an option that no part of this run reads" -fluid_viscosity 0.002

@@ -97,6 +97,14 @@ public:
   PetscErrorCode kinetic_energy(double *ke) const;
   /// Largest overlap over the contacts divided by the smaller diameter, and the grain where.
   PetscErrorCode max_overlap(double *ratio, std::int64_t *where) const;
+  /// The start-up step check for a given start state (after initialize()): the step check
+  /// assumes no contact is deeper than an impact at its impact speed makes it; a bed settled
+  /// with softer contacts (a file from another code or another modulus) can hold deeper ones,
+  /// and releases them at once (tests/bench/stability). For each pair type the deepest initial
+  /// overlap gives the impact speed that reaches it; where that exceeds the check's impact
+  /// speed, the Hertz collision time at it must still hold -dem_min_steps_per_collision steps,
+  /// or the run is refused naming @p source, the pair, the overlap and the step it needs.
+  PetscErrorCode check_start_overlaps(const std::string &source) const;
   /// Checks that every local grain is finite and inside the drum (its caps moved out by one
   /// radius), or with @p reach > 1 inside the drum scaled by reach about its axis and mid-plane
   /// (the rebuild's check that binning is safe); on failure names the grain, its position and the step.
