@@ -60,12 +60,28 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   } else if (!r_.particles_init.empty()) {
     io::ParticleTable t;
     long long         outside = -1;
+    PetscErrorCode    read_err = 0;
+    char              read_msg[1024] = "";
     if (rank_ == 0) {
-      PetscCall(io::read_particle_csv(r_.particles_init, &t));
+      // rank 0 reads the file alone: a file it cannot read is told to every rank, so that all
+      // fail together (one message, every rank leaves at once) instead of waiting for rank 0
+      PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
+      read_err = io::read_particle_csv(r_.particles_init, &t);
+      PetscCall(PetscPopErrorHandler());
+      if (read_err) {
+        char *m = nullptr;
+        PetscCall(PetscErrorMessage(read_err, nullptr, &m));
+        std::snprintf(read_msg, sizeof read_msg, "%s", m ? m : "the particle file could not be read");
+      }
       for (size_t i = 0; i < t.size() && outside < 0; ++i) {
         const double dx = t.x[3 * i] - r_.drum.cx, dy = t.x[3 * i + 1] - r_.drum.cy, z = t.x[3 * i + 2];
         if (dx * dx + dy * dy > r_.drum.radius * r_.drum.radius || z < 0 || z > r_.drum.length) outside = (long long)i;
       }
+    }
+    PetscCallMPI(MPI_Bcast(&read_err, 1, MPI_INT, 0, comm));
+    if (read_err) {
+      PetscCallMPI(MPI_Bcast(read_msg, sizeof read_msg, MPI_CHAR, 0, comm));
+      SETERRQ(comm, read_err, "%s", read_msg);
     }
     PetscCallMPI(MPI_Bcast(&outside, 1, MPI_LONG_LONG, 0, comm));
     TUMBLER_CHECK_INPUT(outside < 0, "-particles_init %s: grain in data row %lld has its centre outside the drum (-drum_radius %g m, -drum_length %g m, -drum_center %g,%g)",

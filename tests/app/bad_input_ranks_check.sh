@@ -2,7 +2,8 @@
 # Bad input on several ranks (issues 9 and 10): every rank fails the same check, and the run must
 #   - say it once (one "input error:" line, from rank 0, and no PETSc report),
 #   - exit with status 2, all ranks together, within seconds (no rank left waiting),
-# for an option out of range, a step the start-up check refuses, a missing file, and more ranks
+# for an option out of range, a step the start-up check refuses, a missing and a damaged particle
+# file (read on rank 0 alone, its failure told to every rank: no 5 s wait), and more ranks
 # than the slab decomposition of a small drum can take (6 ranks, at most 4 slabs fit).
 # Args: tumbler-executable mpiexec [mpiexec flags...]
 set -uo pipefail
@@ -25,6 +26,10 @@ expect() { # ranks expected-text option...
     echo "FAIL: $n ranks, '$*': $said input-error lines, expected one saying '$want':"; grep -v "^-\|^ *$" "$d/log" | head -5; fail=$((fail + 1)); return
   fi
   if grep -q "PETSC ERROR" "$d/log"; then echo "FAIL: $n ranks, '$*': PETSc's error report printed"; fail=$((fail + 1)); return; fi
+  # every rank fails the same check at once: none waits out the 5 s meeting in finish() (measured
+  # against the first case, an option check every rank makes, so that a slow start does not count)
+  [ -n "${base:-}" ] || base=$took
+  if [ "$took" -ge $((base + 4)) ]; then echo "FAIL: $n ranks, '$*': took $took s, the option check $base s (a rank waited for the others)"; fail=$((fail + 1)); return; fi
   echo "$n ranks, $*: exit 2 after ${took} s: $(grep -o 'input error: .*' "$d/log" | cut -c1-110)"
   pass=$((pass + 1))
 }
@@ -32,6 +37,8 @@ small=(-drum_radius 0.006 -drum_length 0.01 -species_count 20,20 -t_end 0.01)
 expect 2 "-drum_radius = -1. m is out of range" -drum_radius -1
 expect 2 "-dem_dt = 0.001 s is too large" -dem_dt 1e-3
 expect 2 "cannot open" -particles_init "$d/missing.csv"
+printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,-0.01,0.005,0,0,0\n1,1,abc,0.0017,-0.01,0.005,0,0,0\n' > "$d/bad.csv"
+expect 2 "bad.csv:3: column 'radius': cannot read 'abc' as a number" -particles_init "$d/bad.csv"
 expect 6 "6 ranks cut the drum .* use at most 4 ranks" "${small[@]}"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
