@@ -579,6 +579,26 @@ PetscErrorCode DemSolver::kinetic_energy(double *ke) const
   PetscFunctionReturn(0);
 }
 
+namespace {
+
+/// Calls f(i, j, overlap [m]) for every listed pair of grains i, j (overlap < 0: apart) and
+/// f(i, -1, overlap) for every wall a local grain i touches.
+template <class F> void visit_overlaps(const SwarmView &s, const PairList &pairs, const DrumGeometry &drum, PetscInt n_local, F &&f)
+{
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const int    a = pairs.a[k], b = pairs.b[k];
+    const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
+    f(a, b, s.radius[a] + s.radius[b] - std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  for (PetscInt i = 0; i < n_local; ++i)
+    for (int k = 0; k < n_walls; ++k) {
+      WallTouch t;
+      if (wall_touch(drum, k, load3(s.x + 3 * i), s.radius[i], &t)) f((int)i, -1, t.delta);
+    }
+}
+
+} // namespace
+
 PetscErrorCode DemSolver::max_overlap(double *ratio, std::int64_t *where) const
 {
   SwarmView s;
@@ -589,24 +609,13 @@ PetscErrorCode DemSolver::max_overlap(double *ratio, std::int64_t *where) const
     int    rank;
   } loc{0.0, rank_}, glob;
   std::int64_t at = -1;
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const int    a = pairs_.a[k], b = pairs_.b[k];
-    const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
-    const double ov = s.radius[a] + s.radius[b] - std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double r  = ov / (2.0 * std::min(s.radius[a], s.radius[b]));
+  visit_overlaps(s, pairs_, drum_, n_local_, [&](int a, int b, double ov) {
+    const double r = ov / (2.0 * (b < 0 ? s.radius[a] : std::min(s.radius[a], s.radius[b])));
     if (r > loc.v) {
       loc.v = r;
       at    = s.id[a];
     }
-  }
-  for (PetscInt i = 0; i < n_local_; ++i)
-    for (int k = 0; k < n_walls; ++k) {
-      WallTouch t;
-      if (wall_touch(drum_, k, load3(s.x + 3 * i), s.radius[i], &t) && t.delta / (2 * s.radius[i]) > loc.v) {
-        loc.v = t.delta / (2 * s.radius[i]);
-        at    = s.id[i];
-      }
-    }
+  });
   PetscCall(swarm_restore_view(sw_, &s));
   PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_));
   PetscCallMPI(MPI_Bcast(&at, 1, MPIU_INT64, glob.rank, comm_));
@@ -620,25 +629,11 @@ PetscErrorCode DemSolver::check_start_overlaps(const std::string &source) const
   SwarmView s;
   PetscFunctionBeginUser;
   PetscCall(swarm_get_view(sw_, &s));
-  const int           n = (int)p_.species.size();
   std::vector<double> deepest(derived_.pairs.size(), 0.0); // per entry of derived_.pairs [m]
-  auto                entry = [&](int a, int b) {             // index in derived_.pairs (b = -1: the wall)
-    if (b < 0) return (size_t)(n * (n + 1) / 2 + a);
-    if (a > b) std::swap(a, b);
-    return (size_t)(a * n - a * (a - 1) / 2 + (b - a));
-  };
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const int    a = pairs_.a[k], b = pairs_.b[k];
-    const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
-    const double ov = s.radius[a] + s.radius[b] - std::sqrt(dx * dx + dy * dy + dz * dz);
-    double      &d  = deepest[entry(s.species[a], s.species[b])];
-    d               = std::max(d, ov);
-  }
-  for (PetscInt i = 0; i < n_local_; ++i)
-    for (int k = 0; k < n_walls; ++k) {
-      WallTouch t;
-      if (wall_touch(drum_, k, load3(s.x + 3 * i), s.radius[i], &t)) deepest[entry(s.species[i], -1)] = std::max(deepest[entry(s.species[i], -1)], t.delta);
-    }
+  visit_overlaps(s, pairs_, drum_, n_local_, [&](int a, int b, double ov) {
+    double &d = deepest[derived_.pair_index(s.species[a], b < 0 ? -1 : s.species[b])];
+    d         = std::max(d, ov);
+  });
   PetscCall(swarm_restore_view(sw_, &s));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, deepest.data(), (int)deepest.size(), MPI_DOUBLE, MPI_MAX, comm_));
   for (size_t k = 0; k < derived_.pairs.size(); ++k) {

@@ -26,6 +26,7 @@
 #include <petscdmswarm.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tumbler::dem {
@@ -54,6 +55,14 @@ struct DemDerived {
   std::vector<double> grain_mass; ///< per species [kg]
   std::vector<PairDerived> pairs; ///< every pair of species (a <= b), then every species against the wall
   size_t stiffest = 0;            ///< index in pairs of the shortest collision
+  /// index in pairs of species a with species b, or with the wall for b = -1
+  size_t pair_index(int a, int b) const
+  {
+    const int n = (int)grain_mass.size();
+    if (b < 0) return (size_t)(n * (n + 1) / 2 + a);
+    if (a > b) std::swap(a, b);
+    return (size_t)(a * n - a * (a - 1) / 2 + (b - a));
+  }
   std::string pair_name(size_t k) const
   {
     const PairDerived &e = pairs[k];
