@@ -127,6 +127,10 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     for (size_t k = 0; k < c.terminal_velocity.size(); ++k)
       PetscCall(PetscPrintf(comm, "tumbler: species %zu: terminal velocity %.4g m/s, Stokes relaxation time %.4g s (Stokes number %.3g), packed-bed relaxation time %.3g s, Archimedes %.4g\n",
                             k, c.terminal_velocity[k], c.relaxation_stokes[k], c.stokes_number[k], c.relaxation_dense[k], c.archimedes[k]));
+    if (fp_.deps_dt && !coupling::continuous(cp_.voidfrac) && cp_.smooth_length == 0.0)
+      PetscCall(PetscPrintf(comm, "tumbler: warning: -voidfrac_type %s moves a grain's volume between cells at once and d(eps)/dt is on (-fluid_deps_dt): the fluid is driven "
+                            "where grains cross cell faces, more so with a smaller CFD step (README, Known problems); use -voidfrac_type trilinear or -voidfrac_smooth_length\n",
+                            cp_.voidfrac_name.c_str()));
   }
   times_.setup = now() - t0;
   PetscFunctionReturn(0);

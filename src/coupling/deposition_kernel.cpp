@@ -50,6 +50,8 @@ void stencil_divided(const CellGrid &g, const double x[3], double r, Stencil *s)
   }
 }
 
+bool continuous(VoidfracKernel k) { return k == VoidfracKernel::trilinear; }
+
 void stencil_voidfrac(VoidfracKernel k, const CellGrid &g, const double x[3], double r, Stencil *s)
 {
   switch (k) {

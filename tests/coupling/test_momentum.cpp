@@ -25,11 +25,14 @@
 // at rest, grains at their launch speed: the same physical state whatever T) for T = 1, 0.5 and
 // 0.25 ms (dt_DEM = 50 us fixed, n_sub 20, 10, 5) and asserts the observed order
 // log(e1/e2)/log 2 > 0.8 for both halvings with the fluid's d(eps)/dt term off (measured 0.99,
-// e = 7.9e-3, 4.0e-3, 2.0e-3). With the defaults (divided kernel, d(eps)/dt on) it reports, not
-// asserts: at the first exchange e = 0.48, 0.96, 1.9 (order -1), because a part of the divided
-// kernel that crosses a cell face moves its volume at once, d(eps)/dt ~ 1/T drives a fluid
-// velocity ~ 1/T that the grains never saw (the sharp-kernel d(eps)/dt problem of DESIGN.md,
-// section 2); at t = 4 ms, where no part crosses in that step, e is first order again.
+// e = 5.5e-3, 2.8e-3, 1.4e-3). With the defaults (trilinear kernel, d(eps)/dt on) the first
+// exchange also carries the liquid the moving grains displace (d(eps)/dt ~ v / h, whatever T), so
+// e tends to a constant: asserted bounded, order > -0.25 (measured e = 0.038, 0.041, 0.043, orders
+// -0.10 and -0.05). The divided kernel gave e = 0.48, 0.96, 1.9 (order -1): a part that crosses a
+// cell face moves its volume at once, d(eps)/dt ~ 1/T drives a fluid velocity ~ 1/T that the
+// grains never saw (the sharp-kernel d(eps)/dt problem of DESIGN.md, section 2; it is why the
+// default kernel is trilinear). At t = 4 ms the defaults' defect is first order again (asserted
+// > 0.8, measured 1.00).
 #include <catch2/catch.hpp>
 
 #include "coupling_test_util.hpp"
@@ -192,15 +195,15 @@ TEST_CASE("the implicit exchange's defect at the new velocity is first order in 
 {
   int size;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  // asserted: the exchange's own lag, d(eps)/dt off, first exchange; reported: the defaults
-  // (divided kernel, d(eps)/dt on), at the first exchange and at t = 4 ms
+  // the exchange's own lag (d(eps)/dt off, first exchange) and the defaults (trilinear kernel,
+  // d(eps)/dt on) at t = 4 ms: first order; the defaults at the first exchange: bounded
   struct Case {
     const char *what;
     bool        deps;
     double      t0;
-    bool        assert_order;
+    double      min_order;
   };
-  for (const Case &c : {Case{"d(eps)/dt off, first exchange", false, 0.0, true}, Case{"defaults, first exchange", true, 0.0, false}, Case{"defaults, exchange at t = 4 ms", true, 4e-3, false}}) {
+  for (const Case &c : {Case{"d(eps)/dt off, first exchange", false, 0.0, 0.8}, Case{"defaults, first exchange", true, 0.0, -0.25}, Case{"defaults, exchange at t = 4 ms", true, 4e-3, 0.8}}) {
     std::vector<double> e;
     for (double dt : {1e-3, 5e-4, 2.5e-4}) {
       const int  n  = c.t0 > 0 ? (int)std::lround(c.t0 / dt) : 1;
@@ -212,8 +215,8 @@ TEST_CASE("the implicit exchange's defect at the new velocity is first order in 
     }
     for (size_t k = 1; k < e.size(); ++k) {
       const double order = std::log(e[k - 1] / e[k]) / std::log(2.0);
-      PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s: observed order of the defect, halving %zu: %.3f%s\n", size, c.what, k, order, c.assert_order ? "" : " (reported, not asserted)");
-      if (c.assert_order) CHECK(order > 0.8);
+      PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s: observed order of the defect, halving %zu: %.3f (asserted > %g)\n", size, c.what, k, order, c.min_order);
+      CHECK(order > c.min_order);
     }
   }
 }

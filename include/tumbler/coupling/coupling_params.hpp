@@ -10,8 +10,8 @@
 namespace tumbler::coupling {
 
 struct CouplingParams {
-  VoidfracKernel voidfrac      = VoidfracKernel::divided; ///< how a grain's volume is spread over cells
-  std::string    voidfrac_name = "divided";
+  VoidfracKernel voidfrac      = VoidfracKernel::trilinear; ///< how a grain's volume is spread over cells (continuous: see deposition_kernel.hpp)
+  std::string    voidfrac_name = "trilinear";
   double         smooth_length = 0.0;  ///< implicit diffusion length of the solid fraction [m]; 0 = off
   double         eps_min       = 0.3;  ///< fluid fraction bound [eps_min, 1]; the volume cut off is given to the other cells [-]
   Interpolation  interpolation = Interpolation::trilinear; ///< fluid fields at a grain; also the kernel of the drag reaction

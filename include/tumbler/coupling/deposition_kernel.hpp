@@ -10,6 +10,11 @@
 ///   outer shell (1/16 each) at the shell's centroid radius 0.8036 r along the 6 axis and
 ///   8 diagonal directions (the idea of CFDEM's "divided" model, our own division). A grain
 ///   across a cell face is split by volume instead of jumping from one cell to the next.
+/// Only trilinear is continuous in the grain's position: with centre and divided a part that
+/// crosses a cell face moves its volume within one CFD step, so the continuity equation's
+/// d(eps)/dt grows as 1/dt_CFD and drives fluid the grains never pushed (in a bed of 2 mm grains
+/// in a 0.03 Pa s liquid, grain Reynolds numbers 3 to 15 times the settling one, larger with a
+/// smaller CFD step; README, Known problems). Trilinear is the default.
 /// Interpolation kernels (-coupling_interpolation): cell (the value of the cell that holds the
 /// grain's centre) or trilinear (the same weights as the trilinear deposition). The drag
 /// reaction is spread with the interpolation weights: the fluid then receives exactly minus the
@@ -60,6 +65,8 @@ void stencil_centre(const CellGrid &g, const double x[3], Stencil *s);
 void stencil_trilinear(const CellGrid &g, const double x[3], Stencil *s);
 /// The 15-part division of a sphere of radius r at x (see the file comment).
 void stencil_divided(const CellGrid &g, const double x[3], double r, Stencil *s);
+/// True if the kernel's weights are continuous in the grain's position (trilinear only).
+bool continuous(VoidfracKernel k);
 /// Dispatch on the void-fraction kernel.
 void stencil_voidfrac(VoidfracKernel k, const CellGrid &g, const double x[3], double r, Stencil *s);
 /// Dispatch on the interpolation kernel.
