@@ -8,10 +8,10 @@
 #   - the continuity residual of the equation it solves (max over cells, reported every row) stays
 #     below a tenth of the natural scale omega R / h (1.6 1/s here). It is not the pressure
 #     solver's tolerance: the closed projection leaves the net flux through the wall's forcing rows
-#     unbalanced and spreads it over the drum (independent of -pressure_ksp_rtol; measured 0.05-0.5
-#     1/s with d(eps)/dt, 0.05-0.13 without); a run going unstable shows it growing past the bound;
+#     unbalanced and spreads it over the drum (independent of -pressure_ksp_rtol; measured at most
+#     0.40 1/s with d(eps)/dt, 0.04 without, trilinear kernel); a run going unstable shows it growing past the bound;
 #   - the grains' and the fluid's kinetic energies stay below the load's potential energy over one
-#     radius, M g R and M_f g R (measured: 7e-3 and 4e-3 of it), the largest overlap below 5 % of a
+#     radius, M g R and M_f g R (measured: 5.5e-3 and 3.5e-3 of it), the largest overlap below 5 % of a
 #     diameter, the solid volume exact to 1e-12;
 #   - the void fraction of the bed is the packing's (a random packing holds eps ~ 0.4, above the
 #     -voidfrac_min clamp of 0.3): at most 3 cells clamped while turning. A bed whose grain volume is
