@@ -6,6 +6,7 @@
 #include <petsc/private/dmswarmimpl.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -670,10 +671,12 @@ PetscErrorCode DemSolver::check_state(PetscInt64 step, double reach) const
     std::snprintf(msg, sizeof msg, "unstable run: grain %lld (species %d) is at (%g, %g, %g) m with velocity (%g, %g, %g) m/s at DEM step %lld, outside the drum or not finite; lower -dem_dt or -contact_young",
                   (long long)s.id[bad], (int)s.species[bad], s.x[3 * bad], s.x[3 * bad + 1], s.x[3 * bad + 2], s.v[3 * bad], s.v[3 * bad + 1], s.v[3 * bad + 2], (long long)step);
   PetscCall(swarm_restore_view(sw_, &s));
-  int any = bad >= 0, glob = 0;
-  PetscCallMPI(MPI_Allreduce(&any, &glob, 1, MPI_INT, MPI_LOR, comm_));
-  if (any) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%d] %s\n", rank_, msg));
-  PetscCheck(!glob, comm_, PETSC_ERR_NOT_CONVERGED, "the DEM went unstable (see the grain named above)");
+  // the first rank holding a bad grain says it, on every rank at once (one brief line, status 2,
+  // like the overlap guard)
+  int mine = bad >= 0 ? (int)rank_ : INT_MAX, first = INT_MAX;
+  PetscCallMPI(MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm_));
+  if (first != INT_MAX) PetscCallMPI(MPI_Bcast(msg, (int)sizeof msg, MPI_CHAR, first, comm_));
+  TUMBLER_CHECK_INPUT(first == INT_MAX, "%s", msg);
   PetscFunctionReturn(0);
 }
 

@@ -1,6 +1,7 @@
 // Fluid projection: the pressure operator, div(eps u), the pressure solve and velocity correction, and step().
 // The schemes and their orders are stated in include/tumbler/fluid/fluid_solver.hpp.
 #include "fluid_stencil.hpp"
+#include "tumbler/config/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,9 @@ PetscErrorCode FluidSolver::project(double t, double omega)
     PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecGetArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
-    double cfl = 0.0;
+    double   cfl = 0.0;
+    PetscInt at[4] = {0, 0, 0, 0}; // the face with the largest CFL: i, j, k, component
+    double   vat   = 0.0;          // and the velocity there
     for (PetscInt k = zs_; k < zs_ + zm_; ++k)
       for (PetscInt j = ys_; j < ys_ + ym_; ++j)
         for (PetscInt i = xs_; i < xs_ + xm_; ++i)
@@ -182,14 +185,37 @@ PetscErrorCode FluidSolver::project(double t, double omega)
               v -= dt / rho * drag_factor(ef, bf) * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
             }
             u[k][j][i][c] = v;
-            cfl           = std::max(cfl, std::fabs(v) * dt / h_[c]);
+            if (std::fabs(v) * dt / h_[c] > cfl || !std::isfinite(v)) {
+              cfl = std::isfinite(v) ? std::fabs(v) * dt / h_[c] : INFINITY;
+              at[0] = i, at[1] = j, at[2] = k, at[3] = c;
+              vat = v;
+            }
           }
     PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &ep));
     PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &be));
     PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));
-    PetscCall(MPIU_Allreduce(&cfl, &stats_.cfl, 1, MPI_DOUBLE, MPI_MAX, comm_));
+    // the largest CFL and the rank that holds it; where, from that rank (the step fails on it)
+    struct {
+      double v;
+      int    rank;
+    } mine{cfl, 0}, top{0, 0};
+    PetscCallMPI(MPI_Comm_rank(comm_, &mine.rank));
+    PetscCallMPI(MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_));
+    stats_.cfl = top.v;
+    if (!(top.v <= 1.0)) {
+      double w[5] = {0, 0, 0, 0, (double)at[3]};
+      if (mine.rank == top.rank) {
+        cell_centre(at[0], at[1], at[2], w);
+        w[at[3]] += 0.5 * h_[at[3]]; // the face on the + side of the cell
+        w[3] = vat;
+      }
+      PetscCallMPI(MPI_Bcast(w, 5, MPI_DOUBLE, top.rank, comm_));
+      for (int d = 0; d < 3; ++d) stats_.cfl_at[d] = w[d];
+      stats_.cfl_speed     = w[3];
+      stats_.cfl_component = (int)w[4];
+    }
   }
   PetscCall(VecAXPY(Pdyn_, 1.0, phi_));
   PetscCall(update_pressure_total());
@@ -225,7 +251,9 @@ PetscErrorCode FluidSolver::step(double t, double omega)
   PetscCall(project(t, omega));
   stats_.t_momentum = w1 - w0;
   stats_.t_pressure = MPI_Wtime() - w1;
-  PetscCheck(std::isfinite(stats_.cfl) && stats_.cfl <= 1.0, comm_, PETSC_ERR_FP, "fluid step at t = %g s went unstable: CFL max|u| dt/h = %g > 1 (-fluid_dt = %g s); reduce -fluid_dt", t + dt, stats_.cfl, dt);
+  // a brief report, as the DEM's unstable stop: what, where and when, on every rank at once
+  TUMBLER_CHECK_INPUT(stats_.cfl <= 1.0, "unstable run: the fluid step ending at t = %g s reached CFL |u| dt / h = %g > 1: u_%c = %g m/s on the face at (%g, %g, %g) m (-fluid_dt = %g s); lower -fluid_dt",
+                      t + dt, stats_.cfl, "xyz"[stats_.cfl_component], stats_.cfl_speed, stats_.cfl_at[0], stats_.cfl_at[1], stats_.cfl_at[2], dt);
   PetscFunctionReturn(0);
 }
 

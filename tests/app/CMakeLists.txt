@@ -6,6 +6,8 @@ add_test(NAME app_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_c
 set_tests_properties(app_restart app_kill_restart app_bad_input PROPERTIES LABELS "regression" TIMEOUT 300)
 add_test(NAME app_unstable_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unstable_stop_check.sh $<TARGET_FILE:tumbler>)
 set_tests_properties(app_unstable_stop PROPERTIES LABELS "regression" TIMEOUT 300)
+add_test(NAME app_fluid_unstable_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluid_unstable_stop_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+set_tests_properties(app_fluid_unstable_stop PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_bad_input_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_ranks_check.sh $<TARGET_FILE:tumbler> ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_bad_input_ranks PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 set_tests_properties(app_restart_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)

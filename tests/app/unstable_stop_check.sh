@@ -7,7 +7,9 @@
 #     at a time after that checkpoint;
 #   - its time series equals the run left alone's up to the stop (less the wall-clock column);
 #   - the checkpoint it wrote before the stop restarts (with the default bound) and ends bit for
-#     bit where the run left alone ends.
+#     bit where the run left alone ends;
+#   - a run that loses a grain (a step far beyond the collision time) stops with status 2 and one
+#     line naming the grain, its position and velocity and the step, without PETSc's report.
 # Args: tumbler-executable
 set -euo pipefail
 exe=$1
@@ -56,5 +58,18 @@ PY
 "$exe" "${o[@]}" -t_end 0.4 -output_dir "$d/start" -restart "$d/start/checkpoint.h5" -particles_final_csv "$d/resumed.csv" > "$d/resume.log" 2>&1 ||
   { echo "FAIL: the checkpoint left by the stopped run does not restart:"; tail -3 "$d/resume.log"; fail=1; }
 cmp -s "$d/resumed.csv" "$d/whole.csv" || { echo "FAIL: restarted from that checkpoint, the run does not end bit for bit where the run left alone ends"; fail=1; }
-[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: stopped with what, where and when; the checkpoint restarts exactly"
+# a grain lost: a step 1 / 0.92 of the collision time (the start-up check lifted) flings grains out
+# of the drum within a few steps; the stop names the grain, where it is, its velocity and the step
+set +e
+"$exe" "${o[@]}" -t_end 0.1 -dem_dt 2e-4 -dem_min_steps_per_collision 0.01 -dem_max_overlap 1 -checkpoint_interval 0 -output_dir "$d/lost" > "$d/lost.log" 2>&1
+rc=$?
+set -e
+lost=$(grep "unstable run" "$d/lost.log" || true)
+echo "$lost"
+[ "$rc" -eq 2 ] || { echo "FAIL: the run that loses a grain exited with status $rc, expected 2"; fail=1; }
+[ "$(grep -c "unstable run" "$d/lost.log")" -eq 1 ] || { echo "FAIL: expected one line saying 'unstable run' for the lost grain"; fail=1; }
+echo "$lost" | grep -Eq "grain [0-9]+ \(species [01]\) is at \([^)]*\) m with velocity \([^)]*\) m/s at DEM step [0-9]+, outside the drum or not finite" ||
+  { echo "FAIL: the lost grain's line does not name the grain, its position, velocity and step"; fail=1; }
+grep -q "PETSC ERROR" "$d/lost.log" && { echo "FAIL: PETSc's error report printed for the lost grain"; fail=1; }
+[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: stopped with what, where and when (an overlap past the bound, a grain lost); the checkpoint restarts exactly"
 exit "$fail"

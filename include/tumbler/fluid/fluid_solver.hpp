@@ -65,6 +65,9 @@ struct StepStats {
   double   div_l2  = 0;   ///< volume-weighted L2 norm of the same [1/s]
   double   div_star_max = 0; ///< the same for the predicted velocity u*, before projection [1/s]
   double   cfl     = 0;   ///< max |u_c| dt / h_c after the step
+  double   cfl_at[3] = {0, 0, 0}; ///< where: the centre of the face with the largest CFL [m]
+  double   cfl_speed = 0;         ///< the velocity component there [m/s]
+  int      cfl_component = 0;     ///< which component (0, 1, 2: x, y, z)
   double   t_momentum = 0, t_pressure = 0; ///< wall time of the predictor and of the pressure solve + projection [s]
 };
 

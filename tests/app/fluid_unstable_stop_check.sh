@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# A submerged run whose fluid goes unstable mid-way (issue 10) stops with what, where and when,
+# and the checkpoint it wrote before stays readable. The scene is a point of the coupled
+# stability map (tests/bench/coupled_stability): the reduced study drum settled 1 s in water,
+# then POM and glass in a 0.03 Pa s liquid at 60 rpm with a CFD step of 8 ms (160 DEM sub-steps;
+# the start-up coupling checks lifted), whose liquid reaches CFL 1.3 at t = 0.096 s. Checked:
+#   - it stops with status 2 and one line naming the CFL, the velocity component, its value,
+#     the face's position and t, after its first checkpoint (t = 0.04 s), without PETSc's report;
+#   - the same on 2 ranks (one line, status 2) when an mpiexec is given;
+#   - restarted from the checkpoint it left, it stops at the same t with the same line (the
+#     checkpoint holds the whole state: grains and fluid, bit for bit);
+#   - its time series has no row twice and every value finite up to the stop.
+# Args: tumbler-executable source-dir [mpiexec [flags...]]
+set -euo pipefail
+exe=$1 src=$2
+shift 2
+mpi=("$@")
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+base=(-options_file "$src/cases/reduced_study_base.opts" -output_snapshot_interval 0 -progress_interval 1e9)
+"$exe" "${base[@]}" -settle_time 1.0 -t_end 0 -checkpoint_interval 0 -output_dir "$d/bed" -particles_final_csv "$d/bed.csv" > "$d/bed.log" 2>&1
+o=("${base[@]}" -particles_init "$d/bed.csv" -settle_time 0 -species_density 2363,1382 -fluid_viscosity 3e-2 -drum_rpm 60 -fluid_dt 8e-3 -t_end 0.3
+   -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -monitor_interval 0.008 -checkpoint_interval 0.04)
+fail=0
+stop() { # log expected-status: prints the one 'unstable run' line, fails otherwise
+  local n
+  n=$(grep -c "unstable run" "$1" || true)
+  [ "$n" -eq 1 ] || { echo "FAIL: $1: $n lines saying 'unstable run', expected 1" >&2; fail=1; }
+  grep -q "PETSC ERROR" "$1" && { echo "FAIL: $1: PETSc's error report printed" >&2; fail=1; }
+  grep "unstable run" "$1" | head -1 | sed 's/^.*unstable run/unstable run/'
+}
+set +e
+"$exe" "${o[@]}" -output_dir "$d/run" > "$d/run.log" 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: the unstable run exited with status $rc, expected 2"; tail -5 "$d/run.log"; exit 1; }
+line=$(stop "$d/run.log")
+echo "1 rank: $line"
+echo "$line" | grep -Eq "the fluid step ending at t = [0-9.e-]+ s reached CFL \|u\| dt / h = [0-9.e+-]+ > 1: u_[xyz] = [0-9.e+-]+ m/s on the face at \([0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+\) m \(-fluid_dt = 0.008 s\)" ||
+  { echo "FAIL: the line does not name the CFL, the component, the speed, the face and t"; fail=1; }
+t_stop=$(echo "$line" | sed -E 's/.*ending at t = ([0-9.e-]+) s.*/\1/')
+python3 - "$d/run/timeseries.csv" "$t_stop" <<'PY' || fail=1
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+t_stop = float(sys.argv[2])
+ts = [float(r["t"]) for r in rows]
+ok = t_stop > 0.04 and len(set(ts)) == len(ts) and all(math.isfinite(float(v)) for r in rows for v in r.values()) and ts[-1] < t_stop
+print(("" if ok else "FAIL: ") + "stopped at t = %g s (after the checkpoint at 0.04 s); time series: %d rows to t = %g s, none twice, all finite" % (t_stop, len(rows), ts[-1]))
+sys.exit(0 if ok else 1)
+PY
+[ -f "$d/run/checkpoint.h5" ] || { echo "FAIL: no checkpoint left"; exit 1; }
+set +e
+"$exe" "${o[@]}" -output_dir "$d/run" -restart "$d/run/checkpoint.h5" > "$d/restart.log" 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: restarted from the checkpoint, the run exited with status $rc, expected 2 (the same stop)"; tail -5 "$d/restart.log"; fail=1; }
+again=$(stop "$d/restart.log")
+[ "$again" = "$line" ] && echo "restarted from its checkpoint: the same stop, the same line" ||
+  { echo "FAIL: restarted from the checkpoint, the stop differs: $again"; fail=1; }
+if [ "${#mpi[@]}" -gt 0 ]; then
+  set +e
+  "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/run2" > "$d/run2.log" 2>&1; rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "FAIL: on 2 ranks the unstable run exited with status $rc, expected 2"; tail -5 "$d/run2.log"; fail=1; }
+  echo "2 ranks: $(stop "$d/run2.log")"
+fi
+[ "$fail" -eq 0 ] && echo "passed: the fluid's unstable stop says what, where and when; its checkpoint restarts to the same stop"
+exit "$fail"
