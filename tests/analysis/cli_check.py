@@ -15,13 +15,8 @@ import tempfile
 import numpy as np
 
 TOOL, SRC, MPIEXEC, FLAGS = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
+sys.path.insert(0, os.path.join(SRC, "tests", "support"))
+from checks import check, failures, status  # noqa: E402
 
 
 def run(args, ranks=1, expect_ok=True):
@@ -141,4 +136,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check(q.returncode == 0 and os.path.exists(os.path.join(png2, "fit.png")) and os.path.exists(os.path.join(png2, "velocity_given.png")), "plots of the field and fit run")
 
 print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+sys.exit(status())

@@ -28,14 +28,11 @@ for v in true false; do
   "$exe" -options_file "$src/cases/demo_submerged_drum.opts" -settle_time 0.2 -t_end 0.3 -monitor_interval 0.01 -output_snapshot_interval 0 \
     -checkpoint_interval 0 -progress_interval 1e9 -fluid_deps_dt $v -output_dir "$d/$v" > "$d/$v.log" 2>&1 || { cat "$d/$v.log"; echo "FAIL: run with -fluid_deps_dt $v"; exit 1; }
 done
-"$py" - "$d" <<'PY'
+"$py" - "$d" "$src/tests/support" <<'PY'
 import csv, json, math, sys
 d = sys.argv[1]
-ok = True
-def check(cond, what):
-    global ok
-    print(("ok   " if cond else "FAIL ") + what)
-    ok = ok and cond
+sys.path.insert(0, sys.argv[2])
+from checks import check, status
 runs = {}
 for v in ("true", "false"):
     rows = list(csv.DictReader(open(f"{d}/{v}/timeseries.csv")))
@@ -64,5 +61,5 @@ for v in ("true", "false"):
 settle = [i for i, r in enumerate(runs["true"]) if float(r["t"]) < 0]
 diff = max(abs(float(runs["true"][i]["fluid_kinetic_energy"]) / float(runs["false"][i]["fluid_kinetic_energy"]) - 1) for i in settle[1:])
 check(diff > 0.01, f"settling, the fluid kinetic energies with and without d(eps)/dt differ by up to {100 * diff:.1f} % (> 1 %)")
-sys.exit(0 if ok else 1)
+sys.exit(status())
 PY

@@ -29,14 +29,11 @@ run() { # name options...
 run default_1e-3
 run default_2.5e-4 -fluid_dt 2.5e-4
 run divided_2.5e-4 -fluid_dt 2.5e-4 -voidfrac_type divided
-"$py" - "$d" <<'PY'
+"$py" - "$d" "$src/tests/support" <<'PY'
 import csv, json, math, sys
 d = sys.argv[1]
-ok = True
-def check(cond, what):
-    global ok
-    print(("ok   " if cond else "FAIL ") + what)
-    ok = ok and cond
+sys.path.insert(0, sys.argv[2])
+from checks import check, status
 def measure(n):
     s = json.load(open(f"{d}/{n}/summary.json"))
     p, c = s["inputs"], s["derived"]["coupling"]
@@ -55,5 +52,5 @@ check(re > b, f"control, divided kernel at {dt:g} s: largest grain Reynolds numb
 warned = "warning: -voidfrac_type divided" in open(f"{d}/divided_2.5e-4.log").read()
 check(warned, "control: the start-up warns about the divided kernel with d(eps)/dt on")
 check("warning" not in open(f"{d}/default_1e-3.log").read(), "the default run prints no warning")
-sys.exit(0 if ok else 1)
+sys.exit(status())
 PY

@@ -42,17 +42,12 @@ import time
 
 exe, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 sys.path.insert(0, os.path.join(src, "tools"))
+sys.path.insert(0, os.path.join(src, "tests", "support"))
 from sweeplib import steady, stokes  # noqa: E402
+from checks import check, failures, status  # noqa: E402
 
 driver = os.path.join(src, "tools", "sweep.py")
 sweep = os.path.join(src, "tests", "tools", "tiny.sweep")
-fails = 0
-
-
-def check(cond, what):
-    global fails
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    fails += 0 if cond else 1
 
 
 def sweep_cmd(*args, study):
@@ -265,5 +260,5 @@ try:
         print("skip figures: no python with matplotlib")
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
-print(f"{fails} failed")
-sys.exit(1 if fails else 0)
+print(f"{len(failures)} failed")
+sys.exit(status())
