@@ -121,9 +121,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     PetscInt    n[3];
     fluid_.grid_size(n);
     PetscCall(PetscPrintf(comm, "tumbler: fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", CFD step %g s = %" PetscInt_FMT " DEM sub-steps, drag %s, void fraction %s, "
-                          "interpolation %s; cell = %.3g grain volumes, particle CFL %.3g, DEM step / packed-bed relaxation time %.3g, acceleration number %.3g; D = %.4g, Re_g = %.4g\n",
+                          "interpolation %s; cell = %.3g grain volumes, particle CFL %.3g, DEM step / packed-bed relaxation time %.3g, CFD step / packed-bed relaxation time %.3g, acceleration number %.3g; D = %.4g, Re_g = %.4g\n",
                           n[0], n[1], n[2], fp_.dt, c.n_sub, cp_.drag_name.c_str(), cp_.voidfrac_name.c_str(), cp_.interpolation_name.c_str(), c.cell_volume_ratio, c.particle_cfl,
-                          c.dt_over_relaxation, c.acceleration_number, c.D, c.Re_g));
+                          c.dt_over_relaxation, c.cfd_dt_over_relaxation, c.acceleration_number, c.D, c.Re_g));
     for (size_t k = 0; k < c.terminal_velocity.size(); ++k)
       PetscCall(PetscPrintf(comm, "tumbler: species %zu: terminal velocity %.4g m/s, Stokes relaxation time %.4g s (Stokes number %.3g), packed-bed relaxation time %.3g s, Archimedes %.4g\n",
                             k, c.terminal_velocity[k], c.relaxation_stokes[k], c.stokes_number[k], c.relaxation_dense[k], c.archimedes[k]));
@@ -321,7 +321,8 @@ PetscErrorCode Simulation::write_summary()
       j.key("coupling").begin_object();
       j.field("dem_substeps", (std::int64_t)c.n_sub).field("effective_density_ratio_D", c.D).field("Re_g", c.Re_g);
       j.field("cell_volume_over_grain_volume", c.cell_volume_ratio).field("particle_cfl", c.particle_cfl);
-      j.field("dem_dt_over_packed_relaxation_time", c.dt_over_relaxation).field("acceleration_number", c.acceleration_number);
+      j.field("dem_dt_over_packed_relaxation_time", c.dt_over_relaxation).field("cfd_dt_over_packed_relaxation_time", c.cfd_dt_over_relaxation);
+      j.field("acceleration_number", c.acceleration_number);
       j.field("terminal_velocity", c.terminal_velocity).field("relaxation_time_stokes", c.relaxation_stokes).field("relaxation_time_packed", c.relaxation_dense);
       j.field("stokes_number", c.stokes_number).field("archimedes_number", c.archimedes);
       j.end_object();

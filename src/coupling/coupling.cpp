@@ -164,6 +164,7 @@ PetscErrorCode Coupling::checks(const DrumGeometry &drum, const double gravity[3
   derived_.Re_g = rho_f_ * omega * drum.radius * dmax / mu_f_;
   derived_.particle_cfl        = vmax * dt_cfd / hmin;
   derived_.dt_over_relaxation  = dt_dem_ / tau_dense_min;
+  derived_.cfd_dt_over_relaxation = dt_cfd / tau_dense_min;
   derived_.acceleration_number = dt_cfd / tau_min;
   TUMBLER_CHECK_INPUT(derived_.particle_cfl <= p_.max_particle_cfl,
                       "-fluid_dt = %g s: the particle CFL v_p dt / h is %.3g (v_p = %.3g m/s, the larger of the wall speed and the terminal speeds; h = %g m), above "
@@ -173,6 +174,11 @@ PetscErrorCode Coupling::checks(const DrumGeometry &drum, const double gravity[3
                       "-dem_dt = %g s is %.3g of the smallest particle relaxation time in a packed bed (%.3g s, m/K at eps = 0.4 with -drag_type %s), above "
                       "-coupling_max_dt_over_relaxation = %g: the drag is explicit in the DEM; use -dem_dt <= %.3g s",
                       dt_dem_, derived_.dt_over_relaxation, tau_dense_min, p_.drag_name.c_str(), p_.max_dt_over_relaxation, p_.max_dt_over_relaxation * tau_dense_min);
+  TUMBLER_CHECK_INPUT(derived_.cfd_dt_over_relaxation <= p_.max_cfd_dt_over_relaxation,
+                      "-fluid_dt = %g s is %.3g times the smallest particle relaxation time in a packed bed (%.3g s, m/K at eps = 0.4 with -drag_type %s), above "
+                      "-coupling_max_cfd_dt_over_relaxation = %g: grains and liquid exchange momentum once per CFD step, and the coupled drum goes unstable from 1.8 times "
+                      "(tests/bench/coupled_stability); use -fluid_dt <= %.3g s",
+                      dt_cfd, derived_.cfd_dt_over_relaxation, tau_dense_min, p_.drag_name.c_str(), p_.max_cfd_dt_over_relaxation, p_.max_cfd_dt_over_relaxation * tau_dense_min);
   PetscFunctionReturn(0);
 }
 

@@ -56,6 +56,8 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
                              &p->added_mass_coefficient, nullptr));
   PetscCall(PetscOptionsReal("-coupling_max_dt_over_relaxation", help("Start-up limit on the DEM step over the smallest particle relaxation time", "-").c_str(), "",
                              p->max_dt_over_relaxation, &p->max_dt_over_relaxation, nullptr));
+  PetscCall(PetscOptionsReal("-coupling_max_cfd_dt_over_relaxation", help("Start-up limit on the CFD step over the smallest particle relaxation time", "-").c_str(), "",
+                             p->max_cfd_dt_over_relaxation, &p->max_cfd_dt_over_relaxation, nullptr));
   PetscCall(PetscOptionsReal("-coupling_max_particle_cfl", help("Start-up limit on the particle CFL v_p dt_CFD / h (v_p: wall speed or settling speed)", "-").c_str(), "",
                              p->max_particle_cfl, &p->max_particle_cfl, nullptr));
   PetscCall(PetscOptionsReal("-coupling_min_cell_volume_ratio", help("Start-up limit on the cell volume over the largest grain volume", "-").c_str(), "",
@@ -79,6 +81,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   PetscCall(options::check_range("-voidfrac_min", p->eps_min, Range{0.0, 1.0, true, true}, "-"));
   PetscCall(options::check_range("-coupling_added_mass_coefficient", p->added_mass_coefficient, Range::closed(0.0, 10.0), "-"));
   PetscCall(options::check_range("-coupling_max_dt_over_relaxation", p->max_dt_over_relaxation, Range::positive(), "-"));
+  PetscCall(options::check_range("-coupling_max_cfd_dt_over_relaxation", p->max_cfd_dt_over_relaxation, Range::positive(), "-"));
   PetscCall(options::check_range("-coupling_max_particle_cfl", p->max_particle_cfl, Range::positive(), "-"));
   PetscCall(options::check_range("-coupling_min_cell_volume_ratio", p->min_cell_volume_ratio, Range::positive(), "-"));
   PetscFunctionReturn(0);

@@ -20,7 +20,7 @@ trap 'rm -rf "$d"' EXIT
 base=(-options_file "$src/cases/reduced_study_base.opts" -output_snapshot_interval 0 -progress_interval 1e9)
 "$exe" "${base[@]}" -settle_time 1.0 -t_end 0 -checkpoint_interval 0 -output_dir "$d/bed" -particles_final_csv "$d/bed.csv" > "$d/bed.log" 2>&1
 o=("${base[@]}" -particles_init "$d/bed.csv" -settle_time 0 -species_density 2363,1382 -fluid_viscosity 3e-2 -drum_rpm 60 -fluid_dt 8e-3 -t_end 0.3
-   -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -monitor_interval 0.008 -checkpoint_interval 0.04)
+   -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -coupling_max_cfd_dt_over_relaxation 1e9 -monitor_interval 0.008 -checkpoint_interval 0.04)
 fail=0
 stop() { # log expected-status: prints the one 'unstable run' line, fails otherwise
   local n

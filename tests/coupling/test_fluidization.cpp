@@ -106,6 +106,9 @@ Result fluidize(double eps_target)
   cp.voidfrac      = coupling::VoidfracKernel::centre;
   cp.voidfrac_name = "centre";
   cp.interpolation = coupling::Interpolation::cell;
+  // the grains are held fixed: the CFD step's bound against their relaxation time (2e-4 s is
+  // 1.9 of it here) guards moving grains and does not apply
+  cp.max_cfd_dt_over_relaxation = 1e9;
   cpltest::Rig rig;
   REQUIRE(rig.setup(PETSC_COMM_WORLD, dp, fp, cp, drum) == 0);
   PetscInt n[3];

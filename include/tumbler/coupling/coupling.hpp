@@ -76,6 +76,7 @@ struct CouplingDerived {
   double              cell_volume_ratio = 0; ///< cell volume over the largest grain volume
   double              particle_cfl = 0;      ///< v_p dt_CFD / h_min, v_p = max(wall speed, terminal speeds)
   double              dt_over_relaxation = 0;///< DEM step over the smallest dense-bed relaxation time
+  double              cfd_dt_over_relaxation = 0; ///< CFD step over the smallest dense-bed relaxation time
   double              acceleration_number = 0; ///< CFD step over the smallest Stokes relaxation time (CFDEM's check: < ~0.005)
   double              D = 1;                 ///< (rho_h - rho_f)/(rho_l - rho_f) over the densest and lightest species
   double              Re_g = 0;              ///< rho_f omega R d / mu_f with d the largest diameter
