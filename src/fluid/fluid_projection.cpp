@@ -103,7 +103,10 @@ PetscErrorCode FluidSolver::check_ksp(KSP ksp, const char *name)
     PetscCall(KSPGetPC(ksp, &pc));
     PetscCall(PCGetType(pc, &pt));
     PetscCall(KSPGetIterationNumber(ksp, &its));
-    SETERRQ(comm_, PETSC_ERR_NOT_CONVERGED, "fluid %s solve (KSP prefix %s_, %s + %s) diverged: %s after %" PetscInt_FMT " iterations", name, name, kt, pt, KSPConvergedReasons[reason], its);
+    // a brief report, as the other unstable stops (the reason is the same on every rank)
+    TUMBLER_CHECK_INPUT(false, "unstable run: the fluid %s solve of the step ending at t = %g s (KSP prefix %s_, %s + %s) diverged: %s after %" PetscInt_FMT
+                        " iterations; lower -fluid_dt, or see -%s_ksp_* and -%s_pc_* (-help)",
+                        name, t_last_, name, kt, pt, KSPConvergedReasons[reason], its, name, name);
   }
   PetscFunctionReturn(0);
 }

@@ -9,7 +9,9 @@
 #   - the same on 2 ranks (one line, status 2) when an mpiexec is given;
 #   - restarted from the checkpoint it left, it stops at the same t with the same line (the
 #     checkpoint holds the whole state: grains and fluid, bit for bit);
-#   - its time series has no row twice and every value finite up to the stop.
+#   - its time series has no row twice and every value finite up to the stop;
+#   - a pressure solve held to one iteration (-pressure_ksp_max_it 1) stops with status 2 and one
+#     line naming the solve, t, the solver, the reason and the iterations.
 # Args: tumbler-executable source-dir [mpiexec [flags...]]
 set -euo pipefail
 exe=$1 src=$2
@@ -62,5 +64,15 @@ if [ "${#mpi[@]}" -gt 0 ]; then
   [ "$rc" -eq 2 ] || { echo "FAIL: on 2 ranks the unstable run exited with status $rc, expected 2"; tail -5 "$d/run2.log"; fail=1; }
   echo "2 ranks: $(stop "$d/run2.log")"
 fi
-[ "$fail" -eq 0 ] && echo "passed: the fluid's unstable stop says what, where and when; its checkpoint restarts to the same stop"
+# a pressure solve that diverges (held to one iteration) stops the same way: the solve, t, the
+# solver, the reason and the iterations
+set +e
+"$exe" "${o[@]}" -pressure_ksp_max_it 1 -output_dir "$d/ksp" > "$d/ksp.log" 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: the diverging pressure solve exited with status $rc, expected 2"; tail -5 "$d/ksp.log"; fail=1; }
+ksp=$(stop "$d/ksp.log")
+echo "pressure solve: $ksp"
+echo "$ksp" | grep -Eq "the fluid pressure solve of the step ending at t = [0-9.e-]+ s \(KSP prefix pressure_, [a-z]+ \+ [a-z]+\) diverged: DIVERGED_ITS after 1 iterations" ||
+  { echo "FAIL: the line does not name the solve, t, the solver, the reason and the iterations"; fail=1; }
+[ "$fail" -eq 0 ] && echo "passed: the fluid's unstable stops say what, where and when; the checkpoint restarts to the same stop"
 exit "$fail"
