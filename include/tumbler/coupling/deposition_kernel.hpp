@@ -13,8 +13,9 @@
 /// Only trilinear is continuous in the grain's position: with centre and divided a part that
 /// crosses a cell face moves its volume within one CFD step, so the continuity equation's
 /// d(eps)/dt grows as 1/dt_CFD and drives fluid the grains never pushed (in a bed of 2 mm grains
-/// in a 0.03 Pa s liquid, grain Reynolds numbers 3 to 15 times the settling one, larger with a
-/// smaller CFD step; README, Known problems). Trilinear is the default.
+/// in a 0.03 Pa s liquid, grain Reynolds numbers 5 times the bound settling and the wall speed
+/// allow at a CFD step of 1 ms, 20 times at 0.25 ms; README, Known problems). Trilinear is the
+/// default.
 /// Interpolation kernels (-coupling_interpolation): cell (the value of the cell that holds the
 /// grain's centre) or trilinear (the same weights as the trilinear deposition). The drag
 /// reaction is spread with the interpolation weights: the fluid then receives exactly minus the
