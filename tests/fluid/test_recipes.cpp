@@ -72,5 +72,6 @@ TEST_CASE("a pressure solve that does not converge is an error", "[unit][fluid]"
   double         ratio;
   PetscErrorCode err;
   REQUIRE(run_with({}, {{"-pressure_ksp_max_it", "1"}, {"-pressure_pc_type", "jacobi"}}, &ratio, &err) == 0);
-  CHECK(err == PETSC_ERR_NOT_CONVERGED);
+  // reported as an unstable run: the brief error class (one line, status 2; error.hpp)
+  CHECK(err == PETSC_ERR_USER_INPUT);
 }
