@@ -14,16 +14,19 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 o=(-species_count 300,300 -drum_radius 0.02 -drum_length 0.008 -settle_time 0.05 -t_end 2.0 -checkpoint_interval 0.01 -monitor_interval 0.005
    -output_snapshot_interval 0.02 -progress_interval 1e9)
+t0=$(date +%s.%N)
 "$exe" "${o[@]}" -output_dir "$d/a" -particles_final_csv "$d/a.csv" > "$d/a.log" 2>&1
+ta=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }') # the whole run's wall time here
 kills=0
 for attempt in $(seq 1 60); do
   extra=()
   [ -f "$d/b/checkpoint.h5" ] && extra=(-restart "$d/b/checkpoint.h5")
   "$exe" "${o[@]}" "${extra[@]}" -output_dir "$d/b" -particles_final_csv "$d/b.csv" > "$d/b.$attempt.log" 2>&1 &
   pid=$!
-  # 0 to 1.9 s, plus 0.1 s per attempt (a loaded machine still gets through): the run's set-up,
-  # its steps and its writes all get hit
-  sleep "$(printf '0.%03d' $((RANDOM % 1000)))"; sleep "$((RANDOM % 2)).$((RANDOM % 10))"; sleep "$((attempt / 10)).$((attempt % 10))"
+  # a random moment within the first 25 % of the uninterrupted run's wall time, plus 2 % of it per
+  # attempt (so that the run gets through however fast or loaded the machine): the run's set-up,
+  # its steps and its writes all get hit, and the kills do not depend on the machine's speed
+  sleep "$(awk -v t="$ta" -v r=$((RANDOM % 1000)) -v a="$attempt" 'BEGIN { printf "%.3f", t * (0.25 * r / 1000 + 0.02 * a) }')"
   if kill -0 "$pid" 2>/dev/null; then
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
