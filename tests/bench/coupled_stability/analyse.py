@@ -22,6 +22,8 @@ step over the packed-bed relaxation time, refused above 0.1; CFDEM's acceleratio
 CFD step over the smallest packed-bed relaxation time.
 """
 import csv, json, math, os, re, sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from benchtable import write_csv  # noqa: E402
 
 GROWTH = 0.5          # +50 % of mean kinetic energy against the finest CFD step
 CFL_LIMIT = 0.5       # -coupling_max_particle_cfl default
@@ -108,11 +110,7 @@ for p in points:
 cols = ["case", "D", "rpm", "cell", "dt_cfd", "n_sub", "class", "reason", "t_stop", "wall_cfl", "particle_cfl", "refused", "dem_dt_over_relax", "cfd_dt_over_relax", "acceleration_number",
         "checks_refusing", "ke_ratio", "fke_ratio", "re_max", "re_bound", "overlap_max", "continuity_max", "wall_s"]
 points.sort(key=lambda p: (p["case"], p["cell"], p["rpm"], p["dt_cfd"]))
-with open(os.path.join(out_dir, "points.csv"), "w", newline="") as fh:
-    w = csv.writer(fh)
-    w.writerow(cols)
-    for p in points:
-        w.writerow([("%.4g" % p[c]) if isinstance(p.get(c), float) else p.get(c, "") for c in cols])
+write_csv(os.path.join(out_dir, "points.csv"), cols, points, fmt="%.4g")
 
 # results.md
 cases = []

@@ -22,6 +22,8 @@ mean from the stiffest run's, against the standard error of the two means from
 their series (blocks of 0.5 s, roughly independent at 30 rpm; see results.md).
 """
 import csv, glob, json, math, os, sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from benchtable import write_csv  # noqa: E402
 
 import numpy as np
 
@@ -145,11 +147,7 @@ for r in rows:
     for k in r:
         if k not in cols:
             cols.append(k)
-with open(os.path.join(out_dir, "runs.csv"), "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(cols)
-    for r in rows:
-        w.writerow([("%.6g" % r[c]) if isinstance(r.get(c), float) else r.get(c, "") for c in cols])
+write_csv(os.path.join(out_dir, "runs.csv"), cols, rows)
 
 import matplotlib
 matplotlib.use("Agg")

@@ -14,6 +14,8 @@ A point is
                   bed's avalanches make both vary by tens of per cent between steps).
 """
 import csv, json, math, os, re, sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from benchtable import write_csv  # noqa: E402
 
 KE_GROWTH = 0.5       # +50 % of mean kinetic energy; every stable coarse step measured has less than the finest
 CHECK_NC = 3.5        # the start-up check's default -dem_min_steps_per_collision
@@ -76,11 +78,7 @@ for p in points:
 points.sort(key=lambda p: (p["start"] != "relaxed", p["rpm"], p["E"], p["nc"]))
 cols = ["start", "E", "rpm", "nc", "dt", "T", "class", "exit", "t_stop", "reason_short", "e_dt_impact", "e_dt_wall", "ke_mean", "ke_ratio", "ke_max",
         "overlap_max", "overlap_ratio", "rebuilds_per_1000", "wall_s"]
-with open(os.path.join(out_dir, "points.csv"), "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(cols)
-    for p in points:
-        w.writerow([("%.6g" % p[c]) if isinstance(p.get(c), float) else p.get(c, "") for c in cols])
+write_csv(os.path.join(out_dir, "points.csv"), cols, points)
 
 # the map
 import matplotlib
