@@ -248,6 +248,11 @@ PetscErrorCode Simulation::write_summary()
   std::vector<double>            phase_max{L.neighbor.seconds(), L.contacts.seconds(), L.migrate.seconds(), L.ghosts.seconds(), L.integrate.seconds(),
                                 log_monitor_.seconds(),  log_output_.seconds()};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, phase_max.data(), (int)phase_max.size(), MPI_DOUBLE, MPI_MAX, comm_));
+  // how the grains ended split over the ranks: fewest and most grains, ghosts, neighbours
+  PetscInt64 split_max[4] = {-(PetscInt64)dem_.local_count(), (PetscInt64)dem_.local_count(), (PetscInt64)dem_.ghost_count(), (PetscInt64)dem_.ghost_neighbours().size()};
+  PetscInt64 ghosts_total = (PetscInt64)dem_.ghost_count();
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, split_max, 4, MPIU_INT64, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ghosts_total, 1, MPIU_INT64, MPI_SUM, comm_));
   if (rank_ == 0) {
     io::JsonWriter j;
     const auto    &d = dem_.derived();
@@ -286,7 +291,7 @@ PetscErrorCode Simulation::write_summary()
     j.field("dem_dt", p_.dt).field("dem_skin", p_.skin).field("settle_time", r_.settle_time).field("t_end", r_.t_end);
     j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid);
     j.field("lacey_cell", monitor_.lacey_cell()).field("lacey_layer", monitor_.lacey_layer()).field("lacey_min_count", (std::int64_t)r_.lacey.min_count);
-    j.field("mpi_ranks", size);
+    j.field("mpi_ranks", size).field("dem_decomposition", p_.decomposition_name).field("dem_rebalance_tolerance", p_.rebalance_tolerance);
     if (coupled_) {
       j.field("fluid_density", fp_.density).field("fluid_viscosity", fp_.viscosity).field("fluid_cell", fp_.cell).field("fluid_dt", fp_.dt);
       j.field("fluid_deps_dt", fp_.deps_dt ? "true" : "false").field("drag_type", cp_.drag_name).field("voidfrac_type", cp_.voidfrac_name);
@@ -332,6 +337,11 @@ PetscErrorCode Simulation::write_summary()
     j.field("t", time_of(step_)).field("steps", (std::int64_t)step_).field("lacey_3d", last_.lacey_3d).field("lacey_visible", last_.lacey_visible);
     j.field("z_hh", last_.z.z_hh).field("z_ll", last_.z.z_ll).field("z_hl", last_.z.z_hl).field("kinetic_energy", last_.kinetic_energy);
     j.field("max_overlap_ratio", last_.max_overlap_ratio).field("neighbor_rebuilds", (std::int64_t)dem_.rebuilds());
+    j.key("decomposition").begin_object();
+    j.field("grains_min_rank", (std::int64_t)-split_max[0]).field("grains_max_rank", (std::int64_t)split_max[1]);
+    j.field("ghosts_total", (std::int64_t)ghosts_total).field("ghosts_max_rank", (std::int64_t)split_max[2]).field("neighbours_max_rank", (std::int64_t)split_max[3]);
+    j.field("cuts", dem_.decomposition().text());
+    j.end_object();
     j.end_object();
     j.key("timing").begin_object();
     j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", phase_max[5]).field("output_seconds", phase_max[6]);

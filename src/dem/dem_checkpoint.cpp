@@ -39,7 +39,7 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
     PetscCall(w->add_array("dem_extra_" + ef.first, e, n, ef.second));
     PetscCall(DMSwarmRestoreField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
   }
-  PetscCall(w->add_attribute("dem_slab_cells", options::format_list(lx_)));
+  PetscCall(w->add_attribute("dem_decomposition", decomp_.text()));
   PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
   PetscCall(w->add_attribute("dem_scene", scene_text()));
   request_rebuild();
@@ -96,7 +96,6 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   std::vector<std::int32_t> species, count;
   std::vector<double>       radius, mass, x, v, w, f, t, wh, stretch;
   std::int64_t              rebuilds = 0;
-  std::string               slabs;
   PetscFunctionBeginUser;
   PetscCall(r.read_array("dem_id", &id));
   PetscCall(r.read_array("dem_species", &species));
@@ -111,7 +110,6 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   PetscCall(r.read_array("dem_history_count", &count));
   PetscCall(read_history(r, count, &partner, &stretch));
   PetscCall(r.read_attribute("dem_rebuilds", &rebuilds));
-  PetscCall(r.read_attribute("dem_slab_cells", &slabs));
   if (r.has_attribute("dem_scene")) { // checkpoints before it have none
     std::string scene;
     PetscCall(r.read_attribute("dem_scene", &scene));
@@ -120,10 +118,12 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   const PetscInt n = (PetscInt)id.size();
   for (auto sp : species)
     TUMBLER_CHECK_INPUT(sp >= 0 && sp < (int)p_.species.size(), "-restart: the checkpoint has grains of species %d but only %zu species are defined", sp, p_.species.size());
-  if (r.same_layout()) {
-    std::vector<PetscInt> lx;
-    PetscCall(options::parse_int_list("dem_slab_cells", slabs, &lx));
-    PetscCall(set_slab_cells(lx));
+  // the boxes, to continue on them exactly (same rank count; checkpoints before the boxes
+  // held x-slab cells: the first rebuild cuts the boxes anew)
+  if (r.same_layout() && r.has_attribute("dem_decomposition")) {
+    std::string cuts;
+    PetscCall(r.read_attribute("dem_decomposition", &cuts));
+    TUMBLER_CHECK_INPUT(decomp_.parse(cuts, size_), "-restart: the checkpoint's dem_decomposition '%.60s' is not a layout of %d ranks", cuts.c_str(), size_);
   }
   PetscCall(DMSwarmSetLocalSizes(sw_, n, 1024));
   SwarmView s;

@@ -2,6 +2,7 @@
 #include "tumbler/config/options.hpp"
 #include "tumbler/dem/contact_registry.hpp"
 #include "tumbler/dem/dem_params.hpp"
+#include "tumbler/dem/decomposition.hpp"
 
 #include <cmath>
 #include <string>
@@ -67,6 +68,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscReal             wall_e = 0, wall_nu = 0;
   PetscBool             wall_e_set = PETSC_FALSE, wall_nu_set = PETSC_FALSE;
   std::string           normal = p->normal_name, rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
+  std::string           decomposition = p->decomposition_name;
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "DEM: species, contact and stepping", "dem");
@@ -100,7 +102,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(PetscOptionsReal("-dem_dt", options::help("DEM time step", "s").c_str(), "", p->dt, &p->dt, nullptr));
   PetscCall(PetscOptionsReal("-dem_skin", options::help("Verlet skin of the neighbour list", "m").c_str(), "", p->skin, &p->skin, nullptr));
   PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
-  PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "rebalance when the largest rank holds this times the mean grain count [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
+  PetscCall(PetscOptionsString("-dem_decomposition", ("how the grains are split over the ranks: " + decomposition_types().names()).c_str(), "", decomposition.c_str(), buf, sizeof buf, &set));
+  if (set) decomposition = buf;
+  PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "cut the ranks' boxes anew when the largest rank's work (grains plus their contacts) is this times the mean [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
   PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
   PetscOptionsEnd();
 
@@ -161,6 +165,10 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   p->rolling      = *rm;
   p->normal_name  = normal;
   p->rolling_name = rolling;
+  const DecompositionType *dt;
+  PetscCall(decomposition_types().find("-dem_decomposition", decomposition, &dt));
+  p->decomposition      = *dt;
+  p->decomposition_name = decomposition;
   PetscFunctionReturn(0);
 }
 

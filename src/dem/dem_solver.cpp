@@ -113,67 +113,28 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(log.ghosts.registered("DEM ghosts", "DEMGhosts"));
   PetscCall(log.integrate.registered("DEM integration", "DEMIntegrate"));
   cut_ = 2.0 * p.max_radius() + p.skin;
-  xlo_ = drum.cx - drum.radius;
-  // decomposition cells a quarter of the ghost cut wide (fine load balance); a slab keeps
-  // at least min_cells_ of them, so that it is never narrower than the cut and ghosts
-  // come from the two neighbouring slabs only
-  mx_        = std::max<PetscInt>(4 * size_, (PetscInt)std::floor(4.0 * 2.0 * drum.radius / cut_));
-  hx_        = 2.0 * drum.radius / mx_;
-  min_cells_ = (PetscInt)std::ceil(cut_ / hx_);
-  TUMBLER_CHECK_INPUT(mx_ >= min_cells_ * size_, "%d ranks cut the drum (diameter %g m) into slabs narrower than the ghost cut 2 r_max + skin = %g m: use at most %d ranks",
-                      size_, 2.0 * drum.radius, cut_, (int)(mx_ / min_cells_));
-  std::vector<PetscInt> lx(size_, mx_ / size_);
-  for (PetscInt r = 0; r < mx_ % size_; ++r) ++lx[r];
+  decomp_.reset(size_);
   PetscCall(DMCreate(comm, &sw_));
   PetscCall(DMSetType(sw_, DMSWARM));
   PetscCall(DMSetDimension(sw_, 3));
   PetscCall(DMSwarmSetType(sw_, DMSWARM_PIC));
-  PetscCall(create_cell_dm(lx));
+  // The swarm's cell DM is nominal: a DMDA of one cell per rank spanning the drum's box. The
+  // grains are not located in it (migration is by the rank field, set from the boxes).
+  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, size_, 1, 1, size_, 1, 1, 1, 1, nullptr, nullptr, nullptr, &da_));
+  PetscCall(DMSetUp(da_));
+  PetscCall(DMDASetUniformCoordinates(da_, drum.cx - drum.radius, drum.cx + drum.radius, drum.cy - drum.radius, drum.cy + drum.radius, 0.0, drum.length));
+  PetscCall(DMSwarmSetCellDM(sw_, da_));
   PetscCall(DMSwarmInitializeFieldRegister(sw_));
   PetscCall(swarm_register_fields(sw_));
   for (const auto &ef : p.extra_fields) PetscCall(DMSwarmRegisterPetscDatatypeField(sw_, ef.first.c_str(), ef.second, PETSC_REAL));
   PetscCall(DMSwarmFinalizeFieldRegister(sw_));
   PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
   PetscCall(DMSetUp(sw_)); // sets the PIC migrate type; overridden below
-  // Migrate by the rank field we set from the slab bounds (cheap), not by point location in
+  // Migrate by the rank field we set from the boxes (cheap), not by point location in
   // the cell DM. PETSc 3.18 has no DMSwarmSetMigrateType (3.19 does): set it on the struct.
   ((DM_Swarm *)sw_->data)->migrate_type = DMSWARM_MIGRATE_BASIC;
   n_local_       = 0;
   force_rebuild_ = true;
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode DemSolver::create_cell_dm(const std::vector<PetscInt> &lx)
-{
-  PetscFunctionBeginUser;
-  if (da_) PetscCall(DMDestroy(&da_));
-  // The swarm's cell DM records the slab layout: mx_ columns of cells along x, split over the
-  // ranks by lx. y and z are not decomposed and the grains are not located in it (migration is
-  // by the rank field), so one cell spans them: a grid of the drum's volume in cut-sized cells
-  // cost about 300 B per grain in coordinates and scatters for nothing.
-  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, mx_, 1, 1, size_, 1, 1, 1, 1, lx.data(), nullptr, nullptr, &da_));
-  PetscCall(DMSetUp(da_));
-  PetscCall(DMDASetUniformCoordinates(da_, drum_.cx - drum_.radius, drum_.cx + drum_.radius, drum_.cy - drum_.radius, drum_.cy + drum_.radius, 0.0, drum_.length));
-  PetscCall(DMSwarmSetCellDM(sw_, da_));
-  lx_     = lx;
-  slab_lo_ = slab_edge(rank_);
-  slab_hi_ = slab_edge(rank_ + 1);
-  PetscFunctionReturn(0);
-}
-
-double DemSolver::slab_edge(int r) const
-{
-  if (r <= 0) return -1e300; // the outer slabs extend to infinity: every grain has an owner
-  if (r >= size_) return 1e300;
-  return xlo_ + std::accumulate(lx_.begin(), lx_.begin() + r, (PetscInt)0) * hx_;
-}
-
-PetscErrorCode DemSolver::set_slab_cells(const std::vector<PetscInt> &lx)
-{
-  PetscFunctionBeginUser;
-  PetscCheck((int)lx.size() == size_ && std::accumulate(lx.begin(), lx.end(), (PetscInt)0) == mx_, comm_, PETSC_ERR_ARG_WRONG,
-             "slab layout of %zu ranks does not match this run's %d ranks and %" PetscInt_FMT " cells", lx.size(), size_, mx_);
-  PetscCall(create_cell_dm(lx));
   PetscFunctionReturn(0);
 }
 
@@ -408,41 +369,25 @@ PetscErrorCode DemSolver::rebalance()
 {
   SwarmView s;
   PetscFunctionBeginUser;
-  std::vector<PetscInt64> hist(mx_, 0);
-  PetscCall(swarm_get_view(sw_, &s));
+  // work per grain: the grain itself (integration, walls, its list pairs) plus its contacts;
+  // from the packed history, which a checkpoint restores, so a restart rebalances alike
+  std::vector<PetscInt64> work(n_local_);
+  PetscInt64              local = 0, worst = 0, total = 0, sums[2];
   for (PetscInt i = 0; i < n_local_; ++i) {
-    PetscInt c = (PetscInt)std::floor((s.x[3 * i] - xlo_) / hx_);
-    hist[std::min(mx_ - 1, std::max<PetscInt>(0, c))]++;
+    work[i] = 1 + (i < history_.grains() ? history_.count(i) : 0);
+    local += work[i];
   }
+  PetscCallMPI(MPI_Allreduce(&local, &worst, 1, MPIU_INT64, MPI_MAX, comm_));
+  const PetscInt64 mine[2] = {local, n_local_};
+  PetscCallMPI(MPI_Allreduce(mine, sums, 2, MPIU_INT64, MPI_SUM, comm_));
+  total = sums[0];
+  if (decomp_.built() && (double)worst <= p_.rebalance_tolerance * (double)total / size_) PetscFunctionReturn(0);
+  if (!decomp_.built() && sums[1] < size_) // handled (a rank without grains steps with the others), but worth saying
+    PetscCall(PetscPrintf(comm_, "tumbler: note: %" PetscInt64_FMT " grains on %d ranks: %" PetscInt64_FMT " of the ranks hold no grain and only wait for the others\n", sums[1],
+                          size_, (PetscInt64)size_ - sums[1]));
+  PetscCall(swarm_get_view(sw_, &s));
+  PetscCall(decomp_.build(comm_, p_.decomposition, n_local_, s.x, work.data()));
   PetscCall(swarm_restore_view(sw_, &s));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist.data(), (int)mx_, MPIU_INT64, MPI_SUM, comm_));
-  const PetscInt64 total = std::accumulate(hist.begin(), hist.end(), (PetscInt64)0);
-  if (total == 0) PetscFunctionReturn(0);
-  // load of the current layout
-  auto max_load = [&](const std::vector<PetscInt> &lx) {
-    PetscInt64 worst = 0;
-    PetscInt   c     = 0;
-    for (int r = 0; r < size_; ++r) {
-      PetscInt64 load = 0;
-      for (PetscInt k = 0; k < lx[r]; ++k) load += hist[c++];
-      worst = std::max(worst, load);
-    }
-    return worst;
-  };
-  const double mean = (double)total / size_;
-  if (max_load(lx_) <= p_.rebalance_tolerance * mean) PetscFunctionReturn(0);
-  // cut where the cumulative count crosses r * total / size (each rank keeps >= 1 cell)
-  std::vector<PetscInt> lx(size_, 0);
-  PetscInt64            cum = 0;
-  PetscInt              c = 0;
-  for (int r = 0; r < size_ - 1; ++r) {
-    const double target = (double)total * (r + 1) / size_;
-    PetscInt     first  = c;
-    while (c < mx_ - (size_ - 1 - r) * min_cells_ && (c - first < min_cells_ || cum + hist[c] / 2 < target)) cum += hist[c++];
-    lx[r] = c - first;
-  }
-  lx[size_ - 1] = mx_ - c;
-  if (max_load(lx) < max_load(lx_)) PetscCall(create_cell_dm(lx));
   PetscFunctionReturn(0);
 }
 
@@ -507,12 +452,7 @@ PetscErrorCode DemSolver::rebuild()
     double   *x;
     PetscCall(DMSwarmGetField(sw_, DMSwarmField_rank, nullptr, nullptr, (void **)&rank_field));
     PetscCall(DMSwarmGetField(sw_, DMSwarmPICField_coor, nullptr, nullptr, (void **)&x));
-    std::vector<double> bounds(size_ + 1);
-    for (int r = 0; r <= size_; ++r) bounds[r] = slab_edge(r);
-    for (PetscInt i = 0; i < n_local_; ++i) {
-      const int r   = (int)(std::upper_bound(bounds.begin(), bounds.end(), x[3 * i]) - bounds.begin()) - 1;
-      rank_field[i] = std::min(size_ - 1, std::max(0, r));
-    }
+    for (PetscInt i = 0; i < n_local_; ++i) rank_field[i] = decomp_.owner(x + 3 * i);
     std::int64_t *ticket;
     PetscCall(DMSwarmGetField(sw_, field::history_ticket, nullptr, nullptr, (void **)&ticket));
     PetscCall(history_.send_migrating(comm_, rank_field, n_local_, ticket));
@@ -532,7 +472,7 @@ PetscErrorCode DemSolver::rebuild()
   if (size_ > 1) {
     std::vector<GhostRecord> recv;
     PetscCall(swarm_get_view(sw_, &s));
-    PetscCall(ghosts_.exchange(comm_, slab_lo_, slab_hi_, cut_, n_local_, s.id, s.species, s.radius, s.mass, s.x, s.v, s.w, &recv));
+    PetscCall(ghosts_.exchange(comm_, decomp_, cut_, n_local_, s.id, s.species, s.radius, s.mass, s.x, s.v, s.w, &recv));
     PetscCall(swarm_restore_view(sw_, &s));
     PetscCall(DMSwarmAddNPoints(sw_, (PetscInt)recv.size()));
     PetscCall(swarm_get_view(sw_, &s));

@@ -3,8 +3,9 @@
 #   - say it once (one "input error:" line, from rank 0, and no PETSc report),
 #   - exit with status 2, all ranks together, within seconds (no rank left waiting),
 # for an option out of range, a step the start-up check refuses, a missing and a damaged particle
-# file (read on rank 0 alone, its failure told to every rank: no 5 s wait), and more ranks
-# than the slab decomposition of a small drum can take (6 ranks, at most 4 slabs fit).
+# file (read on rank 0 alone, its failure told to every rank: no 5 s wait), and an unknown
+# decomposition. More ranks than grains is not an error: the ranks without grains step with
+# the others; the run says so once and ends normally, in seconds (checked last).
 # Args: tumbler-executable mpiexec [mpiexec flags...]
 set -uo pipefail
 exe=$1
@@ -39,6 +40,17 @@ expect 2 "-dem_dt = 0.001 s is too large" -dem_dt 1e-3
 expect 2 "cannot open" -particles_init "$d/missing.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,-0.01,0.005,0,0,0\n1,1,abc,0.0017,-0.01,0.005,0,0,0\n' > "$d/bad.csv"
 expect 2 "bad.csv:3: column 'radius': cannot read 'abc' as a number" -particles_init "$d/bad.csv"
-expect 6 "6 ranks cut the drum .* use at most 4 ranks" "${small[@]}"
+expect 2 "-dem_decomposition: unknown decomposition 'cubes'; valid choices: rcb, slab" -dem_decomposition cubes "${small[@]}"
+# 2 grains on 3 ranks, 40 steps (3 ranks on 2 cores under a loaded ctest: a few seconds each
+# step at worst; a rank left waiting for work would hang to the timeout)
+t0=$SECONDS
+timeout 120 "${mpi[@]}" -n 3 "$exe" -output_dir "$d/few" -progress_interval 1e9 "${small[@]}" -species_count 1,1 -t_end 0.002 > "$d/few.log" 2>&1
+rc=$? took=$((SECONDS - t0))
+notes=$(grep -c "2 grains on 3 ranks: 1 of the ranks hold no grain" "$d/few.log")
+if [ "$rc" -eq 0 ] && [ "$notes" -eq 1 ]; then
+  echo "3 ranks, 2 grains: exit 0 after ${took} s, said once: $(grep -o 'note: .*' "$d/few.log")"; pass=$((pass + 1))
+else
+  echo "FAIL: 3 ranks, 2 grains: exit $rc after $took s, $notes notes:"; grep -v "^ *$" "$d/few.log" | head -5; fail=$((fail + 1))
+fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

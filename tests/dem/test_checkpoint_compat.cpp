@@ -115,12 +115,12 @@ void rewrite(const std::string &from, const std::string &to, History how)
     REQUIRE(w.add_array("dem_history_stretch", ss, 3 * K) == 0);
     REQUIRE(w.add_attribute("dem_history_slots", (std::int64_t)K) == 0);
   }
-  std::string  slabs, scene;
+  std::string  cuts, scene;
   std::int64_t rebuilds = 0;
-  REQUIRE(r.read_attribute("dem_slab_cells", &slabs) == 0);
+  REQUIRE(r.read_attribute("dem_decomposition", &cuts) == 0);
   REQUIRE(r.read_attribute("dem_rebuilds", &rebuilds) == 0);
   REQUIRE(r.read_attribute("dem_scene", &scene) == 0);
-  REQUIRE(w.add_attribute("dem_slab_cells", slabs) == 0);
+  REQUIRE(w.add_attribute("dem_decomposition", cuts) == 0);
   REQUIRE(w.add_attribute("dem_rebuilds", rebuilds) == 0);
   REQUIRE(w.add_attribute("dem_scene", scene) == 0);
   REQUIRE(r.close() == 0);

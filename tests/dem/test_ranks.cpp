@@ -1,14 +1,17 @@
-// The same small drum on 1 and on 2 ranks gives the same grains. Run under mpiexec -n 2:
-// the scene runs on PETSC_COMM_WORLD (2 x-slabs, ghosts, migration) and again on a
-// communicator holding rank 0 alone; rank 0 compares the two, sorted by id.
+// The same small drum on 1 and on P ranks gives the same grains, with each decomposition
+// (rcb, slab). Run under mpiexec -n P (registered with 2 and 8): the scene runs on
+// PETSC_COMM_WORLD (boxes, ghosts, migration, rebalancing) and again on a communicator
+// holding rank 0 alone; rank 0 compares the two, sorted by id. On 8 ranks the bisection boxes
+// meet at edges and corners (ghosts from up to 7 other ranks, checked), the slabs of this
+// 40 mm drum are 5 mm wide (ghosts from the next slab but one when narrower than the cut).
 //
 // The two runs are not bitwise equal: the force on a grain is summed over its contacts in
-// the order of the pair list, which on 2 ranks follows each rank's own cell grid (local
+// the order of the pair list, which on P ranks follows each rank's own cell grid (local
 // grains and ghosts), so the sums differ in the last bit and the difference then grows
 // with the chaotic dynamics of the packing. Checked: the 600 grains are the same ones; after
 // 200 steps the states agree within 1e-9 m and 1e-9 m/s (measured: bitwise equal, since
 // the grains are still falling freely or touch one partner, and a + b = b + a); later, as
-// the bed forms at the bottom of the drum (across the slab boundary at x = 0), the
+// the bed forms at the bottom of the drum (across the boxes' boundaries), the
 // difference must stay within 1e3 times that of a control: the 1-rank run restarted from
 // positions moved by one ulp, which measures how fast this scene amplifies round-off by
 // itself. Measured (1 vs 2 ranks / control): 400 steps 0 / 1.2e-14 m, 600 steps 0 /
@@ -22,6 +25,7 @@
 #include <map>
 
 using namespace demtest;
+using tumbler::dem::DecompositionType;
 
 namespace {
 
@@ -30,9 +34,10 @@ struct Snapshot {
   std::vector<double>       x, v; // 3 per grain, sorted by id
 };
 
-DemParams ranks_params()
+DemParams ranks_params(DecompositionType how = DecompositionType::rcb)
 {
   DemParams p;
+  p.decomposition = how;
   p.species = {{7803.0, 2e-3, 300}, {1382.0, 2e-3, 300}}; // steel and POM, 2 mm
   p.material.young       = 5e6;
   p.material.poisson     = 0.3;
@@ -95,14 +100,15 @@ ParticleTable initial_grains()
 }
 
 struct RunInfo {
-  long rebuilds = 0, ghosts = 0, owned = 0;
+  long        rebuilds = 0, ghosts = 0, min_owned = 0, max_neighbours = 0;
+  std::string cuts;
 };
 
 // Runs the scene on @p comm from @p t (given on its rank 0) and returns the grains (on its
 // rank 0) at each checkpoint.
-std::map<long, Snapshot> run(MPI_Comm comm, const ParticleTable &t0, const std::vector<long> &checkpoints, RunInfo *info)
+std::map<long, Snapshot> run(MPI_Comm comm, const ParticleTable &t0, const std::vector<long> &checkpoints, RunInfo *info, DecompositionType how = DecompositionType::rcb)
 {
-  const DemParams p    = ranks_params();
+  const DemParams p    = ranks_params(how);
   const auto      drum = make_drum(0.02, 0.01, 5.0);
   DemSolver       dem;
   int             rank;
@@ -122,8 +128,11 @@ std::map<long, Snapshot> run(MPI_Comm comm, const ParticleTable &t0, const std::
   info->rebuilds = (long)dem.rebuilds();
   PetscInt nsw   = 0;
   REQUIRE(DMSwarmGetLocalSize(dem.swarm(), &nsw) == 0);
-  info->ghosts = (long)(nsw - dem.local_count());
-  info->owned  = (long)dem.local_count();
+  long ghosts = (long)(nsw - dem.local_count()), owned = (long)dem.local_count(), nbrs = (long)dem.ghost_neighbours().size();
+  MPI_Allreduce(&ghosts, &info->ghosts, 1, MPI_LONG, MPI_SUM, comm);
+  MPI_Allreduce(&owned, &info->min_owned, 1, MPI_LONG, MPI_MIN, comm);
+  MPI_Allreduce(&nbrs, &info->max_neighbours, 1, MPI_LONG, MPI_MAX, comm);
+  info->cuts = dem.decomposition().text();
   dem.destroy();
   return out;
 }
@@ -150,19 +159,18 @@ Diff compare(const Snapshot &a, const Snapshot &b)
 
 } // namespace
 
-TEST_CASE("a small drum settles the same on 1 and on 2 ranks", "[mpi][dem]")
+TEST_CASE("a small drum settles the same on 1 and on P ranks, boxes by bisection and by slabs", "[mpi][dem]")
 {
   int rank, size;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  REQUIRE(size == 2);
+  REQUIRE(size >= 2);
   const std::vector<long> checkpoints{200, 400, 600, 800, 1000};
   ParticleTable           t0;
   if (rank == 0) t0 = initial_grains();
-  RunInfo    info2, info1, info1p;
-  const auto two = run(PETSC_COMM_WORLD, t0, checkpoints, &info2);
-  MPI_Comm   solo;
+  MPI_Comm solo;
   MPI_Comm_split(PETSC_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+  RunInfo                  info1, info1p;
   std::map<long, Snapshot> one, ctrl;
   if (rank == 0) {
     one = run(solo, t0, checkpoints, &info1);
@@ -173,28 +181,39 @@ TEST_CASE("a small drum settles the same on 1 and on 2 ranks", "[mpi][dem]")
     ctrl = run(solo, tp, checkpoints, &info1p);
     MPI_Comm_free(&solo);
   }
-  // rank 0 compares; the verdicts go to both ranks so that both assert the same
-  double verdict[4] = {0, 0, 1, 1};
-  if (rank == 0) {
-    std::printf("1 vs 2 ranks: rebuilds %ld / %ld, ghosts on rank 0 of the 2-rank run at the end %ld\n", info1.rebuilds, info2.rebuilds, info2.ghosts);
-    for (long c : checkpoints) {
-      const Diff d = compare(one.at(c), two.at(c)), e = compare(one.at(c), ctrl.at(c));
-      std::printf("  after %5ld steps: 1 vs 2 ranks max |dx| = %.3e m, |dv| = %.3e m/s; 1 rank vs 1 ulp moved: |dx| = %.3e m, |dv| = %.3e m/s (max |v| %.3e m/s)\n", c,
-                  d.dx, d.dv, e.dx, e.dv, d.vmax);
-      if (!d.same_ids) verdict[2] = 0;
-      if (c == 200) verdict[0] = d.dx, verdict[1] = d.dv;
-      // beyond 200 steps: the 1-vs-2-rank difference must look like round-off grown by
-      // the scene's own chaos (the control), not like a systematic error
-      if (c > 200 && d.dx > 1e3 * e.dx + 1e-12) verdict[3] = 0;
+  for (DecompositionType how : {DecompositionType::rcb, DecompositionType::slab}) {
+    const char *name = how == DecompositionType::rcb ? "rcb" : "slab";
+    INFO("decomposition " << name << " on " << size << " ranks");
+    RunInfo    info;
+    const auto many = run(PETSC_COMM_WORLD, t0, checkpoints, &info, how);
+    // rank 0 compares; the verdicts go to every rank so that all assert the same
+    double verdict[4] = {0, 0, 1, 1};
+    if (rank == 0) {
+      std::printf("1 vs %d ranks (%s: cuts %s): rebuilds %ld / %ld, ghosts %ld, at most %ld neighbours, fewest grains on a rank %ld\n", size, name, info.cuts.c_str(),
+                  info1.rebuilds, info.rebuilds, info.ghosts, info.max_neighbours, info.min_owned);
+      for (long c : checkpoints) {
+        const Diff d = compare(one.at(c), many.at(c)), e = compare(one.at(c), ctrl.at(c));
+        std::printf("  after %5ld steps: 1 vs %d ranks max |dx| = %.3e m, |dv| = %.3e m/s; 1 rank vs 1 ulp moved: |dx| = %.3e m, |dv| = %.3e m/s (max |v| %.3e m/s)\n", c,
+                    size, d.dx, d.dv, e.dx, e.dv, d.vmax);
+        if (!d.same_ids) verdict[2] = 0;
+        if (c == 200) verdict[0] = d.dx, verdict[1] = d.dv;
+        // beyond 200 steps: the 1-vs-P-rank difference must look like round-off grown by
+        // the scene's own chaos (the control), not like a systematic error
+        if (c > 200 && d.dx > 1e3 * e.dx + 1e-12) verdict[3] = 0;
+      }
     }
+    MPI_Bcast(verdict, 4, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+    // every rank holds grains and ghosts cross the boxes' faces (the P-rank path was used)
+    CHECK(info.min_owned > 0);
+    CHECK(info.ghosts > 0);
+    if (how == DecompositionType::slab) CHECK(info.cuts.find("1:") == std::string::npos); // every cut along x
+    if (how == DecompositionType::slab) CHECK(info.cuts.find("2:") == std::string::npos);
+    // 8 bisection boxes of this bed meet at edges and corners: more than the 2 face neighbours of a slab
+    if (how == DecompositionType::rcb && size >= 8) CHECK(info.max_neighbours > 2);
+    CHECK(verdict[2] == 1.0); // the same 600 grains on both, none lost or duplicated
+    // 1e-9 m after 200 steps (the brief's tolerance); measured: 0 (bitwise equal)
+    CHECK(verdict[0] < 1e-9);
+    CHECK(verdict[1] < 1e-9);
+    CHECK(verdict[3] == 1.0);
   }
-  MPI_Bcast(verdict, 4, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
-  // both slabs hold grains and see ghosts across their boundary (the 2-rank path was used)
-  CHECK(info2.owned > 0);
-  CHECK(info2.ghosts > 0);
-  CHECK(verdict[2] == 1.0); // the same 600 grains on both, none lost or duplicated
-  // 1e-9 m after 200 steps (the brief's tolerance); measured: 0 (bitwise equal)
-  CHECK(verdict[0] < 1e-9);
-  CHECK(verdict[1] < 1e-9);
-  CHECK(verdict[3] == 1.0);
 }

@@ -3,6 +3,7 @@
 #pragma once
 #include "tumbler/dem/contact_normal.hpp"
 #include "tumbler/dem/contact_rolling.hpp"
+#include "tumbler/dem/decomposition.hpp"
 #include "tumbler/dem/material.hpp"
 
 #include <petscsys.h>
@@ -36,7 +37,9 @@ struct DemParams {
   /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
   double               min_steps_per_collision = 3.5;
   PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
-  double               rebalance_tolerance = 1.05; ///< rebalance when max/mean local count exceeds this
+  DecompositionType    decomposition      = DecompositionType::rcb; ///< -dem_decomposition
+  std::string          decomposition_name = "rcb";
+  double               rebalance_tolerance = 1.05; ///< cut anew when max/mean work per rank exceeds this
   /// Extra real per-grain fields (name, components) kept for another module (the fluid
   /// coupling's frozen fluid data): they migrate, sort and checkpoint with their grain.
   std::vector<std::pair<std::string, PetscInt>> extra_fields;

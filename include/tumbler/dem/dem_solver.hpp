@@ -4,8 +4,9 @@
 /// One call to step() advances every grain by dt (velocity Verlet: half kick, drift,
 /// forces at the new positions with the half-step velocities, half kick; second order,
 /// tested). The neighbour list is rebuilt only when some grain has moved more than half
-/// the skin; each rebuild migrates grains between the x-slabs of the ranks (DMSwarmMigrate,
-/// basic type on the rank field), every few rebuilds sorts them by cell and id (memory
+/// the skin; each rebuild rebalances the ranks' boxes when their work drifts apart
+/// (Decomposition), migrates grains to the owners of their boxes (DMSwarmMigrate, basic type
+/// on the rank field), every few rebuilds sorts them by cell and id (memory
 /// locality), refreshes the ghosts and carries the
 /// contact history over. The fluid coupling adds its force through a GrainForce after the contacts.
 #pragma once
@@ -14,10 +15,11 @@
 #include "tumbler/dem/contact_history.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/contact_table.hpp"
+#include "tumbler/dem/decomposition.hpp"
 #include "tumbler/dem/dem_params.hpp"
+#include "tumbler/dem/ghost_exchange.hpp"
 #include "tumbler/dem/grain_force.hpp"
 #include "tumbler/dem/neighbor_list.hpp"
-#include "tumbler/dem/slab_ghosts.hpp"
 #include "tumbler/dem/swarm_fields.hpp"
 #include "tumbler/io/checkpoint.hpp"
 #include "tumbler/io/particle_table.hpp"
@@ -127,11 +129,13 @@ public:
   const ContactTable &contact_laws() const { return table_; }
   const DemParams &params() const { return p_; }
   PetscInt64 rebuilds() const { return rebuilds_; }
-  /// x-slab ownership in cells of the cell DMDA (restored from a checkpoint to continue exactly).
-  const std::vector<PetscInt> &slab_cells() const { return lx_; }
-  PetscErrorCode set_slab_cells(const std::vector<PetscInt> &lx);
-  /// Adds the whole state (every swarm field of the local grains, history packed, the slab
-  /// layout) to a checkpoint and marks the list stale, so that the run that continues and
+  /// The ranks' boxes (restored from a checkpoint to continue exactly).
+  const Decomposition &decomposition() const { return decomp_; }
+  /// Ghosts held by this rank since the last rebuild, and the ranks they came from.
+  PetscInt ghost_count() const { return ghosts_.ghost_count(); }
+  const std::vector<int> &ghost_neighbours() const { return ghosts_.neighbours(); }
+  /// Adds the whole state (every swarm field of the local grains, history packed, the
+  /// decomposition) to a checkpoint and marks the list stale, so that the run that continues and
   /// the run restarted from the file take the same path.
   PetscErrorCode write_state(io::CheckpointWriter *w);
   /// Restores what write_state wrote (on the same rank count: exactly). Call instead of
@@ -144,9 +148,9 @@ private:
   template <class Rolling, bool Uniform> void forces(SwarmView &s, double omega);
   void           compute_forces(SwarmView &s, double omega);
   PetscErrorCode rebuild();
-  PetscErrorCode create_cell_dm(const std::vector<PetscInt> &lx);
+  /// Collective: new boxes when the largest rank's work exceeds -dem_rebalance_tolerance
+  /// times the mean (or none were cut yet); work per grain 1 + its contacts (the packed history)
   PetscErrorCode rebalance();
-  double         slab_edge(int r) const; ///< lower x edge of rank r's slab (r = size: the upper edge of the last)
   PetscErrorCode sort_local();
   /// The checkpoint's contact history of this rank's grains (count: entries per grain, read already).
   PetscErrorCode read_history(const io::CheckpointReader &r, std::vector<std::int32_t> &count, std::vector<std::int64_t> *partner, std::vector<double> *stretch) const;
@@ -159,13 +163,12 @@ private:
   DemDerived            derived_;
   ContactTable          table_;
   DM                    sw_ = nullptr, da_ = nullptr;
-  std::vector<PetscInt> lx_;
-  PetscInt              mx_ = 1, min_cells_ = 1;
-  double                xlo_ = 0, hx_ = 0, slab_lo_ = 0, slab_hi_ = 0, cut_ = 0;
+  Decomposition         decomp_;
+  double                cut_ = 0;
   PetscInt              n_local_ = 0;
   PairList              pairs_;
   CellGrid              grid_;
-  SlabGhosts            ghosts_;
+  GhostExchange         ghosts_;
   bool                  force_rebuild_ = true;
   ContactHistory        history_;                ///< the contact history across rebuilds
   bool                  history_packed_ = false; ///< history_ is the record (packed, or read from a checkpoint), not pairs_
