@@ -97,6 +97,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
     e.restitution_at_wall_speed   = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, wall_speed, p.dt);
   }
   table_.update_uniform();
+  make_pair_consts();
   const PairDerived &st                = derived_.pairs[worst];
   derived_.alpha                       = st.law.alpha;
   derived_.restitution                 = st.law.e;
@@ -210,10 +211,52 @@ PetscErrorCode DemSolver::local_table(io::ParticleTable *t) const
 
 // ---------------------------------------------------------------------------------------
 // Forces. Instantiated once per rolling model; everything per pair is inlined.
-template <class Rolling, bool Uniform> void DemSolver::forces(SwarmView &s, double omega)
+void DemSolver::make_pair_consts()
 {
-  const ContactLaw *laws = table_.grain.data(), *wall_laws = Uniform ? laws : table_.wall.data();
-  const int         ns   = table_.n;
+  const int n = table_.n;
+  pair_consts_.resize((size_t)n * n);
+  wall_consts_.resize((size_t)n_walls * n);
+  for (int a = 0; a < n; ++a) {
+    const double ra = p_.species[a].diameter / 2, ma = derived_.grain_mass[a], ia = 0.4 * ma * ra * ra;
+    for (int b = 0; b < n; ++b) {
+      // the expressions of the per-contact path (forces<Rolling, false>), so both give the same bits
+      const double rb = p_.species[b].diameter / 2, mb = derived_.grain_mass[b], ib = 0.4 * mb * rb * rb, rs = ra + rb;
+      pair_consts_[(size_t)a * n + b] = pair_const(table_.of(a, b), ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib));
+    }
+    for (int k = 0; k < n_walls; ++k) {
+      WallTouch wt{}; // the Hertz radius of wall k for this species, as wall_touch() makes it
+      const Vec3 deep{drum_.cx + drum_.radius, drum_.cy, k == wall_cap_high ? drum_.length : 0.0};
+      wall_touch(drum_, k, deep, ra, &wt);
+      wall_consts_[(size_t)k * n + a] = pair_const(table_.wall[a], wt.r_star, ma, ia);
+    }
+  }
+}
+
+PetscErrorCode DemSolver::check_mono_sized()
+{
+  SwarmView s;
+  PetscFunctionBeginUser;
+  PetscCall(swarm_get_view(sw_, &s));
+  int mono = 1;
+  for (PetscInt i = 0; i < s.n && mono; ++i) {
+    const int k = s.species[i];
+    mono        = s.radius[i] == p_.species[k].diameter / 2 && s.mass[i] == derived_.grain_mass[k];
+  }
+  PetscCall(swarm_restore_view(sw_, &s));
+  // one verdict for every rank: a pair split over two ranks takes the same path on both
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &mono, 1, MPI_INT, MPI_LAND, comm_));
+  mono_sized_ = mono;
+  PetscFunctionReturn(0);
+}
+
+// Mono: every grain has its species' radius and mass, so a contact's constants are its species
+// pair's (pair_consts_, wall_consts_); otherwise they are made per contact from the law and the
+// two grains (the same expressions: both paths give the same bits on a mono-sized bed).
+template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double omega)
+{
+  const ContactLaw *laws = table_.grain.data(), *wall_laws = table_.wall.data();
+  const PairConst  *pcs = pair_consts_.data(), *wcs = wall_consts_.data();
+  const int         ns  = table_.n;
   const PetscInt n = n_local_;
   const double  *g = p_.gravity;
   for (PetscInt i = 0; i < n; ++i) {
@@ -242,11 +285,15 @@ template <class Rolling, bool Uniform> void DemSolver::forces(SwarmView &s, doub
     const double la = ra - 0.5 * delta, lb = rb - 0.5 * delta; // lever arms to the contact point
     const Vec3   wa = load3(s.w + 3 * a), wb = load3(s.w + 3 * b);
     const Vec3   vrel = (load3(s.v + 3 * a) - load3(s.v + 3 * b)) - cross(la * wa + lb * wb, nrm);
-    const double ma = s.mass[a], mb = s.mass[b];
-    const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
-    const ContactLaw   &law = Uniform ? laws[0] : laws[s.species[a] * ns + s.species[b]];
-    const ContactResult c = contact<Rolling>(law, delta, nrm, vrel, wa - wb, ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib), h);
-    const Vec3 nxft = cross(nrm, c.ft);
+    const int    pair = s.species[a] * ns + s.species[b];
+    PairConst    made;
+    if (!Mono) {
+      const double ma = s.mass[a], mb = s.mass[b];
+      const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
+      made            = pair_const(laws[pair], ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib));
+    }
+    const ContactResult c    = contact<Rolling>(Mono ? pcs[pair] : made, delta, nrm, vrel, wa - wb, h);
+    const Vec3          nxft = cross(nrm, c.ft);
     if (a < n) {
       add3(s.f + 3 * a, c.force);
       add3(s.t + 3 * a, (-la) * nxft + c.rolling);
@@ -271,10 +318,11 @@ template <class Rolling, bool Uniform> void DemSolver::forces(SwarmView &s, doub
       const Vec3   w  = load3(s.w + 3 * i);
       double       uw[3];
       drum_.wall_velocity(omega, wt.point.x, wt.point.y, uw);
-      const Vec3          vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
-      const double        m    = s.mass[i];
-      const ContactLaw   &law  = Uniform ? laws[0] : wall_laws[s.species[i]];
-      const ContactResult c    = contact<Rolling>(law, wt.delta, wt.n, vrel, w - w_wall, wt.r_star, m, 0.4 * m * r * r, h);
+      const Vec3   vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
+      const double m    = s.mass[i];
+      PairConst    made;
+      if (!Mono) made = pair_const(wall_laws[s.species[i]], wt.r_star, m, 0.4 * m * r * r);
+      const ContactResult c = contact<Rolling>(Mono ? wcs[k * ns + s.species[i]] : made, wt.delta, wt.n, vrel, w - w_wall, h);
       add3(s.f + 3 * i, c.force);
       add3(s.t + 3 * i, (-la) * cross(wt.n, c.ft) + c.rolling);
     }
@@ -284,7 +332,7 @@ template <class Rolling, bool Uniform> void DemSolver::forces(SwarmView &s, doub
 void DemSolver::compute_forces(SwarmView &s, double omega)
 {
   const bool cdt = p_.rolling == RollingModel::cdt;
-  if (table_.uniform) cdt ? forces<RollingCdt, true>(s, omega) : forces<RollingNone, true>(s, omega);
+  if (mono_sized_) cdt ? forces<RollingCdt, true>(s, omega) : forces<RollingNone, true>(s, omega);
   else cdt ? forces<RollingCdt, false>(s, omega) : forces<RollingNone, false>(s, omega);
 }
 
@@ -490,6 +538,7 @@ PetscErrorCode DemSolver::rebuild()
   }
   PetscCall(log.ghosts.end());
 
+  PetscCall(check_mono_sized());
   PetscCall(log.neighbor.begin());
   PetscCall(swarm_get_view(sw_, &s));
   build_pairs(s.x, s.radius, s.id, n_local_, s.n, p_.skin, p_.max_radius(), grid_, &pairs_);

@@ -31,18 +31,52 @@ struct ContactResult {
   double fn;      ///< normal force magnitude [N]
 };
 
+/// What a contact needs of its pair of grains (or grain and wall) and law besides the state:
+/// reduced radius, mass and moment of inertia, and the law's constants folded with them, so
+/// that a contact costs two roots of the overlap (delta^1/2 and delta^1/4) and no other
+/// root or division of constants. For mono-sized species these are per species pair, made
+/// once (DemSolver's table); otherwise pair_const() per contact.
+struct PairConst {
+  double r_star, m_star, i_star; ///< [m], [kg], [kg m2]
+  double kn;                     ///< Hertz prefactor 4/3 E* sqrt(R*): F = kn delta^3/2 [N m^-3/2]
+  double cn;                     ///< normal dashpot alpha sqrt(m* kn): F_d = -cn delta^1/4 v_n
+  double kt1;                    ///< Mindlin k_t = kt1 delta^1/2, kt1 = 8 G* sqrt(R*)
+  double ct;                     ///< tangential dashpot eta_t = ct delta^1/4, ct = alpha sqrt(m* kt1)
+  double mu_s, mu_r, dt;
+};
+
+inline PairConst pair_const(const ContactLaw &law, double r_star, double m_star, double i_star)
+{
+  PairConst c;
+  c.r_star = r_star, c.m_star = m_star, c.i_star = i_star;
+  c.kn     = HertzNormal::stiffness(law.e_star, r_star);
+  c.cn     = law.alpha * std::sqrt(m_star * c.kn);
+  c.kt1    = 8.0 * law.g_star * std::sqrt(r_star);
+  c.ct     = law.alpha * std::sqrt(m_star * c.kt1);
+  c.mu_s = law.mu_s, c.mu_r = law.mu_r, c.dt = law.dt;
+  return c;
+}
+
+/// One contact of overlap delta > 0 along n (from the partner to i).
+template <class Rolling> inline ContactResult contact(const PairConst &c, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double *stretch)
+{
+  ContactResult out;
+  const double  vn = dot(v_rel, n);
+  const Vec3    vt = v_rel - vn * n;
+  const double  s  = std::sqrt(delta), q = std::sqrt(s); // delta^1/2, delta^1/4
+  const double  fn = c.kn * delta * s - c.cn * q * vn;
+  out.fn           = fn > 0.0 ? fn : 0.0;
+  out.ft           = MindlinTangential::force_k(c.kt1 * s, c.ct * q, c.mu_s, out.fn, n, vt, c.dt, stretch);
+  out.force        = out.fn * n + out.ft;
+  out.rolling      = Rolling::torque(c.mu_r, c.r_star, out.fn, n, w_rel, c.i_star, c.dt);
+  return out;
+}
+
+/// The same from the law and the pair's reduced quantities (constants made per call).
 template <class Rolling>
 inline ContactResult contact(const ContactLaw &law, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double r_star, double m_star, double i_star, double *stretch)
 {
-  ContactResult out;
-  const double  vn  = dot(v_rel, n);
-  const Vec3    vt  = v_rel - vn * n;
-  const double  k   = HertzNormal::stiffness(law.e_star, r_star);
-  out.fn            = HertzNormal::force(delta, vn, k, law.alpha * std::sqrt(m_star * k));
-  out.ft            = MindlinTangential::force(law.g_star, r_star, m_star, law.alpha, law.mu_s, delta, out.fn, n, vt, law.dt, stretch);
-  out.force         = out.fn * n + out.ft;
-  out.rolling       = Rolling::torque(law.mu_r, r_star, out.fn, n, w_rel, i_star, law.dt);
-  return out;
+  return contact<Rolling>(pair_const(law, r_star, m_star, i_star), delta, n, v_rel, w_rel, stretch);
 }
 
 } // namespace tumbler::dem

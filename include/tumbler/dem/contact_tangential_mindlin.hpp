@@ -22,6 +22,13 @@ struct MindlinTangential {
   static Vec3 force(double g_star, double r_star, double m_star, double alpha, double mu_s, double delta, double fn, Vec3 n, Vec3 vt, double dt,
                     double *xi)
   {
+    const double kt = 8.0 * g_star * std::sqrt(r_star * delta);
+    return force_k(kt, alpha * std::sqrt(m_star * kt), mu_s, fn, n, vt, dt, xi);
+  }
+  /// The same with k_t and eta_t given (the contact loop has them from per-pair constants
+  /// and the powers of delta it computed for the normal force).
+  static Vec3 force_k(double kt, double etat, double mu_s, double fn, Vec3 n, Vec3 vt, double dt, double *xi)
+  {
     Vec3         s   = load3(xi);
     const double s2  = dot(s, s);
     if (s2 > 0.0) { // rotate the stored stretch into the current tangent plane
@@ -30,8 +37,6 @@ struct MindlinTangential {
       s                = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
     }
     s                 = s + dt * vt;
-    const double kt   = 8.0 * g_star * std::sqrt(r_star * delta);
-    const double etat = alpha * std::sqrt(m_star * kt);
     Vec3         ft   = -1.0 * (kt * s + etat * vt);
     const double f2   = dot(ft, ft);
     const double fmax = mu_s * fn;

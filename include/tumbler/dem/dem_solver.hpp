@@ -144,8 +144,12 @@ public:
   DemLog log{};
 
 private:
-  /// Uniform: one law for every pair and wall (no lookup by species in the loop).
-  template <class Rolling, bool Uniform> void forces(SwarmView &s, double omega);
+  /// Mono: the contact constants per species pair from the table (see check_mono_sized).
+  template <class Rolling, bool Mono> void forces(SwarmView &s, double omega);
+  /// The per-species-pair contact constants (PairConst) of grain pairs and of each wall.
+  void           make_pair_consts();
+  /// Collective: every grain (local and ghost, every rank) has its species' radius and mass.
+  PetscErrorCode check_mono_sized();
   void           compute_forces(SwarmView &s, double omega);
   PetscErrorCode rebuild();
   /// Collective: new boxes when the largest rank's work exceeds -dem_rebalance_tolerance
@@ -162,6 +166,9 @@ private:
   DrumGeometry          drum_;
   DemDerived            derived_;
   ContactTable          table_;
+  std::vector<PairConst> pair_consts_;        ///< species a, b: [a n + b]
+  std::vector<PairConst> wall_consts_;        ///< wall k, species a: [k n + a]
+  bool                   mono_sized_ = false; ///< the last rebuild found every grain of its species' size
   DM                    sw_ = nullptr, da_ = nullptr;
   Decomposition         decomp_;
   double                cut_ = 0;
