@@ -9,7 +9,7 @@
 namespace tumbler::dem {
 
 namespace {
-constexpr int    kBins = 512;
+constexpr int    kMaxBins = 512, kMinBins = 64;
 constexpr double kInf  = std::numeric_limits<double>::infinity();
 } // namespace
 
@@ -65,6 +65,8 @@ PetscErrorCode Decomposition::build(MPI_Comm comm, DecompositionType type, Petsc
       bhi[d] = bb[d] == kInf ? 0.0 : -bb[3 + d];
     }
   }
+  PetscInt64 n_all = n;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &n_all, 1, MPIU_INT64, MPI_SUM, comm));
   const int max_depth = nodes_.back().depth;
   for (int depth = 0; depth < max_depth; ++depth) {
     std::vector<int> level; // internal nodes of this depth
@@ -75,6 +77,9 @@ PetscErrorCode Decomposition::build(MPI_Comm comm, DecompositionType type, Petsc
         level.push_back((int)k);
       }
     const size_t G = level.size();
+    // bins per node: about 16 grains each, 64 to 512 (the deep levels of many ranks would
+    // otherwise sum 512 bins for every one of their nodes: 2 MiB at 1024 ranks)
+    const int bins = (int)std::min<PetscInt64>(kMaxBins, std::max<PetscInt64>(kMinBins, (n_all >> depth) / 16));
     // 1. the grains' extent per node (lo, -hi)
     std::vector<double> ext(6 * G, kInf);
     for (PetscInt i = 0; i < n; ++i) {
@@ -99,21 +104,21 @@ PetscErrorCode Decomposition::build(MPI_Comm comm, DecompositionType type, Petsc
       ewidth[g] = span[axis[g]];
     }
     // 2. weight histograms along each node's axis
-    std::vector<PetscInt64> hist(G * kBins, 0);
+    std::vector<PetscInt64> hist(G * bins, 0);
     for (PetscInt i = 0; i < n; ++i) {
       const int g = slot[node_of[i]];
       if (g < 0) continue;
-      const double t = ewidth[g] > 0 ? (x[3 * i + axis[g]] - elo[g]) / ewidth[g] * kBins : 0.0;
-      const int    b = std::min(kBins - 1, std::max(0, (int)t));
-      hist[g * kBins + b] += w ? w[i] : 1;
+      const double t = ewidth[g] > 0 ? (x[3 * i + axis[g]] - elo[g]) / ewidth[g] * bins : 0.0;
+      const int    b = std::min(bins - 1, std::max(0, (int)t));
+      hist[g * bins + b] += w ? w[i] : 1;
     }
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist.data(), (int)hist.size(), MPIU_INT64, MPI_SUM, comm));
     // 3. the cuts: the running weight crosses the share of the lower ranks
     for (size_t g = 0; g < G; ++g) {
       Node            &nd  = nodes_[level[g]];
-      const PetscInt64 *h  = hist.data() + g * kBins;
+      const PetscInt64 *h  = hist.data() + g * bins;
       PetscInt64        tot = 0;
-      for (int b = 0; b < kBins; ++b) tot += h[b];
+      for (int b = 0; b < bins; ++b) tot += h[b];
       nd.axis = axis[g];
       const int k = level[g];
       if (tot == 0) {
@@ -123,9 +128,9 @@ PetscErrorCode Decomposition::build(MPI_Comm comm, DecompositionType type, Petsc
         const double target = (double)tot * (nd.n / 2) / nd.n;
         double       cum    = 0;
         int          b      = 0;
-        while (b < kBins - 1 && cum + (double)h[b] < target) cum += (double)h[b++];
+        while (b < bins - 1 && cum + (double)h[b] < target) cum += (double)h[b++];
         const double frac = h[b] > 0 ? std::min(1.0, std::max(0.0, (target - cum) / (double)h[b])) : 0.0;
-        nd.cut            = elo[g] + (b + frac) * ewidth[g] / kBins;
+        nd.cut            = elo[g] + (b + frac) * ewidth[g] / bins;
       }
       for (int s = 0; s < 2; ++s) {
         const int c = nd.child[s];

@@ -1,9 +1,9 @@
 // The decomposition tree (decomposition.hpp) on one process: the tree of P ranks is built from
 // every grain at once (its reductions are then over one rank), so any P can be checked here.
 //   - the boxes tile space: every point has exactly one box, and it is owner()'s;
-//   - balance: each rank's weight is within the cut's interpolation error of W/P (one bin of
-//     512 holds ~1/512 of a node's weight; with log2(P) nested cuts the bound used is 2 % of
-//     W/P plus 2 grains; measured 0.8 %);
+//   - balance: each rank's weight is within the cut's interpolation error of W/P (a bin holds
+//     about 16 grains, at most 1/64 of a node's, and the cut is interpolated inside it; with
+//     log2(P) nested cuts the bound used is 2 % of W/P plus 2 grains; measured 2.2 %, printed);
 //   - weights move the cuts: grains of weight 3 on one side take 3 times the share;
 //   - rcb cuts across the longest extent first, slab only along x;
 //   - the cuts survive text() -> parse() exactly (same owners), and bad text is refused;

@@ -8,10 +8,10 @@
 /// boxes. The outermost boxes reach to infinity, so every point has an owner.
 ///
 /// Each cut divides its node's grain weight in the ratio of the node's ranks: a histogram of
-/// the node's grains along the axis (512 bins over their extent, summed over the ranks, integer
-/// weights so that the sums are exact), the cut interpolated in the bin where the running sum
-/// crosses the target. One level of the tree costs two reductions, all nodes of the level at
-/// once: log2(P) levels, independent of the grain count.
+/// the node's grains along the axis (64-512 bins over their extent, about 16 grains a bin,
+/// summed over the ranks, integer weights so that the sums are exact), the cut interpolated in
+/// the bin where the running sum crosses the target. One level of the tree costs two
+/// reductions, all nodes of the level at once: log2(P) levels, independent of the grain count.
 ///
 /// Strategies (-dem_decomposition, by name): `rcb` cuts each node across the longest extent
 /// of its grains (boxes tend to cubes as P grows: ghost surface ~ P^(1/3) per rank); `slab` cuts
