@@ -7,7 +7,7 @@
 # oversubscribed: they check that the family runs); on a cluster set MPIEXEC (e.g. "srun").
 #   bash tests/bench/decomposition/weak.sh RUN_DIR [P ...]      (default P: 1 2 4)
 # Env: TUMBLER, BED (as run.sh), STEPS (default 400), MPIEXEC (default mpiexec, oversubscribed).
-# Resumable: a point with a summary.json is kept. Writes RUN_DIR/weak.csv.
+# Resumable: a point with a summary.json is kept. Writes RUN_DIR/weak.csv and a copy here.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 out=$1
@@ -32,7 +32,7 @@ for p in "${ranks[@]}"; do
     -drum_length "$($py -c "print(round($p * 0.03, 6))")" -species_count "$((p * 14274)),$((p * 14274))" -t_end "$t_end" \
     -timing_warmup_steps 100 -progress_interval 1e9 -output_dir "$d" > "$out/weak_p$p.log" 2>&1
 done
-$py - "$out" "${ranks[@]}" <<'PY'
+HERE="$here" $py - "$out" "${ranks[@]}" <<'PY'
 import json, os, sys
 out, ranks = sys.argv[1], [int(p) for p in sys.argv[2:]]
 rows = []
@@ -46,4 +46,6 @@ with open(os.path.join(out, "weak.csv"), "w") as f:
     for r in rows:
         f.write("%d,%d,%.4g,%.3f,%s,%s,%.3g\n" % (r[0], r[1], r[2], r[2] / base, r[3], r[4], r[5]))
 print(open(os.path.join(out, "weak.csv")).read())
+import shutil
+shutil.copy(os.path.join(out, "weak.csv"), os.path.join(os.environ["HERE"], "weak.csv"))
 PY

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Verlet skin's cost curve (issue 9): the paper drum from the shared bed on 1 rank at 5 and
-# 30 rpm with skins 0.1-0.8 mm; each run's rate (particle-steps/s after 200 warm-up steps),
+# 30 rpm with skins 0.15-0.8 mm (the contact ratios need at least 0.1 mm, -contact_count_factor); each run's rate (particle-steps/s after 200 warm-up steps),
 # neighbour rebuilds per 1000 steps and the split between list building and contacts (-log_view).
 # A thin skin rebuilds often; a thick one carries more pairs that are not in contact.
 #   bash tests/bench/dem_drum/skin.sh [BED_CSV]          (about 4 minutes on 1 core)
@@ -11,7 +11,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 bed=${1:-$root/../shared/bench/lammps-drum/bed.csv}
 exe=${TUMBLER_EXE:-$root/build/tumbler}
-skins=${SKINS:-0.0001 0.0002 0.0003 0.0004 0.0006 0.0008}
+skins=${SKINS:-0.00015 0.0002 0.0003 0.0004 0.0006 0.0008}
 rpms=${RPMS:-5 30}
 steps=${STEPS:-1500}
 warm=200
@@ -22,7 +22,8 @@ for rpm in $rpms; do
   for skin in $skins; do
     d=$out/r${rpm}_s$skin
     "$exe" -options_file "$here/paper_drum.opts" -particles_init "$bed" -t_end "$t_end" -drum_rpm "$rpm" -dem_skin "$skin" \
-      -timing_warmup_steps $warm -output_dir "$d" -log_view ascii:"$d/log_view.txt" > "$d.log" 2>&1
+      -timing_warmup_steps $warm -output_dir "$d" -log_view ascii:"$d/log_view.txt" > "$d.log" 2>&1 ||
+      { echo "skin $skin at $rpm rpm failed:" >&2; grep -m3 -i "error" "$d.log" >&2; exit 1; }
   done
 done
 python3 - "$out" "$here/skin.md" "$steps" "$(date -u +%Y-%m-%d)" $rpms -- $skins <<'PY'
@@ -55,13 +56,13 @@ lines = ["# The Verlet skin's cost curve", "",
          "(neighbour search, contacts, and migration, which on 1 rank is the sort by cell every 10th rebuild)." % (day, steps), "",
          "| rpm | skin [mm] | particle-steps/s | rebuilds per 1000 steps | neighbour search | contacts | sort |", "|---|---|---|---|---|---|---|"]
 for r in rows:
-    lines.append("| %s | %.1f | %.3g | %.1f | %.0f %% | %.0f %% | %.0f %% |" % r)
+    lines.append("| %s | %.2f | %.3g | %.1f | %.0f %% | %.0f %% | %.0f %% |" % r)
 lines.append("")
 for rpm in rpms:
     sub = [r for r in rows if r[0] == rpm]
     b = max(sub, key=lambda r: r[2])
     d = [r for r in sub if abs(r[1] - 0.4) < 1e-9]
-    lines.append("At %s rpm the fastest skin is %.1f mm (%.3g particle-steps/s, %.1f rebuilds per 1000 steps)%s." % (
+    lines.append("At %s rpm the fastest skin is %.2f mm (%.3g particle-steps/s, %.1f rebuilds per 1000 steps)%s." % (
         rpm, b[1], b[2], b[3], "; the default 0.4 mm runs at %.2f of it" % (d[0][2] / b[2]) if d else ""))
 lines.append("")
 open(path, "w").write("\n".join(lines))
