@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <random>
@@ -19,7 +20,9 @@ using tumbler::dem::PairList;
 namespace {
 
 // a distinct, exactly representable stretch for the pair of ids (a, b), a < b
-double spring(std::int64_t a, std::int64_t b, int d) { return 1e-6 * (double)(1000 * a + b) + 1e-9 * d; }
+// exact in binary (an integer times a power of two), so that no build's rounding or fused
+// multiply-add (-march=native) makes the value compared below differ from the one stored
+double spring(std::int64_t a, std::int64_t b, int d) { return std::ldexp((double)(4 * (1000 * a + b) + d), -30); }
 
 // grains with ids id[0..n); pairs: grain 0 with every other (far more than 16), then a chain;
 // every third pair has no stretch (listed, not in contact) and must not be stored
