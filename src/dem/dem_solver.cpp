@@ -217,18 +217,9 @@ void DemSolver::make_pair_consts()
   pair_consts_.resize((size_t)n * n);
   wall_consts_.resize((size_t)n_walls * n);
   for (int a = 0; a < n; ++a) {
-    const double ra = p_.species[a].diameter / 2, ma = derived_.grain_mass[a], ia = 0.4 * ma * ra * ra;
-    for (int b = 0; b < n; ++b) {
-      // the expressions of the per-contact path (forces<Rolling, false>), so both give the same bits
-      const double rb = p_.species[b].diameter / 2, mb = derived_.grain_mass[b], ib = 0.4 * mb * rb * rb, rs = ra + rb;
-      pair_consts_[(size_t)a * n + b] = pair_const(table_.of(a, b), ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib));
-    }
-    for (int k = 0; k < n_walls; ++k) {
-      WallTouch wt{}; // the Hertz radius of wall k for this species, as wall_touch() makes it
-      const Vec3 deep{drum_.cx + drum_.radius, drum_.cy, k == wall_cap_high ? drum_.length : 0.0};
-      wall_touch(drum_, k, deep, ra, &wt);
-      wall_consts_[(size_t)k * n + a] = pair_const(table_.wall[a], wt.r_star, ma, ia);
-    }
+    const double ra = p_.species[a].diameter / 2, ma = derived_.grain_mass[a];
+    for (int b = 0; b < n; ++b) pair_consts_[(size_t)a * n + b] = grain_pair_const(table_.of(a, b), ra, ma, p_.species[b].diameter / 2, derived_.grain_mass[b]);
+    for (int k = 0; k < n_walls; ++k) wall_consts_[(size_t)k * n + a] = wall_pair_const(table_.wall[a], wall_hertz_radius(drum_, k, ra), ra, ma);
   }
 }
 
@@ -287,11 +278,7 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
     const Vec3   vrel = (load3(s.v + 3 * a) - load3(s.v + 3 * b)) - cross(la * wa + lb * wb, nrm);
     const int    pair = s.species[a] * ns + s.species[b];
     PairConst    made;
-    if (!Mono) {
-      const double ma = s.mass[a], mb = s.mass[b];
-      const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
-      made            = pair_const(laws[pair], ra * rb / rs, ma * mb / (ma + mb), ia * ib / (ia + ib));
-    }
+    if (!Mono) made = grain_pair_const(laws[pair], ra, s.mass[a], rb, s.mass[b]);
     const ContactResult c    = contact<Rolling>(Mono ? pcs[pair] : made, delta, nrm, vrel, wa - wb, h);
     const Vec3          nxft = cross(nrm, c.ft);
     if (a < n) {
@@ -319,9 +306,8 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
       double       uw[3];
       drum_.wall_velocity(omega, wt.point.x, wt.point.y, uw);
       const Vec3   vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
-      const double m    = s.mass[i];
       PairConst    made;
-      if (!Mono) made = pair_const(wall_laws[s.species[i]], wt.r_star, m, 0.4 * m * r * r);
+      if (!Mono) made = wall_pair_const(wall_laws[s.species[i]], wt.r_star, r, s.mass[i]);
       const ContactResult c = contact<Rolling>(Mono ? wcs[k * ns + s.species[i]] : made, wt.delta, wt.n, vrel, w - w_wall, h);
       add3(s.f + 3 * i, c.force);
       add3(s.t + 3 * i, (-la) * cross(wt.n, c.ft) + c.rolling);

@@ -57,6 +57,17 @@ inline PairConst pair_const(const ContactLaw &law, double r_star, double m_star,
   return c;
 }
 
+/// The constants of two grains (radius, mass) in contact: the per-species-pair table and the
+/// per-contact path both call this, so they give the same bits.
+inline PairConst grain_pair_const(const ContactLaw &law, double ra, double ma, double rb, double mb)
+{
+  const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
+  return pair_const(law, ra * rb / (ra + rb), ma * mb / (ma + mb), ia * ib / (ia + ib));
+}
+
+/// The constants of a grain (radius r, mass m) against a wall of Hertz radius r_star.
+inline PairConst wall_pair_const(const ContactLaw &law, double r_star, double r, double m) { return pair_const(law, r_star, m, 0.4 * m * r * r); }
+
 /// One contact of overlap delta > 0 along n (from the partner to i).
 template <class Rolling> inline ContactResult contact(const PairConst &c, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double *stretch)
 {

@@ -22,6 +22,9 @@ struct WallTouch {
   double r_star; ///< Hertz radius [m]
 };
 
+/// Hertz radius of a grain of radius @p r against wall @p k (the curved wall is concave).
+inline double wall_hertz_radius(const DrumGeometry &drum, int k, double r) { return k == wall_cylinder ? r * drum.radius / (drum.radius - r) : r; }
+
 /// Fills @p t and returns true when the grain (centre x, radius r) overlaps wall @p k.
 inline bool wall_touch(const DrumGeometry &drum, int k, Vec3 x, double r, WallTouch *t)
 {
@@ -33,7 +36,7 @@ inline bool wall_touch(const DrumGeometry &drum, int k, Vec3 x, double r, WallTo
     t->delta         = rho + r - drum.radius;
     t->n             = {-dx / rho, -dy / rho, 0.0};
     t->point         = {drum.cx + dx / rho * drum.radius, drum.cy + dy / rho * drum.radius, x.z};
-    t->r_star        = r * drum.radius / (drum.radius - r);
+    t->r_star        = wall_hertz_radius(drum, k, r);
     return true;
   }
   if (k == wall_cap_low) {
@@ -41,7 +44,7 @@ inline bool wall_touch(const DrumGeometry &drum, int k, Vec3 x, double r, WallTo
     t->delta  = r - x.z;
     t->n      = {0.0, 0.0, 1.0};
     t->point  = {x.x, x.y, 0.0};
-    t->r_star = r;
+    t->r_star = wall_hertz_radius(drum, k, r);
     return true;
   }
   if (x.z <= drum.length - r) return false;
