@@ -68,6 +68,12 @@ tumbler_module(config)
 tumbler_module(io DEPENDS config)
 tumbler_module(analysis DEPENDS config io)
 tumbler_module(dem DEPENDS config io)
+# The block contact kernel is written for the vectoriser: its loop is marked `omp simd` (no
+# OpenMP runtime, only the directive), its square roots need not set errno, and its selects may
+# evaluate both sides (-fno-trapping-math: the untaken side is computed on safe operands, so no
+# lane divides by zero or roots a negative). The values are IEEE's either way, the same bits;
+# without these flags GCC 12 keeps the loop scalar.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/dem/contact_block.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
 tumbler_module(fluid DEPENDS config)
 tumbler_module(coupling DEPENDS config dem fluid)
 tumbler_module(app DEPENDS config analysis io dem fluid coupling)

@@ -65,6 +65,7 @@ void ContactHistory::unpack(const std::int64_t *id, PetscInt n_local, PairList *
     for (PetscInt c = start_[i]; c < start_[i] + count_[i]; ++c)
       if (partner_[c] == want) {
         std::memcpy(pairs->stretch.data() + 3 * k, stretch_.data() + 3 * c, 3 * sizeof(double));
+        pairs->held[k] = 1;
         break;
       }
   }

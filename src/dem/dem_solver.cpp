@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <type_traits>
 
 namespace tumbler::dem {
 
@@ -257,38 +258,61 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
     s.f[3 * i + 2] = m * g[2];
     s.t[3 * i] = s.t[3 * i + 1] = s.t[3 * i + 2] = 0.0;
   }
+  // Grain pairs: the touching ones are gathered into a block, evaluated together
+  // (contact_block.hpp: several per vector instruction), then added to the grains in the
+  // pairs' order, so the sums are those of a pair-by-pair loop.
   const int    *A = pairs_.a.data(), *B = pairs_.b.data();
   double       *H = pairs_.stretch.data();
+  unsigned char *held = pairs_.held.data();
   const size_t  np = pairs_.size();
-  for (size_t k = 0; k < np; ++k) {
-    const int    a = A[k], b = B[k];
-    const Vec3   xa = load3(s.x + 3 * a), xb = load3(s.x + 3 * b);
-    const Vec3   dx = xa - xb;
-    const double ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
-    const double d2 = dot(dx, dx);
-    double      *h  = H + 3 * k;
-    if (d2 >= rs * rs) {
-      h[0] = h[1] = h[2] = 0.0;
-      continue;
+  ContactBlock &blk = block_;
+  blk.n             = 0;
+  const auto flush  = [&] {
+    contact_block<std::is_same_v<Rolling, RollingCdt>>(blk, p_.dt);
+    for (int l = 0; l < blk.n; ++l) {
+      const int a = blk.a[l], b = blk.b[l];
+      store3(H + 3 * blk.pair[l], {blk.hx[l], blk.hy[l], blk.hz[l]});
+      const Vec3 f{blk.fx[l], blk.fy[l], blk.fz[l]};
+      if (a < n) {
+        add3(s.f + 3 * a, f);
+        add3(s.t + 3 * a, {blk.tax[l], blk.tay[l], blk.taz[l]});
+      }
+      if (b < n) {
+        add3(s.f + 3 * b, -1.0 * f);
+        add3(s.t + 3 * b, {blk.tbx[l], blk.tby[l], blk.tbz[l]});
+      }
     }
-    const double d = std::sqrt(d2), delta = rs - d;
-    const Vec3   nrm = (1.0 / d) * dx;
-    const double la = ra - 0.5 * delta, lb = rb - 0.5 * delta; // lever arms to the contact point
-    const Vec3   wa = load3(s.w + 3 * a), wb = load3(s.w + 3 * b);
-    const Vec3   vrel = (load3(s.v + 3 * a) - load3(s.v + 3 * b)) - cross(la * wa + lb * wb, nrm);
-    const int    pair = s.species[a] * ns + s.species[b];
-    PairConst    made;
-    if (!Mono) made = grain_pair_const(laws[pair], ra, s.mass[a], rb, s.mass[b]);
-    const ContactResult c    = contact<Rolling>(Mono ? pcs[pair] : made, delta, nrm, vrel, wa - wb, h);
-    const Vec3          nxft = cross(nrm, c.ft);
-    if (a < n) {
-      add3(s.f + 3 * a, c.force);
-      add3(s.t + 3 * a, (-la) * nxft + c.rolling);
+    blk.n = 0;
+  };
+  // First the touching pairs of a stretch of the list are picked without a branch on
+  // touching (which is unpredictable: about 40 % of listed pairs are apart), then gathered.
+  std::size_t picked[ContactBlock::capacity];
+  for (size_t k0 = 0; k0 < np;) {
+    int m = 0;
+    for (; k0 < np && m < ContactBlock::capacity; ++k0) {
+      const int    a = A[k0], b = B[k0];
+      const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
+      const double rs = s.radius[a] + s.radius[b];
+      const unsigned char touching = !(dot(dx, dx) >= rs * rs);
+      picked[m] = k0;
+      m += touching;
+      if (held[k0] > touching) { // just came apart: the stretch goes
+        double *h = H + 3 * k0;
+        h[0] = h[1] = h[2] = 0.0;
+      }
+      held[k0] = touching;
     }
-    if (b < n) {
-      add3(s.f + 3 * b, -1.0 * c.force);
-      add3(s.t + 3 * b, (-lb) * nxft - c.rolling);
+    for (int j = 0; j < m; ++j) {
+      const size_t k = picked[j];
+      const int    a = A[k], b = B[k];
+      const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
+      const double ra = s.radius[a], rb = s.radius[b];
+      const int    pair = s.species[a] * ns + s.species[b];
+      PairConst    made;
+      if (!Mono) made = grain_pair_const(laws[pair], ra, s.mass[a], rb, s.mass[b]);
+      blk.push(k, a, b, dx, dot(dx, dx), ra, rb, load3(s.v + 3 * a) - load3(s.v + 3 * b), load3(s.w + 3 * a), load3(s.w + 3 * b), Mono ? pcs[pair] : made, H + 3 * k);
     }
+    flush();
   }
   const Vec3 w_wall{0.0, 0.0, omega};
   for (PetscInt i = 0; i < n; ++i) {

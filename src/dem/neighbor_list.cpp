@@ -79,7 +79,8 @@ void build_pairs(const double *x, const double *r, const std::int64_t *id, int n
         }
       }
   make_room(out->stretch, 3 * out->a.size());
-  out->stretch.assign(3 * out->a.size(), 0.0);
+  make_room(out->held, out->a.size());
+  out->clear_history();
 }
 
 } // namespace tumbler::dem

@@ -10,6 +10,7 @@ tumbler_test(NAME dem_decomposition SOURCES test_decomposition.cpp LABELS unit M
 tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 2 LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_ranks SOURCES test_ranks.cpp RANKS 8 LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES config io dem)
+tumbler_test(NAME dem_contact_block SOURCES test_contact_block.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_damping_calibration SOURCES test_damping_calibration.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_materials SOURCES test_materials.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp LABELS unit MODULES config io dem)

@@ -39,7 +39,7 @@ PairList make_pairs(const std::vector<std::int64_t> &id, std::mt19937 &rng, bool
     p.a.push_back(i);
     p.b.push_back(j);
   }
-  p.stretch.assign(3 * p.size(), 0.0);
+  p.clear_history();
   if (with_stretch)
     for (size_t k = 0; k < p.size(); ++k)
       if (k % 3 != 0)
@@ -62,7 +62,7 @@ PairList relist(const PairList &p, const std::vector<std::int64_t> &id, const st
     q.a.push_back(i);
     q.b.push_back(j);
   }
-  q.stretch.assign(3 * q.size(), 0.0);
+  q.clear_history();
   return q;
 }
 

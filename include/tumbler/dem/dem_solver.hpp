@@ -13,6 +13,7 @@
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
 #include "tumbler/dem/contact_history.hpp"
+#include "tumbler/dem/contact_block.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/contact_table.hpp"
 #include "tumbler/dem/decomposition.hpp"
@@ -168,6 +169,7 @@ private:
   ContactTable          table_;
   std::vector<PairConst> pair_consts_;        ///< species a, b: [a n + b]
   std::vector<PairConst> wall_consts_;        ///< wall k, species a: [k n + a]
+  ContactBlock           block_;                ///< the grain contacts being evaluated together (forces())
   bool                   mono_sized_ = false; ///< the last rebuild found every grain of its species' size
   DM                    sw_ = nullptr, da_ = nullptr;
   Decomposition         decomp_;

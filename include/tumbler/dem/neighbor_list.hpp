@@ -14,7 +14,17 @@ namespace tumbler::dem {
 struct PairList {
   std::vector<int>    a, b;    ///< grain indices (a has the smaller id); at least one is local
   std::vector<double> stretch; ///< tangential spring stretch, 3 per pair, in a's frame
+  /// 1 where the pair may carry a non-zero stretch, 0 where it has none: the contact loop
+  /// clears the stretch of a pair that came apart without reading the others' (a byte per
+  /// pair stays in cache where the stretches, 24 B, would be streamed from memory each step)
+  std::vector<unsigned char> held;
   std::size_t         size() const { return a.size(); }
+  /// No pair carries a stretch (the pairs were listed anew).
+  void clear_history()
+  {
+    stretch.assign(3 * size(), 0.0);
+    held.assign(size(), 0);
+  }
 };
 
 /// Cell lists over a box; reused between builds to avoid allocation.

@@ -1,0 +1,60 @@
+/// @file
+/// @brief Grain-grain contacts a block at a time (contact_block), in structure-of-arrays form, so that the
+/// compiler computes several contacts in one vector instruction.
+///
+/// The contact loop gathers the pairs found touching into a block (positions' difference,
+/// radii, velocities, spins, stretch and the pair's constants, one array per component),
+/// evaluates the block with contact_block(), then adds the forces and torques to the grains in
+/// the pairs' order. Each lane computes exactly what contact() (contact_kernel.hpp) and the
+/// loop around it compute for one pair, the same expressions in the same order, with the
+/// branches on the force clamp, the stretch rotation, the Coulomb cap and the rolling cap made
+/// selects: the results are the same bits (test_contact_block checks every field against
+/// contact() over random contacts that exercise each branch). A block is about 10 kB, so it stays
+/// in the first-level cache between the gather, the kernel and the scatter.
+#pragma once
+#include "tumbler/dem/contact_kernel.hpp"
+
+#include <cstddef>
+
+namespace tumbler::dem {
+
+struct ContactBlock {
+  static constexpr int capacity = 32;
+  int                  n        = 0; ///< lanes filled
+  // per lane: the pair (index in the pair list) and its grains
+  std::size_t pair[capacity];
+  int         a[capacity], b[capacity];
+  // inputs: x_a - x_b and its square, radii, v_a - v_b, spins, the pair's constants
+  alignas(64) double dx[capacity], dy[capacity], dz[capacity], d2[capacity];
+  alignas(64) double ra[capacity], rb[capacity];
+  alignas(64) double vx[capacity], vy[capacity], vz[capacity];
+  alignas(64) double wax[capacity], way[capacity], waz[capacity], wbx[capacity], wby[capacity], wbz[capacity];
+  alignas(64) double kn[capacity], cn[capacity], kt1[capacity], ct[capacity], mu_s[capacity], mu_r[capacity], r_star[capacity], i_star[capacity];
+  // in and out: the tangential stretch (in a's frame)
+  alignas(64) double hx[capacity], hy[capacity], hz[capacity];
+  // outputs: force on a (b gets its opposite), torques on a and b
+  alignas(64) double fx[capacity], fy[capacity], fz[capacity];
+  alignas(64) double tax[capacity], tay[capacity], taz[capacity], tbx[capacity], tby[capacity], tbz[capacity];
+
+  bool full() const { return n == capacity; }
+  /// Appends pair k of grains a and b (x_a - x_b = dx with square d2, radii, v_a - v_b, spins,
+  /// constants c, stretch h); returns the lane.
+  int push(std::size_t k, int ia, int ib, Vec3 d, double dd, double r_a, double r_b, Vec3 dv, Vec3 w_a, Vec3 w_b, const PairConst &c, const double *h)
+  {
+    const int l = n++;
+    pair[l] = k, a[l] = ia, b[l] = ib;
+    dx[l] = d.x, dy[l] = d.y, dz[l] = d.z, d2[l] = dd;
+    ra[l] = r_a, rb[l] = r_b;
+    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
+    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    kn[l] = c.kn, cn[l] = c.cn, kt1[l] = c.kt1, ct[l] = c.ct, mu_s[l] = c.mu_s, mu_r[l] = c.mu_r, r_star[l] = c.r_star, i_star[l] = c.i_star;
+    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
+    return l;
+  }
+};
+
+/// Evaluates lanes [0, blk.n) of the block (every lane in contact: d2 < (ra + rb)^2, d2 > 0), DEM step dt;
+/// Cdt: the `cdt` rolling resistance, otherwise none.
+template <bool Cdt> void contact_block(ContactBlock &blk, double dt);
+
+} // namespace tumbler::dem

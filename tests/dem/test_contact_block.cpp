@@ -1,0 +1,158 @@
+// The block contact kernel (contact_block.hpp) against the pair-by-pair one (contact() of
+// contact_kernel.hpp and the geometry of the loop around it): over random contacts that take
+// every branch (force clamped to zero, stretch zero / rotated / along the normal, sticking and
+// sliding, rolling and not rolling, with and without the rolling model), every output of every
+// lane must be the same bits. With fused multiply-adds (a -march build) the compiler may fuse
+// the two codes' products differently, so there the bound is a relative 1e-12 of each
+// quantity's scale (one contraction changes a result by about 1e-16 of it).
+#include "dem_test_util.hpp"
+#include "tumbler/dem/contact_block.hpp"
+
+#include <memory>
+#include <random>
+#include <type_traits>
+
+using tumbler::dem::ContactBlock;
+using tumbler::dem::PairConst;
+using tumbler::dem::RollingCdt;
+using tumbler::dem::RollingNone;
+using tumbler::dem::Vec3;
+
+namespace {
+
+struct Case {
+  Vec3   xa, xb, va, vb, wa, wb, h;
+  double ra, rb;
+  PairConst c;
+};
+
+/// What the pair-by-pair loop gives for one case: force on a, torques on a and b, new stretch.
+/// Returns contact()'s result (normal and tangential force) for the branch counts.
+template <class Rolling> tumbler::dem::ContactResult reference(const Case &k, double dt, Vec3 *f, Vec3 *ta, Vec3 *tb, Vec3 *h)
+{
+  using namespace tumbler::dem;
+  const Vec3   dx = k.xa - k.xb;
+  const double d = std::sqrt(dot(dx, dx)), delta = (k.ra + k.rb) - d;
+  const Vec3   nrm = (1.0 / d) * dx;
+  const double la = k.ra - 0.5 * delta, lb = k.rb - 0.5 * delta;
+  const Vec3   vrel = (k.va - k.vb) - cross(la * k.wa + lb * k.wb, nrm);
+  double       st[3] = {k.h.x, k.h.y, k.h.z};
+  const ContactResult c = contact<Rolling>(k.c, delta, nrm, vrel, k.wa - k.wb, st);
+  const Vec3 nxft = cross(nrm, c.ft);
+  *f  = c.force;
+  *ta = (-la) * nxft + c.rolling;
+  *tb = (-lb) * nxft - c.rolling;
+  *h  = load3(st);
+  return c;
+}
+
+std::vector<Case> make_cases(int count, std::uint64_t seed)
+{
+  std::mt19937_64                        rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), p(0.0, 1.0);
+  const double                           r = 1e-3, rho = 2500, m = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  tumbler::dem::ContactLaw               law{};
+  law.e_star = 1e7, law.g_star = 4e6, law.alpha = 0.3, law.mu_s = 0.5, law.mu_r = 0.01, law.dt = 5e-5, law.e = 0.6;
+  std::vector<Case> cases;
+  for (int i = 0; i < count; ++i) {
+    Case         k;
+    const int    kind = i % 8;
+    k.ra = r * (0.8 + 0.4 * p(rng)), k.rb = r * (0.8 + 0.4 * p(rng));
+    const double ma = m * std::pow(k.ra / r, 3), mb = m * std::pow(k.rb / r, 3);
+    k.c = tumbler::dem::grain_pair_const(law, k.ra, ma, k.rb, mb);
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    if (kind == 3) dir = {1.0, 0.0, 0.0}; // a normal along x: the stretch below lies exactly along it
+    dir = (1.0 / tumbler::dem::norm(dir)) * dir;
+    const double delta = (k.ra + k.rb) * 0.02 * (0.01 + p(rng));
+    k.xb = {u(rng) * 0.05, u(rng) * 0.05, u(rng) * 0.05};
+    k.xa = k.xb + ((k.ra + k.rb) - delta) * dir;
+    const double vs = kind == 1 ? 5.0 : 0.3; // kind 1: separating fast, the normal force clamps to 0
+    k.va = {vs * u(rng), vs * u(rng), vs * u(rng)}, k.vb = {vs * u(rng), vs * u(rng), vs * u(rng)};
+    if (kind == 1) k.va = k.va + 20.0 * dir;
+    k.wa = {100 * u(rng), 100 * u(rng), 100 * u(rng)}, k.wb = {100 * u(rng), 100 * u(rng), 100 * u(rng)};
+    if (kind == 2) k.wb = k.wa;                                            // not rolling: w_roll = 0
+    const double hs = kind == 4 ? 1e-4 : (kind == 5 ? 1e-9 : 1e-6);        // 4: sliding, 5: sticking
+    k.h = kind == 0 ? Vec3{} : Vec3{hs * u(rng), hs * u(rng), hs * u(rng)}; // 0: no stretch yet
+    if (kind == 3) k.h = {hs, 0.0, 0.0};                                   // rotated length has no direction
+    cases.push_back(k);
+  }
+  return cases;
+}
+
+double scale_of(Vec3 a) { return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}); }
+
+template <bool Cdt> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped)
+{
+  using Rolling = std::conditional_t<Cdt, RollingCdt, RollingNone>;
+#ifdef __FMA__
+  const double rel = 1e-12;
+#else
+  const double rel = 0.0;
+#endif
+  auto same = [&](Vec3 got, Vec3 want) {
+    const double tol = rel * scale_of(want);
+    CHECK(std::fabs(got.x - want.x) <= tol);
+    CHECK(std::fabs(got.y - want.y) <= tol);
+    CHECK(std::fabs(got.z - want.z) <= tol);
+  };
+  auto blk = std::make_unique<ContactBlock>();
+  for (std::size_t first = 0; first < cases.size(); first += ContactBlock::capacity) {
+    blk->n = 0;
+    for (std::size_t i = first; i < cases.size() && !blk->full(); ++i) {
+      const Case &k  = cases[i];
+      const Vec3  dx = k.xa - k.xb;
+      const double h[3] = {k.h.x, k.h.y, k.h.z};
+      blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+    }
+    tumbler::dem::contact_block<Cdt>(*blk, dt);
+    for (int l = 0; l < blk->n; ++l) {
+      const Case &k = cases[blk->pair[l]];
+      Vec3        f, ta, tb, h;
+      const auto  c = reference<Rolling>(k, dt, &f, &ta, &tb, &h);
+      same({blk->fx[l], blk->fy[l], blk->fz[l]}, f);
+      same({blk->tax[l], blk->tay[l], blk->taz[l]}, ta);
+      same({blk->tbx[l], blk->tby[l], blk->tbz[l]}, tb);
+      same({blk->hx[l], blk->hy[l], blk->hz[l]}, h);
+      // which branches the cases took
+      if (c.fn == 0.0) ++*clamped;
+      else if (tumbler::dem::norm(c.ft) >= (1.0 - 1e-12) * k.c.mu_s * c.fn) ++*sliding;
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("the block kernel gives the pair-by-pair contact's bits, lane by lane", "[dem][contact]")
+{
+  const auto   cases = make_cases(4000, 20261219);
+  const double dt    = 5e-5;
+  int          sliding = 0, clamped = 0;
+  check_block<true>(cases, dt, &sliding, &clamped);
+  check_block<false>(cases, dt, &sliding, &clamped);
+  INFO("sliding " << sliding << ", clamped " << clamped);
+  // the branches were taken: a fifth of the cases slide or start sliding, an eighth separate fast
+  CHECK(sliding > 200);
+  CHECK(clamped > 200);
+}
+
+TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone", "[dem][contact]")
+{
+  const auto cases = make_cases(ContactBlock::capacity + 5, 7);
+  int        sliding = 0, clamped = 0;
+  check_block<true>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
+  auto blk = std::make_unique<ContactBlock>();
+  for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
+  blk->n = 0;
+  for (int i = 0; i < 5; ++i) {
+    const Case  &k  = cases[i];
+    const Vec3   dx = k.xa - k.xb;
+    const double h[3] = {k.h.x, k.h.y, k.h.z};
+    blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+  }
+  tumbler::dem::contact_block<true>(*blk, 5e-5);
+  for (int l = 0; l < 5; ++l) CHECK(blk->fx[l] != -7.0);
+  for (int l = 5; l < ContactBlock::capacity; ++l) {
+    CHECK(blk->fx[l] == -7.0);
+    CHECK(blk->hx[l] == -7.0);
+  }
+}
