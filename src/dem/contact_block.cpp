@@ -8,12 +8,26 @@ namespace tumbler::dem {
 // (DemSolver::forces): keep the two the same expression for expression, or the block stops
 // giving contact()'s bits (test_contact_block). Every branch of contact() is a select here,
 // with its untaken side computed on a safe operand (no division by zero, no root of a negative).
-template <bool Cdt> void contact_block(ContactBlock &blk, double dt)
+template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt)
 {
   const int n = blk.n;
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     // geometry: unit normal from b to a, overlap, lever arms, relative velocity of the contact point
+    // the pair's constants: given, or made as grain_pair_const() and pair_const() make them
+    double kn, cn, kt1, ct, r_star, i_star;
+    if constexpr (Made) {
+      const double ra = blk.ra[l], rb = blk.rb[l], ma = blk.ma[l], mb = blk.mb[l], alpha = blk.alpha[l];
+      const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
+      r_star = ra * rb / (ra + rb), i_star = ia * ib / (ia + ib);
+      const double m_star = ma * mb / (ma + mb);
+      kn = 4.0 / 3.0 * blk.e_star[l] * std::sqrt(r_star);
+      cn = alpha * std::sqrt(m_star * kn);
+      kt1 = 8.0 * blk.g_star[l] * std::sqrt(r_star);
+      ct = alpha * std::sqrt(m_star * kt1);
+    } else {
+      kn = blk.kn[l], cn = blk.cn[l], kt1 = blk.kt1[l], ct = blk.ct[l], r_star = blk.r_star[l], i_star = blk.i_star[l];
+    }
     const double d = std::sqrt(blk.d2[l]), delta = (blk.ra[l] + blk.rb[l]) - d;
     const double inv = 1.0 / d;
     const double nx = inv * blk.dx[l], ny = inv * blk.dy[l], nz = inv * blk.dz[l];
@@ -25,10 +39,10 @@ template <bool Cdt> void contact_block(ContactBlock &blk, double dt)
     const double vn = vx * nx + vy * ny + vz * nz;
     const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
     const double s = std::sqrt(delta), q = std::sqrt(s);
-    const double fn_raw = blk.kn[l] * delta * s - blk.cn[l] * q * vn;
+    const double fn_raw = kn * delta * s - cn * q * vn;
     const double fn     = fn_raw > 0.0 ? fn_raw : 0.0;
     // tangential: Mindlin spring (stretch rotated into the tangent plane), dashpot, Coulomb cap
-    const double kt = blk.kt1[l] * s, etat = blk.ct[l] * q;
+    const double kt = kt1 * s, etat = ct * q;
     double       hx = blk.hx[l], hy = blk.hy[l], hz = blk.hz[l];
     const double h2  = hx * hx + hy * hy + hz * hz;
     const double hn  = hx * nx + hy * ny + hz * nz;
@@ -58,8 +72,8 @@ template <bool Cdt> void contact_block(ContactBlock &blk, double dt)
       const double qx = ux - un * nx, qy = uy - un * ny, qz = uz - un * nz;
       const double wr = std::sqrt(qx * qx + qy * qy + qz * qz);
       const bool   rolls = wr > 0.0;
-      double       m     = blk.mu_r[l] * blk.r_star[l] * fn;
-      const double mcap  = blk.i_star[l] * wr / dt;
+      double       m     = blk.mu_r[l] * r_star * fn;
+      const double mcap  = i_star * wr / dt;
       m                  = m > mcap ? mcap : m;
       const double g     = -m / (rolls ? wr : 1.0);
       rx = rolls ? g * qx : 0.0, ry = rolls ? g * qy : 0.0, rz = rolls ? g * qz : 0.0;
@@ -72,7 +86,9 @@ template <bool Cdt> void contact_block(ContactBlock &blk, double dt)
   }
 }
 
-template void contact_block<true>(ContactBlock &, double);
-template void contact_block<false>(ContactBlock &, double);
+template void contact_block<true, false>(ContactBlock &, double);
+template void contact_block<false, false>(ContactBlock &, double);
+template void contact_block<true, true>(ContactBlock &, double);
+template void contact_block<false, true>(ContactBlock &, double);
 
 } // namespace tumbler::dem

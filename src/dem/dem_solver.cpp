@@ -268,7 +268,7 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
   ContactBlock &blk = block_;
   blk.n             = 0;
   const auto flush  = [&] {
-    contact_block<std::is_same_v<Rolling, RollingCdt>>(blk, p_.dt);
+    contact_block<std::is_same_v<Rolling, RollingCdt>, !Mono>(blk, p_.dt);
     for (int l = 0; l < blk.n; ++l) {
       const int a = blk.a[l], b = blk.b[l];
       store3(H + 3 * blk.pair[l], {blk.hx[l], blk.hy[l], blk.hz[l]});
@@ -284,17 +284,21 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
     }
     blk.n = 0;
   };
-  // First the touching pairs of a stretch of the list are picked without a branch on
-  // touching (which is unpredictable: about 40 % of listed pairs are apart), then gathered.
-  std::size_t picked[ContactBlock::capacity];
+  // The pairs of a stretch of the list are tested and their geometry written to the next
+  // lane whether they touch or not, the lane kept only if they do: no branch on touching
+  // (unpredictable: about 40 % of listed pairs are apart). Then the touching ones' velocities,
+  // spins, constants and stretch are gathered.
   for (size_t k0 = 0; k0 < np;) {
     int m = 0;
     for (; k0 < np && m < ContactBlock::capacity; ++k0) {
+      if (k0 + 16 < np) __builtin_prefetch(s.x + 3 * B[k0 + 16]);
       const int    a = A[k0], b = B[k0];
       const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
-      const double rs = s.radius[a] + s.radius[b];
-      const unsigned char touching = !(dot(dx, dx) >= rs * rs);
-      picked[m] = k0;
+      const double ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
+      const double d2 = dot(dx, dx);
+      const unsigned char touching = !(d2 >= rs * rs);
+      blk.pair[m] = k0, blk.a[m] = a, blk.b[m] = b;
+      blk.dx[m] = dx.x, blk.dy[m] = dx.y, blk.dz[m] = dx.z, blk.d2[m] = d2, blk.ra[m] = ra, blk.rb[m] = rb;
       m += touching;
       if (held[k0] > touching) { // just came apart: the stretch goes
         double *h = H + 3 * k0;
@@ -302,16 +306,14 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
       }
       held[k0] = touching;
     }
-    for (int j = 0; j < m; ++j) {
-      const size_t k = picked[j];
-      const int    a = A[k], b = B[k];
-      const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
-      const double ra = s.radius[a], rb = s.radius[b];
-      const int    pair = s.species[a] * ns + s.species[b];
-      PairConst    made;
-      if (!Mono) made = grain_pair_const(laws[pair], ra, s.mass[a], rb, s.mass[b]);
-      blk.push(k, a, b, dx, dot(dx, dx), ra, rb, load3(s.v + 3 * a) - load3(s.v + 3 * b), load3(s.w + 3 * a), load3(s.w + 3 * b), Mono ? pcs[pair] : made, H + 3 * k);
+    for (int l = 0; l < m; ++l) {
+      const int  a = blk.a[l], b = blk.b[l];
+      const int  pair = s.species[a] * ns + s.species[b];
+      const Vec3 dv = load3(s.v + 3 * a) - load3(s.v + 3 * b), wa = load3(s.w + 3 * a), wb = load3(s.w + 3 * b);
+      if (Mono) blk.set_motion(l, dv, wa, wb, pcs[pair], H + 3 * blk.pair[l]);
+      else blk.set_motion(l, dv, wa, wb, s.mass[a], s.mass[b], laws[pair], H + 3 * blk.pair[l]);
     }
+    blk.n = m;
     flush();
   }
   const Vec3 w_wall{0.0, 0.0, omega};

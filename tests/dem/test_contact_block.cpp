@@ -2,9 +2,10 @@
 // contact_kernel.hpp and the geometry of the loop around it): over random contacts that take
 // every branch (force clamped to zero, stretch zero / rotated / along the normal, sticking and
 // sliding, rolling and not rolling, with and without the rolling model), every output of every
-// lane must be the same bits. With fused multiply-adds (a -march build) the compiler may fuse
-// the two codes' products differently, so there the bound is a relative 1e-12 of each
-// quantity's scale (one contraction changes a result by about 1e-16 of it).
+// lane must be the same bits, with the pair's constants given or made in the block. With fused
+// multiply-adds (a -march build) the compiler may fuse the two codes' products differently, so
+// there the bound is a relative 1e-12 of each quantity's scale (one contraction changes a result
+// by about 1e-16 of it).
 #include "dem_test_util.hpp"
 #include "tumbler/dem/contact_block.hpp"
 
@@ -22,8 +23,9 @@ namespace {
 
 struct Case {
   Vec3   xa, xb, va, vb, wa, wb, h;
-  double ra, rb;
-  PairConst c;
+  double ra, rb, ma, mb;
+  tumbler::dem::ContactLaw law;
+  PairConst c; ///< grain_pair_const(law, ra, ma, rb, mb)
 };
 
 /// What the pair-by-pair loop gives for one case: force on a, torques on a and b, new stretch.
@@ -58,20 +60,22 @@ std::vector<Case> make_cases(int count, std::uint64_t seed)
     Case         k;
     const int    kind = i % 8;
     k.ra = r * (0.8 + 0.4 * p(rng)), k.rb = r * (0.8 + 0.4 * p(rng));
-    const double ma = m * std::pow(k.ra / r, 3), mb = m * std::pow(k.rb / r, 3);
-    k.c = tumbler::dem::grain_pair_const(law, k.ra, ma, k.rb, mb);
+    k.ma = m * std::pow(k.ra / r, 3), k.mb = m * std::pow(k.rb / r, 3);
+    k.law = law;
+    k.c   = tumbler::dem::grain_pair_const(law, k.ra, k.ma, k.rb, k.mb);
     Vec3 dir{u(rng), u(rng), u(rng)};
     if (kind == 3) dir = {1.0, 0.0, 0.0}; // a normal along x: the stretch below lies exactly along it
     dir = (1.0 / tumbler::dem::norm(dir)) * dir;
     const double delta = (k.ra + k.rb) * 0.02 * (0.01 + p(rng));
     k.xb = {u(rng) * 0.05, u(rng) * 0.05, u(rng) * 0.05};
     k.xa = k.xb + ((k.ra + k.rb) - delta) * dir;
-    const double vs = kind == 1 ? 5.0 : 0.3; // kind 1: separating fast, the normal force clamps to 0
+    const double vs = kind == 1 ? 5.0 : (kind == 5 ? 1e-4 : 0.3); // 1: separating fast, the normal force clamps to 0
     k.va = {vs * u(rng), vs * u(rng), vs * u(rng)}, k.vb = {vs * u(rng), vs * u(rng), vs * u(rng)};
     if (kind == 1) k.va = k.va + 20.0 * dir;
     k.wa = {100 * u(rng), 100 * u(rng), 100 * u(rng)}, k.wb = {100 * u(rng), 100 * u(rng), 100 * u(rng)};
     if (kind == 2) k.wb = k.wa;                                            // not rolling: w_roll = 0
-    const double hs = kind == 4 ? 1e-4 : (kind == 5 ? 1e-9 : 1e-6);        // 4: sliding, 5: sticking
+    if (kind == 6) k.wb = k.wa + Vec3{1e-5 * u(rng), 1e-5 * u(rng), 1e-5 * u(rng)}; // barely rolling: the cap binds
+    const double hs = kind == 4 ? 1e-4 : (kind == 5 ? 1e-9 : 1e-6);        // 4: sliding, 5: sticking (slow too)
     k.h = kind == 0 ? Vec3{} : Vec3{hs * u(rng), hs * u(rng), hs * u(rng)}; // 0: no stretch yet
     if (kind == 3) k.h = {hs, 0.0, 0.0};                                   // rotated length has no direction
     cases.push_back(k);
@@ -81,7 +85,8 @@ std::vector<Case> make_cases(int count, std::uint64_t seed)
 
 double scale_of(Vec3 a) { return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}); }
 
-template <bool Cdt> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped)
+/// Made: the block makes the constants from the masses and the law, as for grains not of their species' size.
+template <bool Cdt, bool Made> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped, int *capped = nullptr, int *sticking = nullptr)
 {
   using Rolling = std::conditional_t<Cdt, RollingCdt, RollingNone>;
 #ifdef __FMA__
@@ -102,9 +107,13 @@ template <bool Cdt> void check_block(const std::vector<Case> &cases, double dt, 
       const Case &k  = cases[i];
       const Vec3  dx = k.xa - k.xb;
       const double h[3] = {k.h.x, k.h.y, k.h.z};
-      blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+      const int    l  = blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+      if (Made) { // the constants poisoned: the kernel must make its own
+        blk->kn[l] = blk->cn[l] = blk->kt1[l] = blk->ct[l] = blk->r_star[l] = blk->i_star[l] = std::nan("");
+        blk->set_motion(l, k.va - k.vb, k.wa, k.wb, k.ma, k.mb, k.law, h);
+      }
     }
-    tumbler::dem::contact_block<Cdt>(*blk, dt);
+    tumbler::dem::contact_block<Cdt, Made>(*blk, dt);
     for (int l = 0; l < blk->n; ++l) {
       const Case &k = cases[blk->pair[l]];
       Vec3        f, ta, tb, h;
@@ -116,6 +125,9 @@ template <bool Cdt> void check_block(const std::vector<Case> &cases, double dt, 
       // which branches the cases took
       if (c.fn == 0.0) ++*clamped;
       else if (tumbler::dem::norm(c.ft) >= (1.0 - 1e-12) * k.c.mu_s * c.fn) ++*sliding;
+      else if (sticking) ++*sticking;
+      const double mr = tumbler::dem::norm(c.rolling);
+      if (capped && mr > 0.0 && mr < 0.999 * k.c.mu_r * k.c.r_star * c.fn) ++*capped;
     }
   }
 }
@@ -126,20 +138,35 @@ TEST_CASE("the block kernel gives the pair-by-pair contact's bits, lane by lane"
 {
   const auto   cases = make_cases(4000, 20261219);
   const double dt    = 5e-5;
-  int          sliding = 0, clamped = 0;
-  check_block<true>(cases, dt, &sliding, &clamped);
-  check_block<false>(cases, dt, &sliding, &clamped);
-  INFO("sliding " << sliding << ", clamped " << clamped);
-  // the branches were taken: a fifth of the cases slide or start sliding, an eighth separate fast
+  int          sliding = 0, clamped = 0, capped = 0, sticking = 0;
+  check_block<true, false>(cases, dt, &sliding, &clamped, &capped, &sticking);
+  check_block<false, false>(cases, dt, &sliding, &clamped);
+  INFO("sliding " << sliding << ", sticking " << sticking << ", clamped " << clamped << ", rolling capped " << capped);
+  // every branch was taken: cases slide and stick, an eighth separate fast, and in an eighth the
+  // rolling torque is held to the cap that stops the rolling within a step
+  CHECK(sticking > 200);
   CHECK(sliding > 200);
   CHECK(clamped > 200);
+  CHECK(capped > 200);
+}
+
+TEST_CASE("the block makes a pair's constants from masses and law as grain_pair_const does", "[dem][contact]")
+{
+  const auto cases = make_cases(2000, 99); // radii 0.8-1.2 mm: every pair of its own size
+  int        sliding = 0, clamped = 0, capped = 0;
+  check_block<true, true>(cases, 5e-5, &sliding, &clamped, &capped);
+  check_block<false, true>(cases, 5e-5, &sliding, &clamped);
+  INFO("sliding " << sliding << ", clamped " << clamped << ", rolling capped " << capped);
+  CHECK(sliding > 100);
+  CHECK(clamped > 100);
+  CHECK(capped > 100);
 }
 
 TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone", "[dem][contact]")
 {
   const auto cases = make_cases(ContactBlock::capacity + 5, 7);
   int        sliding = 0, clamped = 0;
-  check_block<true>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
+  check_block<true, false>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
   auto blk = std::make_unique<ContactBlock>();
   for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
   blk->n = 0;
@@ -149,7 +176,7 @@ TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone
     const double h[3] = {k.h.x, k.h.y, k.h.z};
     blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
   }
-  tumbler::dem::contact_block<true>(*blk, 5e-5);
+  tumbler::dem::contact_block<true, false>(*blk, 5e-5);
   for (int l = 0; l < 5; ++l) CHECK(blk->fx[l] != -7.0);
   for (int l = 5; l < ContactBlock::capacity; ++l) {
     CHECK(blk->fx[l] == -7.0);

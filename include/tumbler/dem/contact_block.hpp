@@ -30,12 +30,33 @@ struct ContactBlock {
   alignas(64) double vx[capacity], vy[capacity], vz[capacity];
   alignas(64) double wax[capacity], way[capacity], waz[capacity], wbx[capacity], wby[capacity], wbz[capacity];
   alignas(64) double kn[capacity], cn[capacity], kt1[capacity], ct[capacity], mu_s[capacity], mu_r[capacity], r_star[capacity], i_star[capacity];
+  // or, for grains not of their species' size, the masses and the law's moduli and damping
+  // ratio, from which the kernel makes the constants (grain_pair_const's expressions)
+  alignas(64) double ma[capacity], mb[capacity], e_star[capacity], g_star[capacity], alpha[capacity];
   // in and out: the tangential stretch (in a's frame)
   alignas(64) double hx[capacity], hy[capacity], hz[capacity];
   // outputs: force on a (b gets its opposite), torques on a and b
   alignas(64) double fx[capacity], fy[capacity], fz[capacity];
   alignas(64) double tax[capacity], tay[capacity], taz[capacity], tbx[capacity], tby[capacity], tbz[capacity];
 
+  /// Lane l's velocity difference v_a - v_b, spins, constants and stretch (its pair, grains and
+  /// geometry are written by the caller: the contact loop writes them before it knows whether
+  /// the pair touches).
+  void set_motion(int l, Vec3 dv, Vec3 w_a, Vec3 w_b, const PairConst &c, const double *h)
+  {
+    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
+    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    kn[l] = c.kn, cn[l] = c.cn, kt1[l] = c.kt1, ct[l] = c.ct, mu_s[l] = c.mu_s, mu_r[l] = c.mu_r, r_star[l] = c.r_star, i_star[l] = c.i_star;
+    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
+  }
+  /// The same for grains of masses m_a, m_b under the law (the constants made in the kernel).
+  void set_motion(int l, Vec3 dv, Vec3 w_a, Vec3 w_b, double m_a, double m_b, const ContactLaw &law, const double *h)
+  {
+    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
+    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    ma[l] = m_a, mb[l] = m_b, e_star[l] = law.e_star, g_star[l] = law.g_star, alpha[l] = law.alpha, mu_s[l] = law.mu_s, mu_r[l] = law.mu_r;
+    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
+  }
   bool full() const { return n == capacity; }
   /// Appends pair k of grains a and b (x_a - x_b = dx with square d2, radii, v_a - v_b, spins,
   /// constants c, stretch h); returns the lane.
@@ -45,16 +66,14 @@ struct ContactBlock {
     pair[l] = k, a[l] = ia, b[l] = ib;
     dx[l] = d.x, dy[l] = d.y, dz[l] = d.z, d2[l] = dd;
     ra[l] = r_a, rb[l] = r_b;
-    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
-    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
-    kn[l] = c.kn, cn[l] = c.cn, kt1[l] = c.kt1, ct[l] = c.ct, mu_s[l] = c.mu_s, mu_r[l] = c.mu_r, r_star[l] = c.r_star, i_star[l] = c.i_star;
-    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
+    set_motion(l, dv, w_a, w_b, c, h);
     return l;
   }
 };
 
 /// Evaluates lanes [0, blk.n) of the block (every lane in contact: d2 < (ra + rb)^2, d2 > 0), DEM step dt;
-/// Cdt: the `cdt` rolling resistance, otherwise none.
-template <bool Cdt> void contact_block(ContactBlock &blk, double dt);
+/// Cdt: the `cdt` rolling resistance, otherwise none; Made: the lanes carry masses and laws
+/// (set_motion's second form), the constants are made per lane, otherwise they are given.
+template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt);
 
 } // namespace tumbler::dem
