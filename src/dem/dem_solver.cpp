@@ -291,7 +291,6 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
   for (size_t k0 = 0; k0 < np;) {
     int m = 0;
     for (; k0 < np && m < ContactBlock::capacity; ++k0) {
-      if (k0 + 16 < np) __builtin_prefetch(s.x + 3 * B[k0 + 16]);
       const int    a = A[k0], b = B[k0];
       const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
       const double ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
