@@ -9,7 +9,7 @@
 /// loop around it compute for one pair, the same expressions in the same order, with the
 /// branches on the force clamp, the stretch rotation, the Coulomb cap and the rolling cap made
 /// selects: the results are the same bits (test_contact_block checks every field against
-/// contact() over random contacts that exercise each branch). A block is about 10 kB, so it stays
+/// contact() over random contacts that exercise each branch). A block is about 11 kB, so it stays
 /// in the first-level cache between the gather, the kernel and the scatter.
 #pragma once
 #include "tumbler/dem/contact_kernel.hpp"
