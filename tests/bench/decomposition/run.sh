@@ -23,21 +23,7 @@ opts=$here/../dem_drum/paper_drum.opts
 mpi=(mpiexec --allow-run-as-root --oversubscribe --bind-to none --mca mpi_yield_when_idle 1)
 py=/usr/bin/python3
 mkdir -p "$out"
-[ -f "$out/bed_ulp.csv" ] || $py - "$bed" "$out/bed_ulp.csv" <<'PY'
-import csv, math, sys
-rows = list(csv.reader(open(sys.argv[1])))
-head = rows[0]
-cols = [head.index(c) for c in ("x", "y", "z")]
-with open(sys.argv[2] + ".new", "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(head)
-    for r in rows[1:]:
-        for c in cols:
-            r[c] = repr(math.nextafter(float(r[c]), 1.0))
-        w.writerow(r)
-import os
-os.replace(sys.argv[2] + ".new", sys.argv[2])
-PY
+[ -f "$out/bed_ulp.csv" ] || $py "$here/../ulp_bed.py" "$bed" "$out/bed_ulp.csv"
 one() { # name ranks bed t_end extra...
   local name=$1 n=$2 b=$3 t=$4
   shift 4

@@ -21,19 +21,7 @@ bed=${BED:-$here/../../../../shared/bench/lammps-drum/bed.csv}
 opts=$here/../dem_drum/paper_drum.opts
 py=/usr/bin/python3
 mkdir -p "$out"
-[ -f "$out/bed_ulp.csv" ] || $py - "$bed" "$out/bed_ulp.csv" << 'PY'
-import csv, math, os, sys
-rows = list(csv.reader(open(sys.argv[1])))
-cols = [rows[0].index(c) for c in ("x", "y", "z")]
-with open(sys.argv[2] + ".new", "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(rows[0])
-    for r in rows[1:]:
-        for c in cols:
-            r[c] = repr(math.nextafter(float(r[c]), 1.0))
-        w.writerow(r)
-os.replace(sys.argv[2] + ".new", sys.argv[2])
-PY
+[ -f "$out/bed_ulp.csv" ] || $py "$here/../ulp_bed.py" "$bed" "$out/bed_ulp.csv"
 one() { # name rpm skin bed steps
   local d=$out/s$5/$1
   [ -f "$d/final.csv" ] && return 0
