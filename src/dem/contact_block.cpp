@@ -5,15 +5,16 @@
 namespace tumbler::dem {
 
 // One lane is contact() of contact_kernel.hpp with the loop's geometry before it
-// (DemSolver::forces): keep the two the same expression for expression, or the block stops
-// giving contact()'s bits (test_contact_block). Every branch of contact() is a select here,
+// (DemSolver::forces), and with grain_pair_const() when the constants are made: keep them the
+// same expression for expression, or the block stops giving their bits (test_contact_block).
+// The lane cannot simply call them: GCC 12 does not vectorise the loop through their Vec3,
+// PairConst and ContactResult aggregates ("no vectype"), so the lane is written out in scalars. Every branch of contact() is a select here,
 // with its untaken side computed on a safe operand (no division by zero, no root of a negative).
 template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt)
 {
   const int n = blk.n;
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
-    // geometry: unit normal from b to a, overlap, lever arms, relative velocity of the contact point
     // the pair's constants: given, or made as grain_pair_const() and pair_const() make them
     double kn, cn, kt1, ct, r_star, i_star;
     if constexpr (Made) {
@@ -28,6 +29,7 @@ template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt)
     } else {
       kn = blk.kn[l], cn = blk.cn[l], kt1 = blk.kt1[l], ct = blk.ct[l], r_star = blk.r_star[l], i_star = blk.i_star[l];
     }
+    // geometry: unit normal from b to a, overlap, lever arms, relative velocity of the contact point
     const double d = std::sqrt(blk.d2[l]), delta = (blk.ra[l] + blk.rb[l]) - d;
     const double inv = 1.0 / d;
     const double nx = inv * blk.dx[l], ny = inv * blk.dy[l], nz = inv * blk.dz[l];

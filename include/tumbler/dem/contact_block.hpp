@@ -44,18 +44,14 @@ struct ContactBlock {
   /// the pair touches).
   void set_motion(int l, Vec3 dv, Vec3 w_a, Vec3 w_b, const PairConst &c, const double *h)
   {
-    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
-    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    set_state(l, dv, w_a, w_b, h);
     kn[l] = c.kn, cn[l] = c.cn, kt1[l] = c.kt1, ct[l] = c.ct, mu_s[l] = c.mu_s, mu_r[l] = c.mu_r, r_star[l] = c.r_star, i_star[l] = c.i_star;
-    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
   }
   /// The same for grains of masses m_a, m_b under the law (the constants made in the kernel).
   void set_motion(int l, Vec3 dv, Vec3 w_a, Vec3 w_b, double m_a, double m_b, const ContactLaw &law, const double *h)
   {
-    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
-    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    set_state(l, dv, w_a, w_b, h);
     ma[l] = m_a, mb[l] = m_b, e_star[l] = law.e_star, g_star[l] = law.g_star, alpha[l] = law.alpha, mu_s[l] = law.mu_s, mu_r[l] = law.mu_r;
-    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
   }
   bool full() const { return n == capacity; }
   /// Appends pair k of grains a and b (x_a - x_b = dx with square d2, radii, v_a - v_b, spins,
@@ -68,6 +64,14 @@ struct ContactBlock {
     ra[l] = r_a, rb[l] = r_b;
     set_motion(l, dv, w_a, w_b, c, h);
     return l;
+  }
+
+private:
+  void set_state(int l, Vec3 dv, Vec3 w_a, Vec3 w_b, const double *h)
+  {
+    vx[l] = dv.x, vy[l] = dv.y, vz[l] = dv.z;
+    wax[l] = w_a.x, way[l] = w_a.y, waz[l] = w_a.z, wbx[l] = w_b.x, wby[l] = w_b.y, wbz[l] = w_b.z;
+    hx[l] = h[0], hy[l] = h[1], hz[l] = h[2];
   }
 };
 
