@@ -82,6 +82,15 @@ class Study:
             run = [self.launcher, "-n", str(self.ranks)] + run
         return run
 
+    def launch_env(self):
+        """The environment of a run. OpenMPI's mpiexec refuses to start as root unless told it may
+        (containers and CI machines run as root); the ctest MPI tests pass --allow-run-as-root."""
+        env = dict(os.environ)
+        if self.ranks > 1 and hasattr(os, "geteuid") and os.geteuid() == 0:
+            env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+            env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        return env
+
     # ---- dry set-up of every point
     def check_points(self, jobs=1):
         """Sets every point up without running it; raises SweepError for the first point the
@@ -198,7 +207,7 @@ class Study:
                 with open(os.path.join(d, "log.txt"), "a") as lf:
                     lf.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} {rec['command']}\n")
                     lf.flush()
-                    rc = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT).returncode
+                    rc = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT, env=self.launch_env()).returncode
                 rec["wall_seconds"] += time.time() - t0
                 rec["chunks"] += 1
                 if rc != 0:
