@@ -13,6 +13,7 @@ tumbler_test(NAME dem_contact SOURCES test_contact.cpp LABELS unit MODULES confi
 tumbler_test(NAME dem_contact_block SOURCES test_contact_block.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_damping_calibration SOURCES test_damping_calibration.cpp LABELS verification MODULES config io dem)
 tumbler_test(NAME dem_materials SOURCES test_materials.cpp LABELS verification MODULES config io dem)
+tumbler_test(NAME dem_neighbor_list SOURCES test_neighbor_list.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp RANKS 2 MODULES config io dem)
 tumbler_test(NAME dem_checkpoint_compat SOURCES test_checkpoint_compat.cpp LABELS unit MODULES config io dem)

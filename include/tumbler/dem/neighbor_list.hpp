@@ -36,6 +36,7 @@ public:
   double lo[3]{}, inv_h = 0;
   std::vector<int> start, items; ///< items of cell c: items[start[c] .. start[c+1])
   int cell_of(const double *p) const;
+  std::vector<double> ordered; ///< x, y, z, radius of items[p] at 4 p (build_pairs' scratch)
 
 private:
   std::vector<int> cell_, fill_;
