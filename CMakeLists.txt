@@ -73,7 +73,22 @@ tumbler_module(dem DEPENDS config io)
 # evaluate both sides (-fno-trapping-math: the untaken side is computed on safe operands, so no
 # lane divides by zero or roots a negative). The values are IEEE's either way, the same bits;
 # without these flags GCC 12 keeps the loop scalar.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/dem/contact_block.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
+set(tumbler_block_flags -fopenmp-simd -fno-math-errno -fno-trapping-math)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/dem/contact_block.cpp PROPERTIES COMPILE_OPTIONS "${tumbler_block_flags}")
+# In a portable x86-64 build the kernel is also compiled for x86-64-v3 (AVX2) and x86-64-v4
+# (AVX-512) and the widest the processor has is run (contact_block.cpp; -dem_simd chooses
+# another). No fused multiply-adds in them (-ffp-contract=off): every variant gives the baseline's
+# bits, so a run's results do not depend on the processor (test_contact_block compares them).
+set(TUMBLER_BLOCK_DISPATCH OFF)
+if(NOT TUMBLER_MARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  set(TUMBLER_BLOCK_DISPATCH ON)
+  foreach(level 3 4)
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/src/dem/contact_block_x86_64_v${level}.cpp PROPERTIES
+                                COMPILE_OPTIONS "${tumbler_block_flags};-march=x86-64-v${level};-ffp-contract=off")
+  endforeach()
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/dem/contact_block.cpp ${CMAKE_SOURCE_DIR}/src/dem/contact_block_x86_64_v3.cpp
+                              ${CMAKE_SOURCE_DIR}/src/dem/contact_block_x86_64_v4.cpp PROPERTIES COMPILE_DEFINITIONS TUMBLER_BLOCK_DISPATCH)
+endif()
 tumbler_module(fluid DEPENDS config)
 tumbler_module(coupling DEPENDS config dem fluid)
 tumbler_module(app DEPENDS config analysis io dem fluid coupling)

@@ -112,9 +112,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   {
     const auto &d = dem_.derived();
     PetscCall(PetscPrintf(comm, "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
-                          "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s and %.3f at the wall speed\n",
+                          "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s and %.3f at the wall speed; contact kernel %s\n",
                           (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, d.restitution,
-                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.restitution_at_wall_speed));
+                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.restitution_at_wall_speed, dem::contact_block_isa().c_str()));
   }
   if (coupled_) {
     const auto &c = coupling_.derived();
@@ -345,7 +345,7 @@ PetscErrorCode Simulation::write_summary()
     j.end_object();
     j.key("timing").begin_object();
     j.field("setup_seconds", times_.setup).field("dem_seconds", dem_max).field("monitor_seconds", phase_max[5]).field("output_seconds", phase_max[6]);
-    j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_);
+    j.field("total_seconds", times_.total).field("dem_steps_timed", (std::int64_t)steps_timed_).field("contact_kernel", dem::contact_block_isa());
     if (coupled_) j.field("cfd_seconds", times_.cfd);
     const double ps = steps_timed_ > 0 && dem_max > 0 ? (double)N * steps_timed_ / dem_max : 0.0;
     j.field("particle_steps_per_second", ps).field("particle_steps_per_second_per_core", ps / size);

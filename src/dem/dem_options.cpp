@@ -1,5 +1,6 @@
 #include "tumbler/config/error.hpp"
 #include "tumbler/config/options.hpp"
+#include "tumbler/dem/contact_block.hpp"
 #include "tumbler/dem/contact_registry.hpp"
 #include "tumbler/dem/dem_params.hpp"
 #include "tumbler/dem/decomposition.hpp"
@@ -69,6 +70,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscBool             wall_e_set = PETSC_FALSE, wall_nu_set = PETSC_FALSE;
   std::string           normal = p->normal_name, rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
   std::string           decomposition = p->decomposition_name;
+  std::string           simd          = p->simd;
+  std::string           isas          = "auto"; // -dem_simd's choices
+  for (const std::string &i : contact_block_isas()) isas += ", " + i;
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "DEM: species, contact and stepping", "dem");
@@ -106,6 +110,8 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   if (set) decomposition = buf;
   PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "cut the ranks' boxes anew when the largest rank's work (grains plus their contacts) is this times the mean [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
   PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
+  PetscCall(PetscOptionsString("-dem_simd", ("instruction set of the grain contact kernel (all give the same bits): " + isas).c_str(), "", simd.c_str(), buf, sizeof buf, &set));
+  if (set) simd = buf;
   PetscOptionsEnd();
 
   PetscCall(options::parse_real_list("-species_density", rho_s, &rho));
@@ -154,6 +160,10 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(check_range("-dem_min_steps_per_collision", p->min_steps_per_collision, Range::positive(), "-"));
   PetscCall(check_range("-dem_rebalance_tolerance", p->rebalance_tolerance, {1.0, 1e300, false, false}, "-"));
   PetscCall(options::check_int_range("-dem_sort_every", p->sort_every, 1, 1000000000));
+  bool simd_known = simd == "auto";
+  for (const std::string &i : contact_block_isas()) simd_known = simd_known || simd == i;
+  TUMBLER_CHECK_INPUT(simd_known, "-dem_simd: '%s' is not available in this build on this processor; valid choices: %s", simd.c_str(), isas.c_str());
+  p->simd = simd;
   TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
   p->damping_discrete = calib == "discrete";
   PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));

@@ -99,6 +99,7 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   }
   table_.update_uniform();
   make_pair_consts();
+  TUMBLER_CHECK_INPUT(contact_block_select(p.simd), "-dem_simd: '%s' is not available in this build on this processor", p.simd.c_str());
   const PairDerived &st                = derived_.pairs[worst];
   derived_.alpha                       = st.law.alpha;
   derived_.restitution                 = st.law.e;

@@ -18,3 +18,10 @@ tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp LABELS un
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp RANKS 2 MODULES config io dem)
 tumbler_test(NAME dem_checkpoint_compat SOURCES test_checkpoint_compat.cpp LABELS unit MODULES config io dem)
 tumbler_scale_timeouts()
+# a portable x86-64 build carries the block kernel for wider vectors too: their objects must not
+# leak code for those instructions into the rest of the library
+if(TUMBLER_BLOCK_DISPATCH)
+  add_test(NAME dem_wide_kernel_symbols COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<TARGET_OBJECTS:tumbler_dem>" -DNM=${CMAKE_NM}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/wide_kernel_symbols.cmake)
+  set_tests_properties(dem_wide_kernel_symbols PROPERTIES LABELS "unit")
+endif()

@@ -5,12 +5,15 @@
 // lane must be the same bits, with the pair's constants given or made in the block. With fused
 // multiply-adds (a -march build) the compiler may fuse the two codes' products differently, so
 // there the bound is a relative 1e-12 of each quantity's scale (one contraction changes a result
-// by about 1e-16 of it).
+// by about 1e-16 of it). Every instruction set the build carries for the block and this processor
+// has (a portable x86-64 build: baseline SSE2, x86-64-v3 AVX2, x86-64-v4 AVX-512) is checked the
+// same way, so they all give the same bits.
 #include "dem_test_util.hpp"
 #include "tumbler/dem/contact_block.hpp"
 
 #include <memory>
 #include <random>
+#include <string>
 #include <type_traits>
 
 using tumbler::dem::ContactBlock;
@@ -20,6 +23,19 @@ using tumbler::dem::RollingNone;
 using tumbler::dem::Vec3;
 
 namespace {
+
+using tumbler::dem::contact_block_isas;
+using tumbler::dem::contact_block_select;
+
+// runs body once per instruction set of the block kernel, as a section of its own, then goes back to auto
+#define FOR_EACH_ISA(...)                                         \
+  for (const std::string &isa : contact_block_isas())             \
+    DYNAMIC_SECTION("instruction set " << isa)                    \
+    {                                                             \
+      REQUIRE(contact_block_select(isa));                         \
+      __VA_ARGS__;                                                \
+      REQUIRE(contact_block_select("auto"));                      \
+    }
 
 struct Case {
   Vec3   xa, xb, va, vb, wa, wb, h;
@@ -138,48 +154,74 @@ TEST_CASE("the block kernel gives the pair-by-pair contact's bits, lane by lane"
 {
   const auto   cases = make_cases(4000, 20261219);
   const double dt    = 5e-5;
-  int          sliding = 0, clamped = 0, capped = 0, sticking = 0;
-  check_block<true, false>(cases, dt, &sliding, &clamped, &capped, &sticking);
-  check_block<false, false>(cases, dt, &sliding, &clamped);
-  INFO("sliding " << sliding << ", sticking " << sticking << ", clamped " << clamped << ", rolling capped " << capped);
-  // every branch was taken: cases slide and stick, an eighth separate fast, and in an eighth the
-  // rolling torque is held to the cap that stops the rolling within a step
-  CHECK(sticking > 200);
-  CHECK(sliding > 200);
-  CHECK(clamped > 200);
-  CHECK(capped > 200);
+  FOR_EACH_ISA({
+    int sliding = 0, clamped = 0, capped = 0, sticking = 0;
+    check_block<true, false>(cases, dt, &sliding, &clamped, &capped, &sticking);
+    check_block<false, false>(cases, dt, &sliding, &clamped);
+    INFO("sliding " << sliding << ", sticking " << sticking << ", clamped " << clamped << ", rolling capped " << capped);
+    // every branch was taken: cases slide and stick, an eighth separate fast, and in an eighth the
+    // rolling torque is held to the cap that stops the rolling within a step
+    CHECK(sticking > 200);
+    CHECK(sliding > 200);
+    CHECK(clamped > 200);
+    CHECK(capped > 200);
+  })
 }
 
 TEST_CASE("the block makes a pair's constants from masses and law as grain_pair_const does", "[dem][contact]")
 {
   const auto cases = make_cases(2000, 99); // radii 0.8-1.2 mm: every pair of its own size
-  int        sliding = 0, clamped = 0, capped = 0;
-  check_block<true, true>(cases, 5e-5, &sliding, &clamped, &capped);
-  check_block<false, true>(cases, 5e-5, &sliding, &clamped);
-  INFO("sliding " << sliding << ", clamped " << clamped << ", rolling capped " << capped);
-  CHECK(sliding > 100);
-  CHECK(clamped > 100);
-  CHECK(capped > 100);
+  FOR_EACH_ISA({
+    int sliding = 0, clamped = 0, capped = 0;
+    check_block<true, true>(cases, 5e-5, &sliding, &clamped, &capped);
+    check_block<false, true>(cases, 5e-5, &sliding, &clamped);
+    INFO("sliding " << sliding << ", clamped " << clamped << ", rolling capped " << capped);
+    CHECK(sliding > 100);
+    CHECK(clamped > 100);
+    CHECK(capped > 100);
+  })
 }
 
 TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone", "[dem][contact]")
 {
   const auto cases = make_cases(ContactBlock::capacity + 5, 7);
-  int        sliding = 0, clamped = 0;
-  check_block<true, false>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
-  auto blk = std::make_unique<ContactBlock>();
-  for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
-  blk->n = 0;
-  for (int i = 0; i < 5; ++i) {
-    const Case  &k  = cases[i];
-    const Vec3   dx = k.xa - k.xb;
-    const double h[3] = {k.h.x, k.h.y, k.h.z};
-    blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+  FOR_EACH_ISA({
+    int sliding = 0, clamped = 0;
+    check_block<true, false>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
+    auto blk = std::make_unique<ContactBlock>();
+    for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
+    blk->n = 0;
+    for (int i = 0; i < 5; ++i) {
+      const Case  &k  = cases[i];
+      const Vec3   dx = k.xa - k.xb;
+      const double h[3] = {k.h.x, k.h.y, k.h.z};
+      blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+    }
+    tumbler::dem::contact_block<true, false>(*blk, 5e-5);
+    for (int l = 0; l < 5; ++l) CHECK(blk->fx[l] != -7.0);
+    for (int l = 5; l < ContactBlock::capacity; ++l) {
+      CHECK(blk->fx[l] == -7.0);
+      CHECK(blk->hx[l] == -7.0);
+    }
+  })
+}
+
+TEST_CASE("the block kernel's instruction set is chosen by name", "[dem][contact]")
+{
+  const auto isas = contact_block_isas();
+  REQUIRE(!isas.empty());
+  CHECK(isas.back() == "baseline"); // always there, the narrowest
+  REQUIRE(contact_block_select("auto"));
+  CHECK(tumbler::dem::contact_block_isa() == isas.front()); // auto: the widest this processor has
+  for (const auto &isa : isas) {
+    REQUIRE(contact_block_select(isa));
+    CHECK(tumbler::dem::contact_block_isa() == isa);
   }
-  tumbler::dem::contact_block<true, false>(*blk, 5e-5);
-  for (int l = 0; l < 5; ++l) CHECK(blk->fx[l] != -7.0);
-  for (int l = 5; l < ContactBlock::capacity; ++l) {
-    CHECK(blk->fx[l] == -7.0);
-    CHECK(blk->hx[l] == -7.0);
-  }
+  CHECK_FALSE(contact_block_select("x86-64-v9")); // unknown: refused, the choice unchanged
+  CHECK(tumbler::dem::contact_block_isa() == isas.back());
+  REQUIRE(contact_block_select("auto"));
+#if defined(__x86_64__) && !defined(__AVX2__)
+  // a portable x86-64 build carries the wider forms: a processor with AVX2 must be offered them
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) CHECK(isas.size() >= 2);
+#endif
 }

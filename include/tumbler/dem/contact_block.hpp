@@ -15,6 +15,8 @@
 #include "tumbler/dem/contact_kernel.hpp"
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace tumbler::dem {
 
@@ -79,5 +81,15 @@ private:
 /// Cdt: the `cdt` rolling resistance, otherwise none; Made: the lanes carry masses and laws
 /// (set_motion's second form), the constants are made per lane, otherwise they are given.
 template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt);
+
+/// The instruction sets contact_block() can run with on this processor, widest first: in a
+/// portable x86-64 build "x86-64-v4" (AVX-512) and "x86-64-v3" (AVX2) where the processor has
+/// them, and always "baseline" (the build's own target). All give the same bits.
+std::vector<std::string> contact_block_isas();
+/// The one contact_block() runs with: the widest, unless contact_block_select() chose another.
+std::string contact_block_isa();
+/// Runs contact_block() with the named instruction set from now on ("auto": the widest); false,
+/// and nothing changed, if this build or processor lacks it.
+bool contact_block_select(const std::string &isa);
 
 } // namespace tumbler::dem

@@ -39,6 +39,7 @@ struct DemParams {
   PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
   DecompositionType    decomposition      = DecompositionType::rcb; ///< -dem_decomposition
   std::string          decomposition_name = "rcb";
+  std::string          simd = "auto"; ///< -dem_simd: instruction set of the contact kernel (contact_block_isas())
   double               rebalance_tolerance = 1.05; ///< cut anew when max/mean work per rank exceeds this
   /// Extra real per-grain fields (name, components) kept for another module (the fluid
   /// coupling's frozen fluid data): they migrate, sort and checkpoint with their grain.
