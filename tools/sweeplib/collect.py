@@ -31,6 +31,18 @@ COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm",
            "St", "gammadot", "layer_thickness", "layer_cells", "M_visible_segregated", "M_3d_segregated"]
 
 
+
+def run_ranks(study, p, rec, setup):
+    """The ranks the point ran on: the driver's record, else the run's own summary (its last
+    sitting), else the dry set-up's (always 1: the set-up runs serial)."""
+    if rec.get("ranks"):
+        return int(rec["ranks"])
+    summ = os.path.join(study.point_dir(p), "run", "summary.json")
+    if os.path.isfile(summ):
+        with open(summ) as f:
+            return int(json.load(f).get("inputs", {}).get("mpi_ranks", 1))
+    return int(setup["inputs"].get("mpi_ranks", 1))
+
 def point_parameters(setup):
     inp, der = setup["inputs"], setup["derived"]
     dens = inp["species_density"]
@@ -129,7 +141,7 @@ def collect(study, with_window=True):
         n, areas = vortices(rep)
         row["N"], row["areas"] = n, ";".join(f"{x:.4g}" for x in areas)
         row["wall_seconds"] = rec.get("wall_seconds", 0.0)
-        row["ranks"] = int(setup["inputs"].get("mpi_ranks", 1)) if study.ranks == 1 else study.ranks
+        row["ranks"] = run_ranks(study, p, rec, setup)
         sh = stokes.from_analysis(win[1], setup, par["mu_f"]) if win else {"St": float("nan"), "gammadot": float("nan"), "thickness": float("nan"), "cells": 0}
         row["St"], row["gammadot"], row["layer_thickness"], row["layer_cells"] = sh["St"], sh["gammadot"], sh["thickness"], sh["cells"]
         # the most segregated bed these positions allow, averaged over the window (tumbler-analyze's

@@ -95,9 +95,9 @@ def build(out_dir, analyze=None, shown=None):
         L.append(f"| {name} | {len(rows)} | {st} / {len(rows) - st} | {', '.join(map(str, grains))} | {wall:.2f} |")
     for name, rows in data.items():
         st_file = os.path.join(folder[name], "status.txt")
-        per = sum(float(r.get("wall_seconds") or 0) for r in rows) / max(1, len(rows)) / 60
+        per = sum(float(r.get("wall_seconds") or 0) * int(float(r.get("ranks") or 1)) for r in rows) / max(1, len(rows)) / 60
         if rows:
-            L.append(f"- {name}: {per:.1f} min of one core per point on average")
+            L.append(f"- {name}: {per:.1f} min of one core per point on average (wall time times ranks)")
         if os.path.isfile(st_file):
             L.append(f"- {open(st_file).read().strip()} (the sweep's own status when the table was collected)")
         figs = sorted(f for f in os.listdir(folder[name]) if f.endswith(".png"))
@@ -179,7 +179,7 @@ def build(out_dir, analyze=None, shown=None):
         if not rows:
             continue
         a, b = min(rows, key=lambda r: r["D"]), max(rows, key=lambda r: r["D"])
-        for r in (a, b):
+        for r in ((a, b) if a is not b else (a,)):
             L.append(f"- {name}, D = {r['D']:.2f}: z_hh = {_fmt(r['z_hh'])}, z_ll = {_fmt(r['z_ll'])}, z_hl = {_fmt(r['z_hl'])}")
     L.append("- The paper draws (D, z) = (1, 0) for z_h, z_l and (1, 1) for z_d; a random mixture of two equal halves has 1/4, 1/4, 1/2.")
 

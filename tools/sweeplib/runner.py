@@ -201,6 +201,7 @@ class Study:
                     extra += ["-restart", ckpt]
                 cmd = self.command(p, extra)
                 rec["status"] = "running"
+                rec["ranks"] = self.ranks
                 rec["command"] = " ".join(shlex.quote(c) for c in cmd)
                 self.save_record(p, rec)
                 t0 = time.time()
