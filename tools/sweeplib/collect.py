@@ -31,7 +31,6 @@ COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm",
            "St", "gammadot", "layer_thickness", "layer_cells", "M_visible_segregated", "M_3d_segregated"]
 
 
-
 def run_ranks(study, p, rec, setup):
     """The ranks the point ran on: the driver's record, else the run's own summary (its last
     sitting), else the dry set-up's (always 1: the set-up runs serial)."""
@@ -42,6 +41,7 @@ def run_ranks(study, p, rec, setup):
         with open(summ) as f:
             return int(json.load(f).get("inputs", {}).get("mpi_ranks", 1))
     return int(setup["inputs"].get("mpi_ranks", 1))
+
 
 def point_parameters(setup):
     inp, der = setup["inputs"], setup["derived"]
