@@ -58,8 +58,9 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
   return it;
 }
 
-/// Standard errors from the Jacobian at the optimum; false when J^T J is singular.
-bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorXd *se)
+/// Standard errors from the Jacobian at the optimum; false when J^T J is singular. unit (if
+/// given) receives diag (J^T J)^-1, the variances per unit variance of the data.
+bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorXd *se, Eigen::VectorXd *unit = nullptr)
 {
   const int p = (int)J.cols();
   if (n <= p)
@@ -68,8 +69,26 @@ bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorX
   Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
   if (lu.rank() < p)
     return false;
-  Eigen::MatrixXd cov = lu.inverse() * (ssr / (n - p));
-  *se                 = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::VectorXd diag = lu.inverse().diagonal().cwiseMax(0.0);
+  *se                        = (diag * (ssr / (n - p))).cwiseSqrt();
+  if (unit)
+    *unit = diag;
+  return true;
+}
+
+/// sqrt(w_i), or all ones when w is empty; false when w has the wrong size or a weight <= 0.
+bool root_weights(const std::vector<double> &w, int n, Eigen::VectorXd *sw)
+{
+  *sw = Eigen::VectorXd::Ones(n);
+  if (w.empty())
+    return true;
+  if ((int)w.size() < n)
+    return false;
+  for (int i = 0; i < n; ++i) {
+    if (!(w[i] > 0) || !std::isfinite(w[i]))
+      return false;
+    (*sw)[i] = std::sqrt(w[i]);
+  }
   return true;
 }
 
@@ -116,46 +135,51 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
   Eigen::VectorXd p(2);
   p << b0, c0;
   out.iterations = levenberg_marquardt(model, p);
-  Eigen::VectorXd r, se;
+  Eigen::VectorXd r, se, unit;
   Eigen::MatrixXd J;
   model(p, r, J);
   out.b     = p[0];
   out.c     = p[1];
-  out.rms   = std::sqrt(r.squaredNorm() / n);
-  out.valid = standard_errors(J, r.squaredNorm(), n, &se) && p.allFinite();
+  out.ssr   = r.squaredNorm();
+  out.rms   = std::sqrt(out.ssr / n);
+  out.valid = standard_errors(J, out.ssr, n, &se, &unit) && p.allFinite();
   if (out.valid)
-    out.se_b = se[0], out.se_c = se[1];
+    out.se_b = se[0], out.se_c = se[1], out.unit_var_b = unit[0], out.unit_var_c = unit[1];
   return out;
 }
 
-LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
+LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &w)
 {
   LineFit   out;
   const int n = (int)std::min(x.size(), y.size());
   out.n       = n;
-  if (n < 3)
+  Eigen::VectorXd sw;
+  if (n < 3 || !root_weights(w, n, &sw))
     return out;
+  out.weighted = !w.empty();
   Eigen::MatrixXd A(n, 2);
   Eigen::VectorXd b(n);
   for (int i = 0; i < n; ++i)
-    A(i, 0) = 1.0, A(i, 1) = x[i], b[i] = y[i];
+    A(i, 0) = sw[i], A(i, 1) = sw[i] * x[i], b[i] = sw[i] * y[i];
   Eigen::VectorXd p = A.colPivHouseholderQr().solve(b);
   Eigen::VectorXd se;
-  const double    ssr = (b - A * p).squaredNorm();
-  out.valid           = standard_errors(A, ssr, n, &se);
-  out.a0 = p[0], out.a1 = p[1], out.rms = std::sqrt(ssr / n);
+  const Eigen::VectorXd r = b - A * p;
+  out.valid               = standard_errors(A, r.squaredNorm(), n, &se);
+  out.a0 = p[0], out.a1 = p[1], out.rms = std::sqrt(r.cwiseQuotient(sw).squaredNorm() / n);
   if (out.valid)
     out.se_a0 = se[0], out.se_a1 = se[1];
   return out;
 }
 
-BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double> &y)
+BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &w)
 {
   BilinearFit out;
   const int   n = (int)std::min(x.size(), y.size());
   out.n         = n;
-  if (n < 5)
+  Eigen::VectorXd sw;
+  if (n < 5 || !root_weights(w, n, &sw))
     return out;
+  out.weighted = !w.empty();
   std::vector<double> xs(x.begin(), x.begin() + n);
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
@@ -170,12 +194,12 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     A.resize(n, 3);
     for (int i = 0; i < n; ++i) {
       const double t = x[i] - xb;
-      A(i, 0) = 1.0, A(i, 1) = std::min(t, 0.0), A(i, 2) = std::max(t, 0.0);
+      A(i, 0) = sw[i], A(i, 1) = sw[i] * std::min(t, 0.0), A(i, 2) = sw[i] * std::max(t, 0.0);
     }
   };
   Eigen::VectorXd yv(n);
   for (int i = 0; i < n; ++i)
-    yv[i] = y[i];
+    yv[i] = sw[i] * y[i];
   double          best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd p(4);
   for (int k = 0; k <= 400; ++k) {
@@ -193,11 +217,11 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     for (int i = 0; i < n; ++i) {
       const double t    = x[i] - q[0];
       const bool   left = t < 0.0;
-      r[i]              = y[i] - (q[1] + (left ? q[2] : q[3]) * t);
-      J(i, 0)           = -(left ? q[2] : q[3]);
-      J(i, 1)           = 1.0;
-      J(i, 2)           = left ? t : 0.0;
-      J(i, 3)           = left ? 0.0 : t;
+      r[i]              = sw[i] * (y[i] - (q[1] + (left ? q[2] : q[3]) * t));
+      J(i, 0)           = -sw[i] * (left ? q[2] : q[3]);
+      J(i, 1)           = sw[i];
+      J(i, 2)           = left ? sw[i] * t : 0.0;
+      J(i, 3)           = left ? 0.0 : sw[i] * t;
     }
   };
   levenberg_marquardt(model, p);
@@ -208,7 +232,7 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
   Eigen::MatrixXd J;
   model(p, r, J);
   out.xb = p[0], out.yb = p[1], out.s1 = p[2], out.s2 = p[3];
-  out.rms   = std::sqrt(r.squaredNorm() / n);
+  out.rms   = std::sqrt(r.cwiseQuotient(sw).squaredNorm() / n);
   out.valid = standard_errors(J, r.squaredNorm(), n, &se) && p.allFinite();
   if (out.valid)
     out.se_xb = se[0], out.se_yb = se[1], out.se_s1 = se[2], out.se_s2 = se[3];
@@ -231,15 +255,29 @@ SweepFit fit_sweep(const std::vector<RunPoint> &runs)
     out.groups.push_back({s[i].Re_g, fit_mixing_law(D, M)});
     i = j;
   }
-  std::vector<double> lx, cs, bs;
+  double ssr = 0;
+  int    dof = 0;
   for (const auto &g : out.groups)
+    if (g.fit.valid)
+      ssr += g.fit.ssr, dof += g.fit.n - 2;
+  out.s_pooled = dof > 0 ? std::sqrt(ssr / dof) : 0.0;
+  std::vector<double> lx, cs, bs, wc, wb;
+  bool                weigh = true;
+  for (auto &g : out.groups)
     if (g.fit.valid && g.Re_g > 0) {
+      g.se_b_pooled = std::sqrt(g.fit.unit_var_b) * out.s_pooled;
+      g.se_c_pooled = std::sqrt(g.fit.unit_var_c) * out.s_pooled;
       lx.push_back(std::log10(g.Re_g));
       cs.push_back(g.fit.c);
       bs.push_back(g.fit.b);
+      wc.push_back(1.0 / (g.se_c_pooled * g.se_c_pooled));
+      wb.push_back(1.0 / (g.se_b_pooled * g.se_b_pooled));
+      weigh = weigh && std::isfinite(wc.back()) && std::isfinite(wb.back());
     }
-  out.c_vs_log_re = fit_line(lx, cs);
-  out.b_vs_log_re = fit_bilinear(lx, bs);
+  if (!weigh)
+    wc.clear(), wb.clear();
+  out.c_vs_log_re = fit_line(lx, cs, wc);
+  out.b_vs_log_re = fit_bilinear(lx, bs, wb);
   return out;
 }
 

@@ -142,14 +142,15 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
 
   if (r.has_fit) {
     j.key("fit").begin_object();
-    j.field("model", "M = (1 - c) exp(b (D - 1)) + c; c = c0 + c1 log10(Re_g); b: two lines in log10(Re_g) meeting at log10_re_break");
+    j.field("model", "M = (1 - c) exp(b (D - 1)) + c; c = c0 + c1 log10(Re_g); b: two lines in log10(Re_g) meeting at log10_re_break; both lines weighted by 1/se^2 of each rate's c or b, se from the rate's design and the residual variance pooled over the rates");
     j.key("groups").begin_array();
     for (const auto &g : r.fit.groups) {
-      j.begin_object().field("Re_g", g.Re_g).key("fit");
+      j.begin_object().field("Re_g", g.Re_g).field("se_b_pooled", g.se_b_pooled).field("se_c_pooled", g.se_c_pooled).key("fit");
       exp_fit_json(j, g.fit);
       j.end_object();
     }
     j.end_array();
+    j.field("s_pooled", r.fit.s_pooled);
     const LineFit &l = r.fit.c_vs_log_re;
     j.key("c_vs_log10_re")
         .begin_object()
@@ -159,6 +160,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
         .field("se_c1", l.se_a1)
         .field("rms", l.rms)
         .field("n", l.n)
+        .field("weighted", l.weighted)
         .field("valid", l.valid)
         .end_object();
     const BilinearFit &b = r.fit.b_vs_log_re;
@@ -169,6 +171,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
         .field("se_slope_above", b.se_s2)
         .field("rms", b.rms)
         .field("n", b.n)
+        .field("weighted", b.weighted)
         .field("valid", b.valid)
         .end_object();
     j.end_object();

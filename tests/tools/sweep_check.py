@@ -248,6 +248,8 @@ try:
         text = open(os.path.join(rep, "REPORT.md")).read() if os.path.isfile(os.path.join(rep, "REPORT.md")) else ""
         check(r.returncode == 0 and all(h in text for h in ("## 1.", "## 2.", "## 3.", "## 4.", "## 5.")) and "b = -0.295" in text,
               "the report from the fixture tables has the five claims and the fitted b")
+        check("| 5 | 78.5 | 8 | -0.295 +- 0.0" in text and "| 30 | 471.2 | 8 | -0.501 +- 0.0" in text,
+              "the report's section 4 lists b and c per rotation rate with their standard errors")
         sec = text.split("## Beyond the paper: fixture_viscosity")[-1] if "## Beyond the paper: fixture_viscosity" in text else ""
         want = ["| point | D | M_visible | N | St | gammadot [1/s] |", "| water_pom_steel_fluid_viscosity=0.001 | 17.81 | 0.200 | 2 | 110 | 6 |",
                 "| water_pom_glass_fluid_viscosity=0.1 | 3.57 | 0.800 | 0 | n/a | n/a |",

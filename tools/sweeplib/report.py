@@ -28,6 +28,15 @@ def _fmt(v, f="%.3f"):
     return "n/a" if v is None or v != v else f % v
 
 
+def _trend(slope, se, what):
+    """How a fitted slope in log10(Re_g) reads: rising, falling, or flat within two standard errors."""
+    if slope is None or se is None or slope != slope or se != se:
+        return f"{what} has no fitted trend"
+    if abs(slope) <= 2 * se:
+        return f"{what} is flat within two standard errors"
+    return f"{what} {'rises' if slope > 0 else 'falls'} with Re_g beyond two standard errors"
+
+
 def _find(rows, label):
     for r in rows:
         if r["label"] == label or r["label"].startswith(label + "_"):
@@ -160,19 +169,44 @@ def build(out_dir, analyze=None, shown=None):
             L.append(f"| {D:g} | " + " | ".join(cells) + " |")
         L.append("")
 
-    L += ["## 4. c log-linear and b bilinear in Re_g (Fig. 3a inset)", ""]
+    L += ["## 4. c log-linear and b bilinear in Re_g (Fig. 3a inset)", "",
+          "The paper: c rises with Re_g, linearly in log10(Re_g); b first falls, then rises, two lines in log10(Re_g)",
+          "meeting at a critical Re_g. Each fit below is given with its standard error; a trend is read as one only",
+          "where it exceeds two of them. A rate's b and c carry the standard errors of its design with the residual",
+          "variance pooled over the rates (tumbler-analyze -fit_table), and the lines in log10(Re_g) weigh each rate by",
+          "1 / se^2.", ""]
     for name, rows in omeg.items():
         f = plots.fit(rows, analyze, folder[name]) if analyze else None
         if not f:
             L.append(f"{name}: not enough points for the fit yet")
             continue
+        groups = sorted(f.get("groups", []), key=lambda g: g["Re_g"])
+        if groups:
+            L += [f"{name}: M = (1 - c) e^(b (D - 1)) + c per rotation rate (residual standard deviation pooled over the rates, sqrt(sum SSR / sum (n - 2)): {_fmt(f.get('s_pooled'))})", "",
+                  "| rpm | Re_g | D values | b | c | rms |", "|---|---|---|---|---|---|"]
+            for g in groups:
+                gf, near = g["fit"], min(rows, key=lambda r: abs(r["Re_g"] - g["Re_g"]))
+                rpm = f"{near['rpm']:g}" if abs(near["Re_g"] - g["Re_g"]) <= 1e-3 * g["Re_g"] else "n/a"
+                if gf.get("valid"):
+                    L.append(f"| {rpm} | {g['Re_g']:.1f} | {gf.get('n', 0)} | {_fmt(gf.get('b'))} +- {_fmt(g.get('se_b_pooled'))} | "
+                             f"{_fmt(gf.get('c'))} +- {_fmt(g.get('se_c_pooled'))} | {_fmt(gf.get('rms'))} |")
+                else:
+                    L.append(f"| {rpm} | {g['Re_g']:.1f} | {gf.get('n', 0)} | n/a | n/a | n/a |")
+            L.append("")
         cl, bl = f.get("c_vs_log10_re", {}), f.get("b_vs_log10_re", {})
         if not cl.get("valid") or not bl.get("valid"):
-            L.append(f"{name}: {len(f.get('groups', []))} rotation rates fitted; the lines in log10(Re_g) need more (c: 3, b: 5 rates)")
+            L.append(f"{name}: {len(groups)} rotation rates fitted; the lines in log10(Re_g) need more (c: 3, b: 5 rates)")
             continue
-        L.append(f"{name}: c = {_fmt(cl.get('c0'))} + {_fmt(cl.get('c1'))} log10(Re_g) (rms {_fmt(cl.get('rms'))}, {cl.get('n', 0)} rates); "
-                 f"b breaks at log10(Re_g) = {_fmt(bl.get('log10_re_break'), '%.2f')} with slopes {_fmt(bl.get('slope_below'))} and "
-                 f"{_fmt(bl.get('slope_above'))} (rms {_fmt(bl.get('rms'))}).")
+        L.append(f"{name}: c = {_fmt(cl.get('c0'))} +- {_fmt(cl.get('se_c0'))} + ({_fmt(cl.get('c1'))} +- {_fmt(cl.get('se_c1'))}) log10(Re_g) "
+                 f"(rms {_fmt(cl.get('rms'))}, {cl.get('n', 0)} rates): {_trend(cl.get('c1'), cl.get('se_c1'), 'c')}.")
+        below, above = bl.get("slope_below"), bl.get("slope_above")
+        turn = below is not None and above is not None and below < 0 < above
+        L.append(f"{name}: b = two lines meeting at log10(Re_g) = {_fmt(bl.get('log10_re_break'), '%.2f')} +- {_fmt(bl.get('se_log10_re_break'), '%.2f')}, "
+                 f"slopes {_fmt(below)} +- {_fmt(bl.get('se_slope_below'))} below and {_fmt(above)} +- {_fmt(bl.get('se_slope_above'))} above "
+                 f"(rms {_fmt(bl.get('rms'))}): below the break {_trend(below, bl.get('se_slope_below'), 'b')}, above it "
+                 f"{_trend(above, bl.get('se_slope_above'), 'b')}; the paper's turn (falling, then rising) "
+                 + ("is there" if turn and abs(below) > 2 * bl.get("se_slope_below", 0) and above > 2 * bl.get("se_slope_above", 0)
+                    else "has the signs but not beyond two standard errors" if turn else "is not there") + ".")
 
     L += ["", "## 5. Contact-number ratios at the ends of the D range (Fig. 3b)", ""]
     for name, rows in dens.items():
