@@ -76,9 +76,8 @@ def main(argv=None):
                 print(f"point index {a.index} out of range: the sweep has {len(st.points)} points (0-{len(st.points) - 1})", file=sys.stderr)
                 return 2
             p = st.points[a.index]
-            if not os.path.isfile(os.path.join(st.point_dir(p), "setup.json")):
-                st.points = [p]
-                st.check_points(1)
+            st.points = [p]
+            st.check_points(1)  # also refuses to continue a point whose set-up changed since it started
             rec = st.run_point(p, log=lambda m: print(m, flush=True))
             return 0 if rec["status"] in ("steady", "max_revolutions") else 1
         elif a.command == "status":

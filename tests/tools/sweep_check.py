@@ -5,6 +5,8 @@
     and a section of each point for the gallery;
   - killed mid-sweep and run again: the finished point is not redone (same record, same time
     series), the interrupted one continues from its checkpoint (-restart), the table is complete;
+  - a point that has run is not continued once its set-up changed (the friction edited in): run and
+    point refuse, naming the option's old and new value, and rerun nothing;
   - the SLURM script is an array over every point and names each; the committed sweeps parse;
   - the steady-state test on synthetic M(t): converged, still falling, noisy about a level;
   - the local Stokes number (tools/sweeplib/stokes.py) on synthetic velocity fields: a simple shear
@@ -88,6 +90,19 @@ try:
     again = table(sa)
     check(r.returncode == 0 and [os.path.getmtime(f) for f in reps] == stamps and [x["gammadot"] for x in again] == [x["gammadot"] for x in rows],
           "a second collect reuses tumbler-analyze's output (same files, same shear rates)")
+
+    # ---- the base case edited after the points ran: refused before any run, nothing redone
+    edited = os.path.join(tmp, "edited.sweep")
+    with open(edited, "w") as f:
+        f.write(open(sweep).read().replace("base      tiny_base.opts", "base      " + os.path.join(src, "tests", "tools", "tiny_base.opts"))
+                .replace("set       -seed 7", "set       -seed 7 -contact_friction 0.45"))
+    series = sorted(glob.glob(os.path.join(sa, "tiny", "*", "run", "timeseries.csv")))
+    stamps = [os.path.getmtime(f) for f in series]
+    for how in (("run", edited), ("point", edited, "1")):
+        r = subprocess.run(sweep_cmd(*how, study=sa), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        check(r.returncode != 0 and "-contact_friction was 0.3, now 0.45" in r.stdout and "changed since it started" in r.stdout
+              and "edited.sweep" in r.stdout and [os.path.getmtime(f) for f in series] == stamps,
+              f"{how[0]} with the friction changed after the points ran is refused, naming the option, and reruns nothing ({r.stdout.strip()[-300:]})")
 
     # ---- killed mid-sweep, then resumed
     sb = os.path.join(tmp, "b")

@@ -131,6 +131,10 @@ class Study:
             for o in left:
                 ln = p.line_of(o)
                 raise SweepError(self.sweep.path, ln or (p.lines[0] if p.lines else 0), f"point {p.index} ({p.label}): tumbler does not know the option {o}")
+        # a point that has run continues only with the set-up it started with: the base case or
+        # the sweep file edited since would change the physics halfway through its time series
+        for p, _, _ in results:
+            self._check_unchanged(p, os.path.join(tmp, str(p.index), "summary.json"))
         # the set-up summary carries each point's parameters; keep it for the collection
         for p, _, _ in results:
             src = os.path.join(tmp, str(p.index), "summary.json")
@@ -139,6 +143,25 @@ class Study:
             if os.path.isfile(src):
                 os.replace(src, os.path.join(d, "setup.json"))
         return len(results)
+
+    def _check_unchanged(self, p, new_summary):
+        """Raises SweepError if point p has run (its record is past 'new') and the set-up just made
+        differs from the one kept when it started, in any input both summaries have."""
+        old_path = os.path.join(self.point_dir(p), "setup.json")
+        rec = self.record(p)
+        if rec["status"] == "new" or not os.path.isfile(old_path) or not os.path.isfile(new_summary):
+            return
+        with open(old_path) as f:
+            old = json.load(f).get("inputs", {})
+        with open(new_summary) as f:
+            new = json.load(f).get("inputs", {})
+        changed = [k for k in old if k in new and old[k] != new[k]]
+        if changed:
+            what = "; ".join(f"-{k} was {old[k]}, now {new[k]}" for k in changed[:4]) + ("; ..." if len(changed) > 4 else "")
+            raise SweepError(self.sweep.path, p.lines[0] if p.lines else 0,
+                             f"point {p.index} ({p.label}) has run {rec.get('revolutions', 0):.2f} revolutions with another set-up ({what}): "
+                             f"the base case or the sweep changed since it started. Restore them to continue it, or remove "
+                             f"{self.point_dir(p)} to run it afresh")
 
     def setup_summary(self, p):
         path = os.path.join(self.point_dir(p), "setup.json")
