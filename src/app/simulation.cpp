@@ -298,6 +298,7 @@ PetscErrorCode Simulation::write_summary()
       j.field("voidfrac_smooth_length", cp_.smooth_length).field("voidfrac_min", cp_.eps_min).field("coupling_interpolation", cp_.interpolation_name);
       j.field("coupling_drag_implicit", cp_.drag_implicit ? "true" : "false").field("coupling_viscous_force", cp_.viscous_force ? "true" : "false");
       j.field("coupling_added_mass", cp_.added_mass ? "on" : "off").field("coupling_added_mass_coefficient", cp_.added_mass_coefficient).field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
+      j.field("fluid_pressure_pc_lag", (std::int64_t)fp_.pressure_pc_lag);
     }
     j.end_object();
     j.key("derived").begin_object();

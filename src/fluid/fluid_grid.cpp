@@ -190,6 +190,7 @@ PetscErrorCode FluidSolver::create_solvers()
     PetscCall(PCGAMGSetThreshold(pc, &threshold, 1));
   }
   PetscCall(KSPSetTolerances(kspp_, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  pressure_solves_ = 0;
   momentum_dirty_ = pressure_dirty_ = true;
   PetscCall(refresh_coefficients());
   PetscCall(assemble_momentum());

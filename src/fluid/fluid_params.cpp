@@ -59,6 +59,7 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(PetscOptionsBool("-fluid_deps_dt", "Keep d(eps)/dt in the continuity equation", "", deps, &deps, nullptr));
   p->deps_dt = deps == PETSC_TRUE;
   PetscCall(PetscOptionsString("-fluid_ib_projection", "Projection at the immersed boundary: whole (the whole box, the penalty resets the wall rows) or closed (wall rows fixed, phi does not cross them)", "", ibp, ibp, sizeof ibp, nullptr));
+  PetscCall(PetscOptionsInt("-fluid_pressure_pc_lag", "Build the pressure preconditioner every N-th CFD step (1: every step)", "", p->pressure_pc_lag, &p->pressure_pc_lag, nullptr));
   PetscCall(PetscOptionsString("-fluid_viscous_scheme", "Viscous term: implicit (backward Euler, no step limit) or explicit (limit nu dt sum 1/h^2 <= 1/2)", "", visc, visc, sizeof visc, nullptr));
   PetscOptionsEnd();
   std::string vs(visc);
@@ -81,6 +82,7 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(options::check_range("-fluid_cfl_max", p->cfl_max, Range::open_closed(0.0, 1.0), "-"));
   PetscCall(options::check_range("-fluid_ib_stiffness", p->ib_stiffness, Range::closed(1.0, 1e12), "-"));
   PetscCall(options::check_range("-fluid_core_radius", p->core_radius, Range::non_negative(), "m"));
+  PetscCall(options::check_range("-fluid_pressure_pc_lag", (double)p->pressure_pc_lag, Range::closed(1.0, 10000.0), "CFD steps"));
   if (p->cell == 0.0) {
     TUMBLER_CHECK_INPUT(d_p_max > 0.0, "-fluid_cell = 0 asks for 2 d_p, but no grain diameter is known (d_p = %g m): give -fluid_cell", d_p_max);
     p->cell = 2.0 * d_p_max;

@@ -156,6 +156,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   if (coupled_) PetscCall(VecPointwiseMult(bp_, bp_, coupled_)); // cells the wall rows cut off: phi = 0
   PetscCall(MatNullSpaceRemove(nullsp_, bp_));
   PetscCall(VecSet(phi_, 0.0));
+  if (p_.pressure_pc_lag > 1) PetscCall(KSPSetReusePreconditioner(kspp_, pressure_solves_++ % p_.pressure_pc_lag ? PETSC_TRUE : PETSC_FALSE)); // 1: as PETSc options say
   PetscCall(KSPSolve(kspp_, bp_, phi_));
   PetscCall(check_ksp(kspp_, "pressure"));
   PetscCall(KSPGetIterationNumber(kspp_, &stats_.pressure_its));

@@ -45,6 +45,13 @@ struct FluidParams {
   /// ("closed"): they are fixed velocities the projection neither corrects nor lets phi through,
   /// so the pressure next to the wall does not accumulate the corrections the penalty discards.
   bool        ib_closed_projection = false;
+  /// Pressure preconditioner lag: GAMG is built from the operator every N-th CFD step and
+  /// preconditions the steps between (1: built every step, or as -pressure_ksp_* options say).
+  /// The solve still converges to its tolerance; the lag trades set-up time for iterations. The
+  /// count restarts whenever the solvers are rebuilt (at a checkpoint and on -restart), so a
+  /// restarted run builds it at the same steps as an uninterrupted one. (The momentum ILU is
+  /// cheap to refactor and lagging it bought nothing measurable: not offered.)
+  PetscInt    pressure_pc_lag = 1;
   double      d_p_max      = 0.0;       ///< largest grain diameter the default cell was derived from [m]
 };
 

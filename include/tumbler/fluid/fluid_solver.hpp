@@ -222,6 +222,7 @@ private:
   MatNullSpace nullsp_ = nullptr;
   Vec          coupled_ = nullptr; ///< closed projection: 1 on the cells the pressure problem couples, 0 on those the wall rows cut off
   KSP         kspm_ = nullptr, kspp_ = nullptr;
+  PetscInt    pressure_solves_ = 0; ///< since the solvers were built (the preconditioner lag counts from here)
   bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
   std::vector<unsigned char> type_;
   std::vector<unsigned char> holds_; ///< per section cell i + nx j: holds_grains()
