@@ -16,7 +16,8 @@
     solid-body rotation (lab or drum frame) has no strain and no flowing layer; the shear rate is
     weighted by the cells' samples; dry is nan;
   - the collected table has St, gammadot and the flowing layer of every point (dry: St nan, a finite
-    shear rate), tumbler-analyze ran for the point's drum, and a second collect reuses its output;
+    shear rate), tumbler-analyze ran for the point's drum, and a second collect reuses its output
+    and removes a section file that names no point of the sweep;
   - bad sweep files are refused naming the file, the line and the problem, before any run:
     unknown key, axis without values, a missing base case, an option tumbler does not know, a point
     tumbler refuses, an option the driver owns;
@@ -24,7 +25,8 @@
     rpm with M = (1 - c) exp(b (D - 1)) + c, b = -0.30, c = 0.20 and b = -0.50, c = 0.15, plus
     Gaussian noise of sd 0.005; St from a shear rate of 5 omega), the fit recovering b and c within 3
     of its standard errors, fig5_stokes.png drawn from it and not from the dry tiny table, and the
-    report's section of a viscosity fixture (tests/tools/fixture_viscosity.csv: two pairs at five
+    report's reproducibility table against a replicate of one fixture (M 0.01 apart, one N other),
+    the report's section of a viscosity fixture (tests/tools/fixture_viscosity.csv: two pairs at five
     viscosities, St and M chosen so that Spearman's rho(M, St) is -1 and -0.9) stating its St range
     and those correlations, when a python with matplotlib is there.
 The fit itself is tumbler-analyze's, tested in tests/analysis/test_fit.cpp.
@@ -86,7 +88,11 @@ try:
           and all(os.path.isfile(os.path.join(os.path.dirname(f), "window", "velocity_all.csv")) for f in reps),
           "tumbler-analyze ran on each point's own drum (R 15 mm, W 8 mm, 60 rpm) and left its velocity field in window/")
     stamps = [os.path.getmtime(f) for f in reps]
+    stale = os.path.join(sa, "tiny", "sections", "007_a_point_no_longer_in_the_sweep.csv")
+    open(stale, "w").write("x,y,species,radius\n")
     r = subprocess.run(sweep_cmd("collect", sweep, study=sa), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    check(not os.path.exists(stale) and len(os.listdir(os.path.join(sa, "tiny", "sections"))) == 3,
+          "collect removes a section that names no point of the sweep and keeps the three")
     again = table(sa)
     check(r.returncode == 0 and [os.path.getmtime(f) for f in reps] == stamps and [x["gammadot"] for x in again] == [x["gammadot"] for x in rows],
           "a second collect reuses tumbler-analyze's output (same files, same shear rates)")
@@ -259,10 +265,27 @@ try:
         for t in ("fixture_density", "fixture_omega"):
             shutil.copy(os.path.join(src, "tests", "tools", "fixture_table.csv"), os.path.join(rep, t + ".csv"))
         shutil.copy(os.path.join(src, "tests", "tools", "fixture_viscosity.csv"), rep)
+        # a replicate of fixture_omega: every M 0.01 lower, one point's N other
+        os.makedirs(os.path.join(rep, "replicates"))
+        with open(os.path.join(src, "tests", "tools", "fixture_table.csv")) as f:
+            lines = f.read().splitlines()
+        head = lines[0].split(",")
+        im, i_n = head.index("M_visible"), head.index("N")
+        with open(os.path.join(rep, "replicates", "fixture_omega_again.csv"), "w") as f:
+            f.write(lines[0] + "\n")
+            for k, ln in enumerate(lines[1:]):
+                c = ln.split(",")
+                c[im] = repr(float(c[im]) - 0.01)
+                if k == 3:
+                    c[i_n] = str(int(float(c[i_n])) + 1)
+                f.write(",".join(c) + "\n")
         r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         text = open(os.path.join(rep, "REPORT.md")).read() if os.path.isfile(os.path.join(rep, "REPORT.md")) else ""
         check(r.returncode == 0 and all(h in text for h in ("## 1.", "## 2.", "## 3.", "## 4.", "## 5.")) and "b = -0.295" in text,
               "the report from the fixture tables has the five claims and the fitted b")
+        check("| fixture_omega | fixture_omega_again | 16 | +0.010 | 0.010 | 0.010 | 0.007 |" in text and "| 15 of 16 |" in text
+              and "| fixture_density | fixture_omega_again" not in text,
+              "the reproducibility table compares fixture_omega with its replicate (M 0.01 apart, one N other) and no other table")
         check("| 5 | 78.5 | 8 | -0.295 +- 0.0" in text and "| 30 | 471.2 | 8 | -0.501 +- 0.0" in text,
               "the report's section 4 lists b and c per rotation rate with their standard errors")
         sec = text.split("## Beyond the paper: fixture_viscosity")[-1] if "## Beyond the paper: fixture_viscosity" in text else ""

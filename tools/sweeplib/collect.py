@@ -167,7 +167,8 @@ def write_table(rows, out_dir, name):
 
 
 def export_sections(study, out_dir):
-    """sections/<index>_<label>.csv: the front layer of each finished point's last snapshot."""
+    """sections/<index>_<label>.csv: the front layer of each finished point's last snapshot; a file
+    there that names no point of the sweep is removed."""
     dest = os.path.join(out_dir, "sections")
     os.makedirs(dest, exist_ok=True)
     n = 0
@@ -196,4 +197,10 @@ def export_sections(study, out_dir):
             n += 1
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
+    # a section of a point the sweep no longer has (points added or removed since: the indices
+    # moved) would otherwise stay in the gallery
+    names = {f"{p.index:03d}_{p.label}.csv" for p in study.points}
+    for f in glob.glob(os.path.join(dest, "*.csv")):
+        if os.path.basename(f) not in names:
+            os.remove(f)
     return n

@@ -123,8 +123,21 @@ def plot_all(table, out_dir, analyze=None):
     ax[0].legend()
     if f:
         gs = [g for g in f.get("groups", []) if g["fit"].get("valid")]
-        ax[1].errorbar([g["Re_g"] for g in gs], [g["fit"]["b"] for g in gs], yerr=[g["fit"]["se_b"] for g in gs], fmt="o")
-        ax[2].errorbar([g["Re_g"] for g in gs], [g["fit"]["c"] for g in gs], yerr=[g["fit"]["se_c"] for g in gs], fmt="o")
+        # the errors the lines in log10(Re_g) were weighted with: pooled over the rates where given
+        ax[1].errorbar([g["Re_g"] for g in gs], [g["fit"]["b"] for g in gs], yerr=[g.get("se_b_pooled", g["fit"]["se_b"]) for g in gs], fmt="o")
+        ax[2].errorbar([g["Re_g"] for g in gs], [g["fit"]["c"] for g in gs], yerr=[g.get("se_c_pooled", g["fit"]["se_c"]) for g in gs], fmt="o")
+        if gs:
+            lo, hi = math.log10(min(g["Re_g"] for g in gs)), math.log10(max(g["Re_g"] for g in gs))
+            xs = [lo + (hi - lo) * i / 100 for i in range(101)]
+            cl, bl = f.get("c_vs_log10_re", {}), f.get("b_vs_log10_re", {})
+            if cl.get("valid"):
+                ax[2].plot([10 ** x for x in xs], [cl["c0"] + cl["c1"] * x for x in xs], "-", color="gray", label="c0 + c1 log10 Re_g")
+                ax[2].legend()
+            if bl.get("valid"):
+                xb, yb = bl["log10_re_break"], bl["b_break"]
+                ax[1].plot([10 ** x for x in xs], [yb + (bl["slope_below"] if x < xb else bl["slope_above"]) * (x - xb) for x in xs], "-", color="gray",
+                           label="two lines in log10 Re_g")
+                ax[1].legend()
     for a, lab in ((ax[1], "b"), (ax[2], "c")):
         a.set_xscale("log")
         a.set_xlabel(r"Re$_g$")

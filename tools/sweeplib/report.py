@@ -85,6 +85,25 @@ def _stokes_sentence(name, rows):
             f"over {len(wet)} of {len(rows)} points; " + "; ".join(parts) + ".")
 
 
+def _replicate_lines(name, rows, folder):
+    """Rows of the reproducibility table: the table against each of its replicates/NAME*.csv, point by point (by label)."""
+    out = []
+    for path in sorted(glob.glob(os.path.join(folder, "replicates", name + "*.csv"))):
+        other = {r["label"]: r for r in plots.read_table(path)}
+        pairs = [(r, other[r["label"]]) for r in rows if r["label"] in other
+                 and math.isfinite(r["M_visible"]) and math.isfinite(other[r["label"]]["M_visible"])]
+        if not pairs:
+            continue
+        d = [a["M_visible"] - b["M_visible"] for a, b in pairs]
+        rms = math.sqrt(sum(x * x for x in d) / len(d))
+        spread = [a["M_visible_std"] for a, _ in pairs if math.isfinite(a["M_visible_std"])]
+        same_n = sum(a["N"] == b["N"] for a, b in pairs if math.isfinite(a["N"]) and math.isfinite(b["N"]))
+        out.append(f"| {name} | {os.path.splitext(os.path.basename(path))[0]} | {len(pairs)} | {sum(d) / len(d):+.3f} | {rms:.3f} | "
+                   f"{max(abs(x) for x in d):.3f} | {rms / math.sqrt(2):.3f} | {(sum(spread) / len(spread)) if spread else float('nan'):.3f} | "
+                   f"{same_n} of {len(pairs)} |")
+    return out
+
+
 def build(out_dir, analyze=None, shown=None):
     # a table is DIR/NAME.csv, or DIR/NAME/NAME.csv (a sweep's folder, with its figures and sections)
     tables = sorted(glob.glob(os.path.join(out_dir, "*.csv")) + [t for t in glob.glob(os.path.join(out_dir, "*", "*.csv"))
@@ -119,6 +138,14 @@ def build(out_dir, analyze=None, shown=None):
     dens = {k: v for k, v in data.items() if "density" in k}
     omeg = {k: v for k, v in data.items() if "omega" in k}
 
+    rep = [line for name, rows in data.items() for line in _replicate_lines(name, rows, folder[name])]
+    if rep:
+        L += ["", "## How far a point's M is reproducible: the same points run again", "",
+              "A table's replicates/ folder holds earlier runs of the same points (another trajectory of the same physics: another",
+              "build's round-off, or another seed). The difference of a point's steady M between two runs measures the uncertainty",
+              "of one point better than its window spread: the bed's slow changes outlast the steady window.", "",
+              "| table | replicate | points in both | mean M difference | rms | largest | sd of one point (rms / sqrt 2) | mean window spread | N the same |",
+              "|---|---|---|---|---|---|---|---|---|"] + rep
     L += ["", "## 1. Mixed below D ~ 5, nearly complete segregation above (Figs. 2a, 3a)", ""]
     for name, rows in dens.items():
         lo = [r for r in rows if r["D"] < 5]
