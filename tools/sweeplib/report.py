@@ -28,13 +28,21 @@ def _fmt(v, f="%.3f"):
     return "n/a" if v is None or v != v else f % v
 
 
+def _sign(slope, se):
+    """+1 or -1 for a slope beyond two standard errors, 0 within them, None when not fitted."""
+    if slope is None or se is None or slope != slope or se != se:
+        return None
+    return 0 if abs(slope) <= 2 * se else (1 if slope > 0 else -1)
+
+
 def _trend(slope, se, what):
     """How a fitted slope in log10(Re_g) reads: rising, falling, or flat within two standard errors."""
-    if slope is None or se is None or slope != slope or se != se:
+    sign = _sign(slope, se)
+    if sign is None:
         return f"{what} has no fitted trend"
-    if abs(slope) <= 2 * se:
+    if sign == 0:
         return f"{what} is flat within two standard errors"
-    return f"{what} {'rises' if slope > 0 else 'falls'} with Re_g beyond two standard errors"
+    return f"{what} {'rises' if sign > 0 else 'falls'} with Re_g beyond two standard errors"
 
 
 def _find(rows, label):
@@ -228,12 +236,12 @@ def build(out_dir, analyze=None, shown=None):
                  f"(rms {_fmt(cl.get('rms'))}, {cl.get('n', 0)} rates): {_trend(cl.get('c1'), cl.get('se_c1'), 'c')}.")
         below, above = bl.get("slope_below"), bl.get("slope_above")
         turn = below is not None and above is not None and below < 0 < above
+        firm = _sign(below, bl.get("se_slope_below")) == -1 and _sign(above, bl.get("se_slope_above")) == 1
         L.append(f"{name}: b = two lines meeting at log10(Re_g) = {_fmt(bl.get('log10_re_break'), '%.2f')} +- {_fmt(bl.get('se_log10_re_break'), '%.2f')}, "
                  f"slopes {_fmt(below)} +- {_fmt(bl.get('se_slope_below'))} below and {_fmt(above)} +- {_fmt(bl.get('se_slope_above'))} above "
                  f"(rms {_fmt(bl.get('rms'))}): below the break {_trend(below, bl.get('se_slope_below'), 'b')}, above it "
                  f"{_trend(above, bl.get('se_slope_above'), 'b')}; the paper's turn (falling, then rising) "
-                 + ("is there" if turn and abs(below) > 2 * bl.get("se_slope_below", 0) and above > 2 * bl.get("se_slope_above", 0)
-                    else "has the signs but not beyond two standard errors" if turn else "is not there") + ".")
+                 + ("is there" if firm else "has the signs but not beyond two standard errors" if turn else "is not there") + ".")
 
     L += ["", "## 5. Contact-number ratios at the ends of the D range (Fig. 3b)", ""]
     for name, rows in dens.items():

@@ -33,20 +33,15 @@ for r in $(seq "$pairs"); do
     one "$lag" "lag${lag}_$r"
   done
 done
-python3 - "$out" "$here/pc_lag.md" "$pairs" "$(date -u +%Y-%m-%d)" "${lags[@]}" <<'PY'
-import csv, json, re, statistics as st, sys
+PYTHONPATH="$root/tests/bench" python3 - "$out" "$here/pc_lag.md" "$pairs" "$(date -u +%Y-%m-%d)" "${lags[@]}" <<'PY'
+import csv, json, statistics as st, sys
+from benchtable import log_view_stages
 out, path, pairs, day, *lags = sys.argv[1:]
 pairs = int(pairs)
-def stage(p, name):
-    for line in open(p):
-        m = re.match(r"\s*\d+:\s+(.+?):\s+([0-9.eE+-]+)\s", line)
-        if m and m.group(1) == name:
-            return float(m.group(2))
-    return float("nan")
 def run(d):
     wall = json.load(open(f"{d}/summary.json"))["timing"]["total_seconds"]
     ts = [x for x in csv.DictReader(open(f"{d}/timeseries.csv")) if float(x["t"]) > 0]
-    return (wall, stage(f"{d}.log_view", "Pressure solve"), [float(x["pressure_iterations"]) for x in ts],
+    return (wall, log_view_stages(f"{d}.log_view").get("Pressure solve", (float("nan"),))[0], [float(x["pressure_iterations"]) for x in ts],
             [abs(float(x["continuity_residual"])) for x in ts])
 rows = []
 base_its, base_res, base_wall, base_p = [], [], [], []

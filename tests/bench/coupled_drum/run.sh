@@ -36,17 +36,12 @@ for n in 1 2; do
     S[wet$n]+="$(one $n wet) "
   done
 done
-python3 - "$here/results.md" "${S[dry1]}" "${S[wet1]}" "${S[dry2]}" "${S[wet2]}" "$out/wet1.log_view" "$out/wet2.log_view" "$out/dry1.log_view" "$(date -u +%Y-%m-%d)" "$repeats" <<'PY'
-import re, statistics as st, sys
+PYTHONPATH="$root/tests/bench" python3 - "$here/results.md" "${S[dry1]}" "${S[wet1]}" "${S[dry2]}" "${S[wet2]}" "$out/wet1.log_view" "$out/wet2.log_view" "$out/dry1.log_view" "$(date -u +%Y-%m-%d)" "$repeats" <<'PY'
+import statistics as st, sys
+from benchtable import log_view_stages as stages
 path, d1, w1, d2, w2, lv1, lv2, lvd, day, reps = sys.argv[1:]
 f = lambda s: [float(x) for x in s.split()]
 d1, w1, d2, w2 = map(f, (d1, w1, d2, w2))
-def stages(p):
-    out = {}
-    for line in open(p):
-        m = re.match(r"\s*\d+:\s+(.+?):\s+([0-9.eE+-]+)\s+([0-9.]+)%", line)
-        if m: out[m.group(1)] = (float(m.group(2)), float(m.group(3)))
-    return out
 rows = []
 rows.append("# Cost of the coupling: the paper drum dry and submerged in water\n")
 rows.append(f"Measured {day} on this machine with `bash tests/bench/coupled_drum/run.sh` (median of {reps} runs each, dry and wet")
