@@ -139,23 +139,28 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(VecDuplicate(U_, &divtau_));
   PetscCall(PetscObjectSetName((PetscObject)divtau_, "div_tau"));
   PetscCall(DMCreateLocalVector(da_v_, &Uloc_));
-  PetscCall(DMCreateLocalVector(da_v_, &floc_));
+  PetscCall(VecDuplicate(U_, &fface_));
+  PetscCall(VecDuplicate(U_, &bface_));
+  PetscCall(VecDuplicate(U_, &beta3_));
+  PetscCall(DMCreateLocalVector(da_v_, &bfaceloc_));
   PetscCall(DMCreateGlobalVector(da_s_, &P_));
   PetscCall(PetscObjectSetName((PetscObject)P_, "p"));
   for (Vec *v : {&Pdyn_, &phi_, &bp_, &div_, &eps_, &eps_old_, &beta_}) PetscCall(VecDuplicate(P_, v));
   PetscCall(PetscObjectSetName((PetscObject)eps_, "eps"));
   PetscCall(DMCreateLocalVector(da_s_, &Sloc_));
   PetscCall(DMCreateLocalVector(da_s_, &epsloc_));
-  PetscCall(DMCreateLocalVector(da_s_, &betaloc_));
   PetscCall(VecSet(eps_, 1.0));
   PetscCall(VecSet(eps_old_, 1.0));
   PetscCall(VecSet(beta_, 0.0));
   PetscCall(VecSet(f_, 0.0));
+  PetscCall(VecSet(fface_, 0.0));
+  PetscCall(VecSet(bface_, 0.0));
   PetscCall(VecSet(U_, 0.0));
   PetscCall(VecSet(Pdyn_, 0.0));
 
   PetscCall(classify());
   classify_grain_cells();
+  PetscCall(build_source_map());
 
   PetscCall(DMSetMatType(da_m_, MATAIJ));
   PetscCall(DMCreateMatrix(da_m_, &Am_));
@@ -253,8 +258,148 @@ PetscErrorCode FluidSolver::build_pressure_nullspace()
     PetscCall(VecNormalize(z, nullptr));
     PetscCall(MatNullSpaceCreate(comm_, PETSC_FALSE, 1, &z, &nullsp_));
     PetscCall(VecDestroy(&z));
+    PetscCall(build_defect_transfer());
   }
   PetscCall(MatSetNullSpace(Ap_, nullsp_));
+  PetscFunctionReturn(0);
+}
+
+// The closed projection keeps mass: the band's cells (cut off by the wall rows, not projected) carry
+// fixed velocities and the grains' d(eps)/dt, so their continuity defect div(eps u) + d(eps)/dt is
+// not zero; and since the box as a whole neither gains nor loses volume (its walls move rigidly with
+// eps = 1 on them, the grains' volume is kept), the liquid's cells together carry exactly minus the
+// band's defect. Each band cell hands its defect to the nearest cell of the liquid (the same
+// section plane, breadth first over the section: the liquid the wall band displaces enters next to
+// it), which makes the pressure problem compatible to round-off: the null-space removal then takes
+// nothing away and the residual falls with the solver's tolerance (before, the sum was spread over
+// the liquid as a uniform source). Dtransfer_ maps a cell vector to the liquid's: 1 on each liquid
+// cell, 1 from each band cell to its receiver, zero rows on the band.
+PetscErrorCode FluidSolver::build_defect_transfer()
+{
+  PetscFunctionBeginUser;
+  const PetscInt         nx = n_[0], ny = n_[1], ns = nx * ny;
+  std::vector<PetscInt>  receiver((size_t)ns * n_[2], -1); // natural index of the receiving liquid cell
+  std::vector<PetscInt>  queue;
+  for (PetscInt k = 0; k < n_[2]; ++k) {
+    queue.clear();
+    for (PetscInt j = 0; j < ny; ++j)
+      for (PetscInt i = 0; i < nx; ++i)
+        if (!decoupled_cell(i, j, k)) {
+          const PetscInt q = (PetscInt)cell_index(i, j, k);
+          receiver[(size_t)q] = q;
+          queue.push_back(q);
+        }
+    for (size_t h = 0; h < queue.size(); ++h) { // breadth first from every liquid cell at once
+      const PetscInt q = queue[h], i = q % nx, j = (q / nx) % ny;
+      const PetscInt nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+      for (auto &b : nb) {
+        if (b[0] < 0 || b[1] < 0 || b[0] >= nx || b[1] >= ny) continue;
+        const size_t r = cell_index(b[0], b[1], k);
+        if (receiver[r] >= 0) continue;
+        receiver[r] = receiver[(size_t)q];
+        queue.push_back((PetscInt)r);
+      }
+    }
+  }
+  PetscInt nloc;
+  PetscCall(VecGetLocalSize(coupled_, &nloc));
+  PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, &Dtransfer_));
+  PetscCall(MatSetOption(Dtransfer_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  AO ao;
+  PetscCall(DMDAGetAO(da_s_, &ao));
+  std::vector<PetscInt> rows, cols;
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+        const PetscInt q = (PetscInt)cell_index(i, j, k);
+        if (receiver[(size_t)q] < 0) continue; // a plane without liquid (no fluid at all): nothing to keep
+        rows.push_back(receiver[(size_t)q]);
+        cols.push_back(q);
+      }
+  PetscCall(AOApplicationToPetsc(ao, (PetscInt)rows.size(), rows.data()));
+  PetscCall(AOApplicationToPetsc(ao, (PetscInt)cols.size(), cols.data()));
+  for (size_t e = 0; e < rows.size(); ++e) PetscCall(MatSetValue(Dtransfer_, rows[e], cols[e], 1.0, ADD_VALUES));
+  PetscCall(MatAssemblyBegin(Dtransfer_, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(Dtransfer_, MAT_FINAL_ASSEMBLY));
+  PetscCall(VecDuplicate(coupled_, &defect_));
+  PetscFunctionReturn(0);
+}
+
+bool FluidSolver::fluid_row(int c, PetscInt i, PetscInt j, PetscInt k) const
+{
+  const PetscInt I[3] = {i, j, k};
+  return I[c] >= 0 && I[c] <= n_[c] - 2 && !penalised(c, i, j, k);
+}
+
+// The coupling hands the fluid a force density f and a drag coefficient beta per cell; the momentum
+// rows live on the faces. Each cell's share goes to its own two faces of each component, half each,
+// but only to faces that are fluid rows: a wall row (solid, forcing) or a box wall carries no momentum
+// equation, and what landed there was dropped (up to a few per cent of the grains' drag next to the
+// wall). A cell with one fluid face of a component gives that face all of it; a cell with none gives
+// it to the nearest cell of its section plane that has one (breadth first). Every column of the map
+// sums to one, so the liquid receives the cell totals exactly (tests/coupling/test_momentum.cpp); the
+// same map carries beta, so that the implicit drag a face feels goes with the force it receives.
+PetscErrorCode FluidSolver::build_source_map()
+{
+  PetscFunctionBeginUser;
+  const PetscInt nx = n_[0], ny = n_[1], nz = n_[2];
+  const size_t   N  = (size_t)nx * ny * nz;
+  // donor[c][cell]: the cell whose faces of component c take this cell's share (itself if it has a fluid face)
+  std::vector<PetscInt> donor[3], queue;
+  for (int c = 0; c < 3; ++c) {
+    donor[c].assign(N, -1);
+    for (PetscInt k = 0; k < nz; ++k) {
+      queue.clear();
+      for (PetscInt j = 0; j < ny; ++j)
+        for (PetscInt i = 0; i < nx; ++i) {
+          PetscInt L[3] = {i, j, k};
+          L[c] -= 1;
+          if (fluid_row(c, i, j, k) || fluid_row(c, L[0], L[1], L[2])) {
+            const PetscInt q     = (PetscInt)cell_index(i, j, k);
+            donor[c][(size_t)q] = q;
+            queue.push_back(q);
+          }
+        }
+      for (size_t h = 0; h < queue.size(); ++h) {
+        const PetscInt q = queue[h], i = q % nx, j = (q / nx) % ny;
+        const PetscInt nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+        for (auto &b : nb) {
+          if (b[0] < 0 || b[1] < 0 || b[0] >= nx || b[1] >= ny) continue;
+          const size_t r = cell_index(b[0], b[1], k);
+          if (donor[c][r] >= 0) continue;
+          donor[c][r] = donor[c][(size_t)q];
+          queue.push_back((PetscInt)r);
+        }
+      }
+    }
+  }
+  PetscInt nloc;
+  PetscCall(VecGetLocalSize(U_, &nloc));
+  PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, &source_map_));
+  PetscCall(MatSetOption(source_map_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  std::vector<PetscInt>    rows, cols;
+  std::vector<PetscScalar> vals;
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const PetscInt q = (PetscInt)cell_index(i, j, k), dq = donor[c][(size_t)q];
+          if (dq < 0) continue; // a plane without a fluid row of this component: nothing can take it
+          const PetscInt D[3] = {dq % nx, (dq / nx) % ny, dq / (nx * ny)};
+          PetscInt       L[3] = {D[0], D[1], D[2]};
+          L[c] -= 1;
+          const bool up = fluid_row(c, D[0], D[1], D[2]), down = fluid_row(c, L[0], L[1], L[2]);
+          const double w = up && down ? 0.5 : 1.0;
+          if (up) rows.push_back(3 * dq + c), cols.push_back(3 * q + c), vals.push_back(w);
+          if (down) rows.push_back(3 * (PetscInt)cell_index(L[0], L[1], L[2]) + c), cols.push_back(3 * q + c), vals.push_back(w);
+        }
+  AO ao;
+  PetscCall(DMDAGetAO(da_v_, &ao));
+  PetscCall(AOApplicationToPetsc(ao, (PetscInt)rows.size(), rows.data()));
+  PetscCall(AOApplicationToPetsc(ao, (PetscInt)cols.size(), cols.data()));
+  for (size_t e = 0; e < rows.size(); ++e) PetscCall(MatSetValue(source_map_, rows[e], cols[e], vals[e], ADD_VALUES));
+  PetscCall(MatAssemblyBegin(source_map_, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(source_map_, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 
@@ -385,6 +530,9 @@ PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
   else PetscCall(VecSet(beta_, 0.0));
   if (f) PetscCall(VecCopy(f, f_));
   else PetscCall(VecSet(f_, 0.0));
+  PetscCall(MatMult(source_map_, f_, fface_)); // onto the fluid rows (build_source_map)
+  for (PetscInt c = 0; c < 3; ++c) PetscCall(VecStrideScatter(beta_, c, beta3_, INSERT_VALUES));
+  PetscCall(MatMult(source_map_, beta3_, bface_));
   PetscCall(refresh_coefficients());
   momentum_dirty_ = pressure_dirty_ = true; // the drag also weights the pressure correction
   PetscFunctionReturn(0);
@@ -423,7 +571,7 @@ PetscErrorCode FluidSolver::refresh_coefficients()
 {
   PetscFunctionBeginUser;
   PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
-  PetscCall(scalar_to_local(da_s_, beta_, betaloc_));
+  PetscCall(DMGlobalToLocal(da_v_, bface_, INSERT_VALUES, bfaceloc_));
   PetscFunctionReturn(0);
 }
 
@@ -433,11 +581,14 @@ PetscErrorCode FluidSolver::refresh_coefficients()
 PetscErrorCode FluidSolver::destroy()
 {
   PetscFunctionBeginUser;
-  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &betaloc_, &f_, &floc_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
+  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &beta3_, &bface_, &bfaceloc_, &f_, &fface_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
   PetscCall(MatDestroy(&Am_));
   PetscCall(MatDestroy(&Ap_));
+  PetscCall(MatDestroy(&source_map_));
   PetscCall(MatNullSpaceDestroy(&nullsp_));
   PetscCall(VecDestroy(&coupled_));
+  PetscCall(VecDestroy(&defect_));
+  PetscCall(MatDestroy(&Dtransfer_));
   PetscCall(KSPDestroy(&kspm_));
   PetscCall(KSPDestroy(&kspp_));
   PetscCall(DMDestroy(&da_s_));

@@ -77,9 +77,9 @@ PetscErrorCode FluidSolver::fill_ghosts(Vec Uloc, double t, double omega)
 PetscErrorCode FluidSolver::assemble_momentum()
 {
   PetscFunctionBeginUser;
-  const PetscScalar ***eps, ***beta;
+  const PetscScalar ***eps, ****bface;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
   PetscCall(MatZeroEntries(Am_));
   const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -93,7 +93,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
           PetscInt     I2[3] = {i, j, k};
           I2[c] += 1;
           const double ef = 0.5 * (eps[k][j][i] + eps[I2[2]][I2[1]][I2[0]]);
-          const double bf = 0.5 * (beta[k][j][i] + beta[I2[2]][I2[1]][I2[0]]);
+          const double bf = bface[k][j][i][c];
           const double m  = rho * ef / dt;
           cols[0] = row;
           if (type_[l] == WALL) {
@@ -106,7 +106,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
             const Forcing &fo = forcing_[forcing_of_[l]];
             vals[0]           = m + bib;
             nc                = 1;
-            if (fo.w > 0.0) {
+            if (fo.w > 0.0 && !p_.ib_closed_projection) { // closed: the partner enters explicitly (momentum_rhs)
               cols[1] = {k + fo.di[2], j + fo.di[1], i + fo.di[0], c};
               vals[1] = -bib * fo.w;
               nc      = 2;
@@ -143,7 +143,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
           PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
         }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
   PetscCall(MatAssemblyBegin(Am_, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(Am_, MAT_FINAL_ASSEMBLY));
   PetscCall(KSPSetOperators(kspm_, Am_, Am_));
@@ -154,15 +154,14 @@ PetscErrorCode FluidSolver::assemble_momentum()
 PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
 {
   PetscFunctionBeginUser;
-  // Uloc_ holds u^n with its ghosts filled; epsloc_, betaloc_ are current
+  // Uloc_ holds u^n with its ghosts filled; epsloc_ and the face sources are current
   PetscCall(scalar_to_local(da_s_, Pdyn_, Sloc_));
-  PetscCall(DMGlobalToLocal(da_v_, f_, INSERT_VALUES, floc_));
   const PetscScalar ***eps, ***pd, ****u, ****f;
   PetscScalar ****rhs;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &pd));
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, Uloc_, &u));
-  PetscCall(DMDAVecGetArrayDOFRead(da_v_, floc_, &f));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, fface_, &f));
   PetscCall(DMDAVecGetArrayDOF(da_v_, b, &rhs));
   const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt, mu = p_.viscosity;
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -194,7 +193,15 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             const Forcing &fo = forcing_[forcing_of_[l]];
             double         uw[3] = {0, 0, 0};
             if (fo.outer) drum_.wall_velocity(omega, fo.xw[0], fo.xw[1], uw);
-            rhs[k][j][i][c] = m * un + bib * (1.0 - fo.w) * uw[c];
+            // Closed projection: the wall row is a given velocity for the projection, built from its
+            // partner's projected velocity of the last step. Built from the partner's predicted velocity
+            // (implicit, as in the whole projection), the wall flux carried the predictor's -grad p^n,
+            // the projection answered that flux with a pressure increment, and the next predictor carried
+            // it back: a loop between wall rows and pressure that some grids amplify (a lone settling
+            // grain drove the liquid of the 25 x 25 sections unstable; tests/coupling/lone_grain_grids.sh).
+            // Lagging the partner by one step is first order in time, like the scheme.
+            const double uf = p_.ib_closed_projection ? fo.w * u[k + fo.di[2]][j + fo.di[1]][i + fo.di[0]][c] : 0.0;
+            rhs[k][j][i][c] = m * un + bib * ((1.0 - fo.w) * uw[c] + uf);
             continue;
           }
           // fluid point
@@ -203,7 +210,7 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
           PetscInt ec[3] = {0, 0, 0};
           ec[c]          = 1;
           double r       = m * un - ef * (pd[I2[2]][I2[1]][I2[0]] - pd[k][j][i]) / h_[c];
-          r += 0.5 * (f[k][j][i][c] + f[I2[2]][I2[1]][I2[0]][c]);
+          r += f[k][j][i][c];
           double A = 0.0, T = 0.0;
           for (int d = 0; d < 3; ++d) {
             PetscInt ed[3] = {0, 0, 0};
@@ -262,7 +269,7 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &pd));
   PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Uloc_, &u));
-  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, floc_, &f));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, fface_, &f));
   PetscCall(DMDAVecRestoreArrayDOF(da_v_, b, &rhs));
   PetscFunctionReturn(0);
 }

@@ -13,9 +13,9 @@ using namespace detail;
 PetscErrorCode FluidSolver::assemble_pressure()
 {
   PetscFunctionBeginUser;
-  const PetscScalar ***eps, ***beta;
+  const PetscScalar ***eps, ****bface;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
   PetscCall(MatZeroEntries(Ap_));
   const double V = h_[0] * h_[1] * h_[2];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -30,12 +30,10 @@ PetscErrorCode FluidSolver::assemble_pressure()
             PetscInt J[3] = {i, j, k};
             J[d] += s;
             if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
-            if (p_.ib_closed_projection) {               // wall rows: fixed, phi does not cross them
-              PetscInt F[3] = {i, j, k};
-              if (s < 0) F[d] -= 1;
-              if (penalised(d, F[0], F[1], F[2])) continue;
-            }
-            const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = 0.5 * (beta[k][j][i] + beta[J[2]][J[1]][J[0]]);
+            PetscInt F[3] = {i, j, k}; // the face between the two cells
+            if (s < 0) F[d] -= 1;
+            if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue; // wall rows: fixed, phi does not cross them
+            const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = bface[F[2]][F[1]][F[0]][d];
             const double c  = ef * drag_factor(ef, bf) * V / (h_[d] * h_[d]);
             diag += c;
             cols[nc] = {J[2], J[1], J[0], 0};
@@ -47,7 +45,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
         PetscCall(MatSetValuesStencil(Ap_, 1, &row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &beta));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
   PetscCall(MatAssemblyBegin(Ap_, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(Ap_, MAT_FINAL_ASSEMBLY));
   PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
@@ -151,9 +149,12 @@ PetscErrorCode FluidSolver::project(double t, double omega)
     PetscCall(VecAXPY(bp_, 1.0 / dt, eps_));
     PetscCall(VecAXPY(bp_, -1.0 / dt, eps_old_));
   }
+  if (Dtransfer_) { // closed: the band's defect to the liquid next to it, zero on the band (phi = 0 there)
+    PetscCall(MatMult(Dtransfer_, bp_, defect_));
+    PetscCall(VecCopy(defect_, bp_));
+  }
   PetscCall(VecNorm(bp_, NORM_INFINITY, &stats_.div_star_max));
   PetscCall(VecScale(bp_, -rho * V / dt));
-  if (coupled_) PetscCall(VecPointwiseMult(bp_, bp_, coupled_)); // cells the wall rows cut off: phi = 0
   PetscCall(MatNullSpaceRemove(nullsp_, bp_));
   PetscCall(VecSet(phi_, 0.0));
   if (p_.pressure_pc_lag > 1) PetscCall(KSPSetReusePreconditioner(kspp_, pressure_solves_++ % p_.pressure_pc_lag ? PETSC_TRUE : PETSC_FALSE)); // 1: as PETSc options say
@@ -166,10 +167,10 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   PetscCall(PetscLogEventBegin(event_project, 0, 0, 0, 0));
   PetscCall(scalar_to_local(da_s_, phi_, Sloc_));
   {
-    const PetscScalar ***ph, ****us, ***ep, ***be;
+    const PetscScalar ***ph, ****us, ***ep, ****be;
     PetscScalar ****u;
     PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &ep));
-    PetscCall(DMDAVecGetArrayRead(da_s_, betaloc_, &be));
+    PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &be));
     PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecGetArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
@@ -185,7 +186,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
             double v = us[k][j][i][c];
             const unsigned char ty = type_[lidx(c, i, j, k)];
             if (ty != WALL && !(p_.ib_closed_projection && (ty == SOLID || ty == FORCING))) {
-              const double ef = 0.5 * (ep[k][j][i] + ep[I2[2]][I2[1]][I2[0]]), bf = 0.5 * (be[k][j][i] + be[I2[2]][I2[1]][I2[0]]);
+              const double ef = 0.5 * (ep[k][j][i] + ep[I2[2]][I2[1]][I2[0]]), bf = be[k][j][i][c];
               v -= dt / rho * drag_factor(ef, bf) * (ph[I2[2]][I2[1]][I2[0]] - ph[k][j][i]) / h_[c];
             }
             u[k][j][i][c] = v;
@@ -196,7 +197,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
             }
           }
     PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &ep));
-    PetscCall(DMDAVecRestoreArrayRead(da_s_, betaloc_, &be));
+    PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &be));
     PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));
@@ -229,7 +230,10 @@ PetscErrorCode FluidSolver::project(double t, double omega)
     PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
     PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
   }
-  if (coupled_) PetscCall(VecPointwiseMult(div_, div_, coupled_)); // the cells the wall rows cut off are not the liquid's
+  if (Dtransfer_) { // the residual of the equation solved: each liquid cell with the band's defect handed to it
+    PetscCall(MatMult(Dtransfer_, div_, defect_));
+    PetscCall(VecCopy(defect_, div_));
+  }
   PetscReal nmax, n2;
   PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));
   PetscCall(VecNorm(div_, NORM_2, &n2));

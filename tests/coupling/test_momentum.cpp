@@ -59,7 +59,49 @@ double rel(const double a[3], const double J[3])
 }
 
 /// Runs @p steps CFD steps and returns the exchange of each step after the first sub-cycle.
-std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double dt_cfd, int steps, bool deps_dt = true)
+struct Rows {
+  double f[3];    ///< sum over the fluid's momentum rows of f_row V T [N s], against ...
+  double f_cells[3]; ///< ... sum_c f_c V T [N s]
+  double beta[3]; ///< sum over the rows of beta_row V, per component, against ...
+  double beta_cells; ///< ... sum_c beta_c V [kg/s]
+  double lost[3]; ///< what the mean of a face's two cells, kept on fluid rows only, would leave out of f V T [N s]
+};
+
+/// The reaction as the fluid's rows receive it, at the deposit just made.
+void rows_received(cpltest::Rig &rig, double Vc, double T, Rows *r)
+{
+  Vec f, b;
+  rig.fluid.momentum_sources(&f, &b);
+  REQUIRE(cpltest::sum_components(f, 3, r->f) == 0);
+  REQUIRE(cpltest::sum_components(b, 3, r->beta) == 0);
+  REQUIRE(cpltest::sum_components(rig.cpl.reaction_force(), 3, r->f_cells) == 0);
+  PetscScalar bs;
+  REQUIRE(VecSum(rig.cpl.reaction_beta(), &bs) == 0);
+  r->beta_cells = bs * Vc;
+  for (int c = 0; c < 3; ++c) {
+    r->f[c] *= Vc * T;
+    r->f_cells[c] *= Vc * T;
+    r->beta[c] *= Vc;
+    r->lost[c] = 0.0;
+  }
+  PetscInt xs, ys, zs, xm, ym, zm;
+  REQUIRE(DMDAGetCorners(rig.fluid.dm_vector(), &xs, &ys, &zs, &xm, &ym, &zm) == 0);
+  const PetscScalar ****fc;
+  REQUIRE(DMDAVecGetArrayDOFRead(rig.fluid.dm_vector(), rig.cpl.reaction_force(), &fc) == 0);
+  for (PetscInt k = zs; k < zs + zm; ++k)
+    for (PetscInt j = ys; j < ys + ym; ++j)
+      for (PetscInt i = xs; i < xs + xm; ++i)
+        for (int c = 0; c < 3; ++c) {
+          PetscInt L[3] = {i, j, k};
+          L[c] -= 1;
+          const int dropped = !rig.fluid.fluid_row(c, i, j, k) + !rig.fluid.fluid_row(c, L[0], L[1], L[2]);
+          r->lost[c] += 0.5 * dropped * fc[k][j][i][c] * Vc * T;
+        }
+  REQUIRE(DMDAVecRestoreArrayDOFRead(rig.fluid.dm_vector(), rig.cpl.reaction_force(), &fc) == 0);
+  REQUIRE(MPI_Allreduce(MPI_IN_PLACE, r->lost, 3, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD) == 0);
+}
+
+std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double dt_cfd, int steps, bool deps_dt = true, bool ib = false, std::vector<Rows> *rows = nullptr)
 {
   DrumGeometry drum;
   drum.radius = 0.008;
@@ -75,8 +117,9 @@ std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double 
   fp.viscosity         = 1e-3;
   fp.cell              = 2e-3;
   fp.dt                = dt_cfd;
-  fp.immersed_boundary = false;
-  fp.deps_dt           = deps_dt;
+  fp.immersed_boundary    = ib;
+  fp.ib_closed_projection = ib; // as with grains in the app
+  fp.deps_dt              = deps_dt;
   coupling::CouplingParams cp;
   cp.drag_name          = "gidaspow";
   cp.drag_implicit      = implicit;
@@ -87,12 +130,14 @@ std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double 
   io::ParticleTable t;
   int               rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  // with the immersed boundary: the cluster low in the drum, its lowest grains a cell from the wall
+  const double yc = ib ? -0.0055 : 0.0;
   if (rank == 0) { // a 3 x 3 x 2 cluster, 1.3 d apart, off the cell faces, launched at ~(2, -1, 0.5) cm/s
     std::int64_t id = 0;
     for (int k = 0; k < 2; ++k)
       for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i) {
-          const double x[3] = {0.00031 + 1.3 * d * (i - 1), -0.00023 + 1.3 * d * (j - 1), 0.5 * drum.length + 0.00017 + 1.3 * d * (k - 0.5)};
+          const double x[3] = {0.00031 + 1.3 * d * (i - 1), yc - 0.00023 + 1.3 * d * (j - 1), 0.5 * drum.length + 0.00017 + 1.3 * d * (k - 0.5)};
           const double v[3] = {0.02 + 1e-3 * std::sin(1.0 + id), -0.01 + 1e-3 * std::cos(2.0 * id), 0.005 + 1e-3 * std::sin(3.0 * id)};
           t.id.push_back(id++);
           t.species.push_back(0);
@@ -140,6 +185,10 @@ std::vector<Exchange> run(bool implicit, coupling::Interpolation interp, double 
     REQUIRE(VecCopy(u, uc) == 0);
     REQUIRE(rig.cpl.deposit() == 0);
     if (s > 0) exchange(implicit ? rig.cpl.reaction_beta() : nullptr, uc, e.frozen);
+    if (s > 0 && rows) {
+      rows->emplace_back();
+      rows_received(rig, Vc, T, &rows->back());
+    }
     REQUIRE(rig.fluid.step(s * fp.dt, 0.0) == 0);
     if (s > 0 && implicit) {
       REQUIRE(rig.fluid.cell_velocity(&u) == 0);
@@ -179,13 +228,10 @@ TEST_CASE("the drag exchange conserves momentum to round-off", "[verification]")
   conservation(true, coupling::Interpolation::cell);
 }
 
-// Fails at the time of writing (reported): deposit() spreads the implicit reaction with the
-// interpolation weights of the grain's position after the sub-steps, while u_f was interpolated
-// with the weights of its position before them, so sum_c (f_c - beta_c u_c) V_c T + sum J =
-// sum_i Kbar_i (u(x_i at interpolate) - u(x_i at deposit)) T: 2.9e-4, 3.5e-6, 5.2e-6 of |sum J| at
-// exchanges 2-4 here (exchange 1 is exact because u_c = 0 then). Grains held in place through
-// the same sub-cycles (cpltest::hold_grains_subcycle) give 7e-17 to 3e-16. The cell kernel has the
-// same defect whenever a grain changes cell within a sub-cycle (none does in this scene).
+// deposit() spreads the implicit reaction with the interpolation weights of the position where the
+// grain read u_f (coupling::field::frozen_at), not where the sub-steps left it; with the latter this
+// case failed (2.9e-4, 3.5e-6, 5.2e-6 of |sum J| at exchanges 2-4; exchange 1 is exact because
+// u_c = 0 then). The cell kernel had the same defect whenever a grain changed cell within a sub-cycle.
 TEST_CASE("the implicit exchange with trilinear interpolation is exact at the frozen field", "[verification]")
 {
   conservation(true, coupling::Interpolation::trilinear);
@@ -217,6 +263,39 @@ TEST_CASE("the implicit exchange's defect at the new velocity is first order in 
       const double order = std::log(e[k - 1] / e[k]) / std::log(2.0);
       PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s: observed order of the defect, halving %zu: %.3f (asserted > %g)\n", size, c.what, k, order, c.min_order);
       CHECK(order > c.min_order);
+    }
+  }
+}
+
+// The same exchange next to the wall, with the immersed boundary on (closed projection, as the app
+// runs grains): the cluster's lower grains lie a cell from the cylinder, so part of the reaction is
+// spread on cells whose faces are wall rows or box walls. The fluid's rows must receive it all: the
+// rows' sums of f V T equal -sum J, and of beta V (per component) the cells' sum_c beta_c V, to 1e-12
+// relative at the first four exchanges, explicit and implicit. The control: the mean of a face's two
+// cells kept on fluid rows only (the fluid before) leaves a measured part of it out; asserted above
+// 1e-3 of |sum J|, so that this scene does exercise the wall.
+TEST_CASE("with the immersed boundary on, the liquid's rows receive the whole drag reaction", "[verification]")
+{
+  int size;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  for (bool implicit : {false, true}) {
+    std::vector<Rows> rows;
+    const auto        ex = run(implicit, coupling::Interpolation::trilinear, 1e-3, 4, true, true, &rows);
+    REQUIRE(rows.size() == ex.size());
+    for (size_t s = 0; s < ex.size(); ++s) {
+      const double J = std::sqrt(ex[s].J[0] * ex[s].J[0] + ex[s].J[1] * ex[s].J[1] + ex[s].J[2] * ex[s].J[2]);
+      const double lost = std::sqrt(rows[s].lost[0] * rows[s].lost[0] + rows[s].lost[1] * rows[s].lost[1] + rows[s].lost[2] * rows[s].lost[2]) / J;
+      double ef = 0.0, eb = 0.0, minus_cells[3];
+      for (int c = 0; c < 3; ++c) minus_cells[c] = -rows[s].f_cells[c];
+      ef = implicit ? rel(rows[s].f, minus_cells) : rel(rows[s].f, ex[s].J); // implicit: f is not -J alone (f - beta u is)
+      for (int c = 0; c < 3; ++c) eb = std::max(eb, std::fabs(rows[s].beta[c] - rows[s].beta_cells) / std::max(rows[s].beta_cells, 1e-300));
+      PetscPrintf(PETSC_COMM_WORLD, "%d ranks, %s exchange at the wall, exchange %zu: rows' f V T against %s %.2e, rows' beta against cells' %.2e; the two-cell mean on fluid rows would lose %.3e of |sum J|\n", size,
+                  implicit ? "implicit" : "explicit", s + 1, implicit ? "the cells'" : "-sum J", ef, eb, lost);
+      CHECK(J > 1e-9);
+      CHECK(lost > 1e-3);
+      CHECK(ef < 1e-12);
+      if (implicit) CHECK(rows[s].beta_cells > 0.0);
+      CHECK(eb < 1e-12);
     }
   }
 }

@@ -41,7 +41,10 @@
 /// volume (moving with the wall, it is carried consistently with the solid velocity), the band
 /// the closed projection's wall rows cut off included (FluidSolver::holds_grains); cells wholly
 /// outside give theirs to the nearest cell that keeps it; no volume is lost. The fluid is read, and
-/// the drag reaction given back, at cells whose centre is inside the drum.
+/// the drag reaction given back, at cells whose centre is inside the drum; the fluid then puts each
+/// cell's reaction on its momentum rows (FluidSolver::momentum_sources), the wall rows' share on the
+/// fluid rows next to them, so the liquid receives all of it with the immersed boundary on
+/// (tests/coupling/test_momentum.cpp).
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"

@@ -32,7 +32,12 @@
 ///   follow the solid velocity (omega x r outside the drum, 0 in a fixed core). Both are imposed
 ///   implicitly as a stiff penalty K rho/dt in the predictor (K = -fluid_ib_stiffness), which keeps
 ///   the whole-box projection consistent (a steady state exists, the divergence is at the KSP
-///   tolerance in every cell). End caps: no-slip walls moving with omega x r, through a quadratic
+///   tolerance in every cell). With grains the projection is closed (-fluid_ib_projection closed): the
+///   wall rows are fixed velocities it neither corrects nor lets phi through; there the forcing takes
+///   its fluid partner's projected velocity of the last step (explicit: built from the predicted one,
+///   the wall flux and the pressure fed each other and some grids amplified it), and each cell the
+///   wall rows cut off hands its continuity defect to the nearest cell of the liquid, so that the
+///   pressure problem is compatible and mass is kept to the solver's tolerance. End caps: no-slip walls moving with omega x r, through a quadratic
 ///   ghost value (second order, also for the pressure next to the wall).
 /// - Observed orders (tests/fluid): steady Taylor-Green box, velocity ~4 (superconvergent on that
 ///   symmetric field) and pressure 2.2-2.4; Taylor-Couette between two immersed cylinders 1.4-2.0
@@ -85,7 +90,8 @@ public:
   /// no grains). Default: uniform 1. Set it before step(); d(eps)/dt uses the value of the last step.
   PetscErrorCode set_fluid_fraction(Vec eps);
   /// Per-cell drag coefficient beta [kg/m3/s] on dm() and force density f [N/m3] on dm_vector()
-  /// (copied; either may be nullptr for zero). The fluid feels f - beta u, -beta u implicit.
+  /// (copied; either may be nullptr for zero). The fluid feels f - beta u, -beta u implicit, on its
+  /// momentum rows: each cell's share on its two faces, wholly on the fluid rows (momentum_sources()).
   PetscErrorCode set_momentum_source(Vec beta, Vec f);
   /// Velocity on the box walls when the immersed boundary is off (tests); default omega x r.
   PetscErrorCode set_boundary_velocity(VelocityFn fn);
@@ -99,6 +105,12 @@ public:
   Vec velocity() const { return U_; }      ///< staggered: component c at the face (i,j,k) + e_c/2 [m/s]
   Vec pressure() const { return P_; }      ///< absolute pressure p at cell centres [Pa]
   Vec fluid_fraction() const { return eps_; }
+  /// The coupling's force density f [N/m3] and drag coefficient beta [kg/m3/s] as the momentum rows
+  /// receive them (staggered like velocity(); zero on the rows that are not fluid_row()): each cell's
+  /// share on its fluid faces, every cell's total kept (see build_source_map). Owned by the solver.
+  void momentum_sources(Vec *f, Vec *beta) const { *f = fface_, *beta = bface_; }
+  /// True if velocity point (c; i, j, k) carries a momentum equation: inside the box's faces, not a wall row.
+  bool fluid_row(int c, PetscInt i, PetscInt j, PetscInt k) const;
   /// Velocity interpolated to cell centres (on dm_vector()) [m/s].
   PetscErrorCode cell_velocity(Vec *u);
   /// grad p at cell centres including the hydrostatic part rho g (on dm_vector()) [Pa/m].
@@ -185,9 +197,12 @@ private:
   void           classify_grain_cells(); ///< fills holds_ (after classify: needs the wall rows)
   PetscErrorCode create_solvers();
   PetscErrorCode build_pressure_nullspace();
+  PetscErrorCode build_defect_transfer();
+  PetscErrorCode build_source_map();
   /// True if the velocity point (component c, cell (i, j, k)) is an immersed-boundary row (solid or
   /// forcing), from the geometry as classify() decides it (also for points other ranks own).
   bool penalised(int c, PetscInt i, PetscInt j, PetscInt k) const;
+  size_t cell_index(PetscInt i, PetscInt j, PetscInt k) const { return ((size_t)k * n_[1] + (size_t)j) * n_[0] + (size_t)i; }
   /// In the closed projection: the pressure unknowns the wall rows cut off (identity rows, phi = 0).
   bool decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const;
   PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
@@ -216,11 +231,16 @@ private:
   DM          da_s_ = nullptr, da_v_ = nullptr, da_m_ = nullptr;
   Vec         U_ = nullptr, Ustar_ = nullptr, Uloc_ = nullptr, bm_ = nullptr;
   Vec         P_ = nullptr, Pdyn_ = nullptr, phi_ = nullptr, bp_ = nullptr, div_ = nullptr, Sloc_ = nullptr;
-  Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, betaloc_ = nullptr, f_ = nullptr, floc_ = nullptr;
+  Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, f_ = nullptr;
+  Vec         beta3_ = nullptr;                                        ///< beta_ in each of 3 components (the map's input)
+  Vec         fface_ = nullptr, bface_ = nullptr, bfaceloc_ = nullptr; ///< f and beta on the fluid rows (build_source_map); bface ghosted
+  Mat         source_map_ = nullptr;                                   ///< cells -> fluid rows, each column summing to 1
   Vec         cellu_ = nullptr, gradp_ = nullptr, divtau_ = nullptr;
   Mat         Am_ = nullptr, Ap_ = nullptr;
   MatNullSpace nullsp_ = nullptr;
   Vec          coupled_ = nullptr; ///< closed projection: 1 on the cells the pressure problem couples, 0 on those the wall rows cut off
+  Mat          Dtransfer_ = nullptr; ///< closed projection: hands each cut-off cell's continuity defect to its liquid cell (build_defect_transfer)
+  Vec          defect_ = nullptr;    ///< work vector of the same layout as coupled_
   KSP         kspm_ = nullptr, kspp_ = nullptr;
   PetscInt    pressure_solves_ = 0; ///< since the solvers were built (the preconditioner lag counts from here)
   bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
