@@ -104,7 +104,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
                                 "neighbor_rebuilds", "wall_seconds"};
   if (coupled_)
-    for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual", "solid_volume_error"}) cols.push_back(c);
+    for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual", "solid_volume_error", "grain_reynolds_p99", "max_grain_reynolds_x", "max_grain_reynolds_y", "max_grain_reynolds_z"})
+      cols.push_back(c);
   for (const auto &z : r_.zones) // -monitor_zones: grains of each species per zone
     for (size_t sp = 0; sp < p_.species.size(); ++sp) cols.push_back("zone_" + z.label + "_s" + std::to_string(sp));
   PetscCall(series_.open(comm, r_.output_dir + "/timeseries.csv", cols, resume, time_of(step_)));
@@ -172,12 +173,13 @@ PetscErrorCode Simulation::monitor_row()
                           omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_};
   if (coupled_) {
     coupling::CouplingStats cs;
-    double                  ke, vg;
+    double                  ke;
     PetscCall(coupling_.take_stats(&cs));
     PetscCall(fluid_.kinetic_energy(&ke));
-    PetscCall(coupling_.grain_volume(&vg));
     const auto &fs = fluid_.stats();
-    for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, (cs.solid_volume - vg) / vg}) row.push_back(v);
+    for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, cs.solid_volume_error, cs.reynolds_p99, cs.max_reynolds_at[0],
+                     cs.max_reynolds_at[1], cs.max_reynolds_at[2]})
+      row.push_back(v);
   }
   for (long long c : last_.zone_counts) row.push_back((double)c);
   PetscCall(series_.append(row));

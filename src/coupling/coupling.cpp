@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace tumbler::coupling {
 
@@ -49,6 +50,30 @@ PetscErrorCode restore_extra(DM sw, ExtraFields *e)
 }
 
 inline double sphere_volume(double r) { return 4.0 / 3.0 * PETSC_PI * r * r * r; }
+
+// The q-quantile of values spread over the ranks (collective): the smallest v with at least
+// ceil(q N) values <= v, found by bisection on v (each step one count summed over the ranks).
+PetscErrorCode global_quantile(MPI_Comm comm, std::vector<double> &x, double q, double *out)
+{
+  PetscFunctionBeginUser;
+  std::sort(x.begin(), x.end());
+  double     range[2] = {x.empty() ? 0.0 : -x.front(), x.empty() ? 0.0 : x.back()}; // -min, max
+  long long  n = (long long)x.size(), N;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, comm));
+  PetscCallMPI(MPI_Allreduce(&n, &N, 1, MPI_LONG_LONG, MPI_SUM, comm));
+  *out = 0.0;
+  if (N == 0) PetscFunctionReturn(0);
+  const long long want = std::max(1LL, (long long)std::ceil(q * (double)N - 1e-9));
+  double          lo = -range[0], hi = range[1];
+  for (int it = 0; it < 200 && hi > lo && hi - lo > 1e-12 * std::fabs(hi); ++it) {
+    const double    mid = 0.5 * (lo + hi);
+    long long       c   = (long long)(std::upper_bound(x.begin(), x.end(), mid) - x.begin()), C;
+    PetscCallMPI(MPI_Allreduce(&c, &C, 1, MPI_LONG_LONG, MPI_SUM, comm));
+    (C >= want ? hi : lo) = mid;
+  }
+  *out = hi;
+  PetscFunctionReturn(0);
+}
 
 } // namespace
 
@@ -330,10 +355,14 @@ void Coupling::grow_box(const Stencil &st, std::vector<PetscInt> *bbox)
 
 // eps = 1 - phi with phi the solid fraction: cells above the packing bound 1 - eps_min are cut
 // back to it and the volume cut is given to the other cells that hold grains, in proportion to
-// what they hold (a few passes). The total solid volume stays exact: the fluid's pressure problem
-// is pure Neumann, and a fluid volume that changed without a flux through the boundary would make
-// its right-hand side incompatible (the projection would then leave a divergence everywhere).
-PetscErrorCode Coupling::clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped)
+// what they hold, pass after pass until no cell is above the bound (each pass fills at least one
+// more cell or ends it; a scaled cell that lands within round-off above the bound is cut on the next
+// pass). The total solid volume stays exact: the fluid's pressure problem is pure Neumann, and a
+// fluid volume that changed without a flux through the boundary would make its right-hand side
+// incompatible (the projection would then leave a divergence everywhere). Only a bed denser than
+// the bound in every cell cannot be kept; *solid returns the volume fraction sum kept (global), so
+// that the caller reports any loss (solid_volume_error).
+PetscErrorCode Coupling::clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped, double *solid)
 {
   PetscFunctionBeginUser;
   const double pmax = 1.0 - p_.eps_min;
@@ -343,7 +372,7 @@ PetscErrorCode Coupling::clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped)
   PetscCall(VecGetArray(phi_to_eps, &a));
   std::vector<char> full((size_t)nloc, 0);
   PetscInt64        nfull = 0;
-  for (int pass = 0; pass < 8; ++pass) {
+  for (PetscInt pass = 0; pass < std::max<PetscInt>(8, 2 * nloc + 8); ++pass) { // bounded: a pass that fills no new cell leaves no excess
     double sums[2] = {0.0, 0.0}; // excess, held by the cells below the bound
     for (PetscInt c = 0; c < nloc; ++c) {
       if (a[c] > pmax) {
@@ -359,9 +388,14 @@ PetscErrorCode Coupling::clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped)
     for (PetscInt c = 0; c < nloc; ++c)
       if (!full[(size_t)c]) a[c] *= scale;
   }
-  for (PetscInt c = 0; c < nloc; ++c) a[c] = std::min(1.0, std::max(p_.eps_min, 1.0 - a[c]));
+  double kept = 0.0;
+  for (PetscInt c = 0; c < nloc; ++c) {
+    a[c] = std::min(1.0, std::max(p_.eps_min, 1.0 - a[c]));
+    kept += 1.0 - a[c];
+  }
   PetscCall(VecRestoreArray(phi_to_eps, &a));
   PetscCallMPI(MPI_Allreduce(&nfull, clamped, 1, MPIU_INT64, MPI_SUM, comm_));
+  PetscCallMPI(MPI_Allreduce(&kept, solid, 1, MPI_DOUBLE, MPI_SUM, comm_));
   PetscFunctionReturn(0);
 }
 
@@ -376,6 +410,7 @@ PetscErrorCode Coupling::deposit()
   PetscCall(get_extra(sw, p_.added_mass, &e));
   const PetscInt n = dem_->local_count();
   const double   T = (double)derived_.n_sub * dt_dem_;
+  double         grain_volume_local = 0.0;
   // One pass deposits into the window; a grain whose stencil leaves it (grains moved far since
   // the window was built) only widens the box, and every rank then rebuilds and deposits again.
   for (int attempt = 0;; ++attempt) {
@@ -386,7 +421,9 @@ PetscErrorCode Coupling::deposit()
     std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
     int                   miss = !window_.built();
     Stencil               sv, si;
+    grain_volume_local = 0.0;
     for (PetscInt i = 0; i < n; ++i) {
+      grain_volume_local += sphere_volume(s.radius[i]);
       stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
       stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si); // where the grain read u_f: the exchange is exact
       remap(&sv, remap_vf_);
@@ -437,7 +474,12 @@ PetscErrorCode Coupling::deposit()
   PetscCall(VecScale(eps_, 1.0 / Vc));
   if (ksp_smooth_) PetscCall(smooth(eps_));
   PetscInt64 clamped = 0;
-  PetscCall(clamp_conservative(eps_, &clamped));
+  double     kept = 0.0, grains = grain_volume_local;
+  PetscCall(clamp_conservative(eps_, &clamped, &kept));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &grains, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  kept *= Vc;
+  if (grains > 0.0) stats_.solid_volume_error = std::max(stats_.solid_volume_error, std::fabs(kept - grains) / grains);
+  stats_.solid_volume = kept;
   PetscCall(fluid_->set_fluid_fraction(eps_));
   PetscCall(fluid_->set_momentum_source(p_.drag_implicit ? beta_ : nullptr, f_));
   PetscReal emin;
@@ -541,7 +583,11 @@ PetscErrorCode Coupling::add(DM sw, dem::SwarmView &s, PetscInt n)
       const double m = s.mass[i], ma = C_am * rho * sphere_volume(s.radius[i]), scale = m / (m + ma);
       for (int c = 0; c < 3; ++c) s.f[3 * i + c] = scale * (s.f[3 * i + c] + ma * e.af[3 * i + c]);
     }
-    remax = std::max(remax, rho * e.eps[i] * d * us / mu);
+    const double re = rho * e.eps[i] * d * us / mu;
+    if (re > remax) {
+      remax = re;
+      for (int c = 0; c < 3; ++c) max_re_at_[c] = s.x[3 * i + c];
+    }
   }
   max_re_local_ = remax;
   PetscCall(restore_extra(sw, &e));
@@ -590,13 +636,32 @@ PetscErrorCode Coupling::grain_volume(double *v) const
 PetscErrorCode Coupling::take_stats(CouplingStats *st)
 {
   PetscFunctionBeginUser;
-  double re = max_re_local_;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &re, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  PetscScalar vsum;
-  PetscCall(VecSum(vs_, &vsum));
+  struct {
+    double v;
+    int    rank;
+  } mine{max_re_local_, 0}, top{0, 0};
+  PetscCallMPI(MPI_Comm_rank(comm_, &mine.rank));
+  PetscCallMPI(MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_));
   *st              = stats_;
-  st->max_reynolds = re;
-  st->solid_volume = vsum;
+  st->max_reynolds = top.v;
+  for (int c = 0; c < 3; ++c) st->max_reynolds_at[c] = max_re_at_[c];
+  PetscCallMPI(MPI_Bcast(st->max_reynolds_at, 3, MPI_DOUBLE, top.rank, comm_));
+  { // the population now: each grain's Reynolds number at its current velocity and frozen fluid
+    DM             sw = dem_->swarm();
+    dem::SwarmView s;
+    ExtraFields    e;
+    PetscCall(dem::swarm_get_view(sw, &s));
+    PetscCall(get_extra(sw, p_.added_mass, &e));
+    std::vector<double> re((size_t)dem_->local_count());
+    for (PetscInt i = 0; i < dem_->local_count(); ++i) {
+      double u2 = 0.0;
+      for (int c = 0; c < 3; ++c) u2 += (e.u[3 * i + c] - s.v[3 * i + c]) * (e.u[3 * i + c] - s.v[3 * i + c]);
+      re[(size_t)i] = rho_f_ * e.eps[i] * 2.0 * s.radius[i] * std::sqrt(u2) / mu_f_;
+    }
+    PetscCall(restore_extra(sw, &e));
+    PetscCall(dem::swarm_restore_view(sw, &s));
+    PetscCall(global_quantile(comm_, re, 0.99, &st->reynolds_p99));
+  }
   stats_           = CouplingStats{};
   max_re_local_    = 0.0;
   PetscFunctionReturn(0);

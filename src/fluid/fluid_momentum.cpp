@@ -239,6 +239,18 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
               T += (ep * (U(d, ec[0], ec[1], ec[2]) - U(d, 0, 0, 0)) - em * (U(d, ec[0] - ed[0], ec[1] - ed[1], ec[2] - ed[2]) - U(d, -ed[0], -ed[1], -ed[2]))) * mu / (h_[c] * h_[d]);
             }
           }
+          // the deviatoric part of the stress, -(2/3) d/dx_c (eps mu div u): the interstitial velocity is
+          // not solenoidal where eps varies (the header: viscous_stress_divergence, the same stress)
+          auto div_cell = [&](PetscInt oi, PetscInt oj, PetscInt ok) {
+            double dv = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              PetscInt ed[3] = {0, 0, 0};
+              ed[d]          = 1;
+              dv += (U(d, oi, oj, ok) - U(d, oi - ed[0], oj - ed[1], ok - ed[2])) / h_[d];
+            }
+            return dv;
+          };
+          T -= 2.0 / 3.0 * mu * (E(ec[0], ec[1], ec[2]) * div_cell(ec[0], ec[1], ec[2]) - E(0, 0, 0) * div_cell(0, 0, 0)) / h_[c];
           r += -rho * ef * A + T;
           if (!p_.viscous_implicit) {
             // explicit viscosity on u^n; the ghosts already hold the wall values (same quadratic

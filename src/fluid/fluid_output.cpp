@@ -111,7 +111,7 @@ PetscErrorCode FluidSolver::velocity_gradient(Vec *grad)
   PetscFunctionReturn(0);
 }
 
-// div tau = mu (lap u + grad div u), first on the faces, where the MAC stencils are compact and
+// div tau = mu (lap u + (1/3) grad div u), first on the faces, where the MAC stencils are compact and
 // 2nd order (the operator of the momentum equation with eps = 1), then averaged to the cell centres.
 // The wall treatment is stated in the header.
 PetscErrorCode FluidSolver::viscous_stress_divergence(Vec *out)
@@ -159,7 +159,7 @@ PetscErrorCode FluidSolver::viscous_stress_divergence(Vec *out)
             }
             PetscInt ec[3] = {0, 0, 0};
             ec[c]          = 1;
-            F[k][j][i][c]  = mu * (lap + (div_cell(ec) - div_cell(zero)) / h_[c]);
+            F[k][j][i][c]  = mu * (lap + (div_cell(ec) - div_cell(zero)) / (3.0 * h_[c]));
           }
     PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Uloc_, &u));
     PetscCall(DMDAVecRestoreArrayDOF(da_v_, Fg, &F));

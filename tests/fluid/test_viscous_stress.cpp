@@ -1,8 +1,10 @@
-// FluidSolver::viscous_stress_divergence, div tau = mu (lap u + grad div u) at the cell centres:
+// FluidSolver::viscous_stress_divergence, div tau = mu (lap u + (1/3) grad div u) at the cell centres
+// (the Newtonian, deviatoric stress):
 // - solid-body rotation in the paper drum (immersed boundary on) has no stress: zero to round-off;
 // - u = (a y^2, 0, 0) in a box (immersed boundary off, the same field on the walls) gives 2 a mu in
 //   every cell, to round-off (the stencils are exact on quadratics, the quadratic wall ghost too);
-// - a smooth compressible field (three plane waves) converges at second order in the cells off the
+// - a smooth compressible field (three plane waves, div u != 0: the form mu (lap u + grad div u)
+//   misses it by mu (2/3) grad div u, up to 0.55 of the answer's max, and fails) converges at second order in the cells off the
 //   box walls (measured 1.94, 1.98 on N = 8, 16, 32); the wall cells are first order asymptotically
 //   (the quadratic ghost's O(h^3) over h^2; measured 1.91, 1.81 in the max over all cells, falling).
 // On 2 ranks the field must equal the serial one (no solve involved: to round-off).
@@ -95,7 +97,7 @@ void waves_div_tau(const double x[3], double t[3])
     double       gd = 0.0;
     for (int b = 0; b < 3; ++b)
       gd -= A[b] * K[b][b] * K[b][a] * std::sin(arg(b, x));
-    t[a] = mu * (-k2 * A[a] * std::sin(arg(a, x)) + gd);
+    t[a] = mu * (-k2 * A[a] * std::sin(arg(a, x)) + gd / 3.0);
   }
 }
 

@@ -92,7 +92,12 @@ struct CouplingDerived {
 
 /// Diagnostics since the last call to take_stats() (global over ranks).
 struct CouplingStats {
-  double   eps_min = 1, solid_volume = 0, max_reynolds = 0;
+  double   eps_min = 1;
+  double   max_reynolds = 0;            ///< largest grain Reynolds number rho_f eps d |u_f - v| / mu_f over the grains and sub-steps since the last take_stats()
+  double   max_reynolds_at[3] = {0, 0, 0}; ///< where that grain was [m]
+  double   reynolds_p99 = 0;            ///< the grains' 99th percentile of it at the take_stats() call (one grain against the population)
+  double   solid_volume = 0;       ///< the grains' volume the last deposit kept in the fluid fraction, sum (1 - eps) V_c [m3]
+  double   solid_volume_error = 0; ///< largest |kept - grains' volume| / grains' volume over the deposits since the last take_stats()
   PetscInt64 clamped_cells = 0;
 };
 
@@ -140,7 +145,7 @@ private:
   PetscErrorCode build_remap();
   PetscErrorCode build_smoother();
   PetscErrorCode smooth(Vec phi);
-  PetscErrorCode clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped);
+  PetscErrorCode clamp_conservative(Vec phi_to_eps, PetscInt64 *clamped, double *solid);
   PetscErrorCode rebuild_window(const std::vector<PetscInt> &bbox);
   bool           in_window(const Stencil &st) const;
   static void    grow_box(const Stencil &st, std::vector<PetscInt> *bbox);
@@ -165,6 +170,7 @@ private:
   double                dt_dem_ = 0, rho_f_ = 0, mu_f_ = 0;
   CouplingStats         stats_;
   double                max_re_local_ = 0;
+  double                max_re_at_[3] = {0, 0, 0};
   std::vector<double>   wv_, wb_, wf_; ///< window buffers of the deposit (kept: no allocation per step)
 };
 

@@ -5,7 +5,8 @@
 /// Equations (DESIGN.md section 2; paper Eq. 1-2), with eps the fluid fraction:
 ///   d(eps)/dt + div(eps u) = 0
 ///   eps rho (du/dt + u.grad u) = -eps grad p + div(eps tau) + eps rho g + f - beta u
-/// f [N/m3] and beta [kg/m3/s] come from the coupling (set_momentum_source); the coupling
+/// with the Newtonian stress tau = mu (grad u + grad u^T - (2/3) (div u) I) (the interstitial u is not
+/// solenoidal where eps varies). f [N/m3] and beta [kg/m3/s] come from the coupling (set_momentum_source); the coupling
 /// puts beta u_p into f, so the fluid sees beta (u_p - u) with the -beta u part implicit.
 ///
 /// Discretisation:
@@ -14,7 +15,8 @@
 /// - Time: incremental pressure-correction projection (Van Kan / Goda). Predictor: backward
 ///   Euler for viscosity (div(eps mu grad u), implicit, KSP prefix momentum_; -fluid_viscous_scheme
 ///   explicit puts it on u^n under the limit nu dt sum(1/h^2) <= 1/2, checked at set-up) and for the drag
-///   beta; the transpose part div(eps mu grad u^T) (non-zero only where eps varies) and the
+///   beta; the transpose and dilatation parts div(eps mu grad u^T) - (2/3) grad(eps mu div u) (non-zero
+///   only where eps varies) and the
 ///   advection are explicit. Projection: div(eps a grad phi) = rho/dt (div(eps u*) + d(eps)/dt),
 ///   KSP prefix pressure_, constant null space attached; u = u* - a dt/rho grad phi, p += phi, with
 ///   a = 1/(1 + beta dt/(eps rho)) on each face: the implicit drag also resists the correction, so
@@ -117,8 +119,17 @@ public:
   PetscErrorCode pressure_gradient(Vec *gp);
   /// Velocity gradient at cell centres, 9 components d u_a / d x_b stored at a*3+b [1/s]; owned by the caller.
   PetscErrorCode velocity_gradient(Vec *grad);
-  /// Divergence of the viscous stress tau = mu (grad u + grad u^T) at cell centres [N/m3] (on dm_vector()),
-  /// div tau = mu (laplacian u + grad(div u)); the coupling's grains feel V div tau. Owned by the solver (like pressure_gradient).
+  /// Divergence of the Newtonian viscous stress tau = mu (grad u + grad u^T - (2/3) (div u) I) at cell
+  /// centres [N/m3] (on dm_vector()), div tau = mu (laplacian u + (1/3) grad(div u)) for a uniform mu;
+  /// the coupling's grains feel V div tau. Owned by the solver (like pressure_gradient).
+  ///
+  /// Why the deviatoric form: the interstitial velocity of the averaged equations is not solenoidal
+  /// (div(eps u) = -d(eps)/dt), and a Newtonian liquid with no bulk viscosity (Stokes' hypothesis) has
+  /// a traceless viscous stress; mu (grad u + grad u^T) alone adds a spurious isotropic stress
+  /// 2 mu div u. CFDEMcoupling's momentum equation writes the same deviatoric stress (its dev2 of
+  /// grad u^T), so the grains feel what its users would compute. The fluid's own momentum equation
+  /// carries the same stress (div(eps tau)): with the two forms apart, a fixed bed's force balance
+  /// missed the drag law's by 1.7e-4 (tests/coupling/test_fluidization.cpp asserts 1e-4).
   ///
   /// Computed on the faces with the MAC stencils of the momentum equation (eps = 1: the stress of the
   /// fluid, not its locally averaged flux), then averaged to the cell centre: 2nd order inside. Box walls:
