@@ -34,7 +34,11 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   PetscCall(monitor_.setup(r_, p_));
   PetscCall(log_monitor_.registered("Analysis monitors", "Monitor"));
   PetscCall(log_output_.registered("Output", "Output"));
-  if (coupled_) coupling::Coupling::request_fields(&p_, cp_);
+  if (coupled_) {
+    coupling::Coupling::request_fields(&p_, cp_);
+    p_.liquid = true;
+    PetscCall(coupling::largest_terminal_velocity(cp_, fp_.density, fp_.viscosity, p_, &p_.terminal_speed));
+  }
   PetscCall(dem_.setup(comm, p_, r_.drum));
   if (coupled_) {
     PetscCall(fluid_.setup(comm, r_.drum, fp_, r_.gravity));
@@ -113,9 +117,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   {
     const auto &d = dem_.derived();
     PetscCall(PetscPrintf(comm, "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
-                          "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s and %.3f at the wall speed; contact kernel %s\n",
+                          "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s (%s) and %.3f at the wall speed; contact kernel %s\n",
                           (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, d.restitution,
-                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.restitution_at_wall_speed, dem::contact_block_isa().c_str()));
+                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.impact_speed_from, d.restitution_at_wall_speed, dem::contact_block_isa().c_str()));
   }
   if (coupled_) {
     const auto &c = coupling_.derived();
@@ -308,7 +312,7 @@ PetscErrorCode Simulation::write_summary()
     double rho_h = p_.species[monitor_.heavy_species()].density, rho_l = rho_h;
     for (auto &s : p_.species) rho_l = std::min(rho_l, s.density);
     j.field("density_ratio_D", rho_h / rho_l);
-    j.field("impact_speed", d.impact_speed).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
+    j.field("impact_speed", d.impact_speed).field("impact_speed_from", d.impact_speed_from).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
     j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
     j.field("stiffest_pair", d.pair_name(d.stiffest));

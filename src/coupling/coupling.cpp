@@ -91,6 +91,17 @@ double terminal_velocity(DragFn fn, double d, double rho_p, double rho_f, double
   return 0.5 * (lo + hi);
 }
 
+PetscErrorCode largest_terminal_velocity(const CouplingParams &cp, double rho_f, double mu_f, const dem::DemParams &dp, double *v)
+{
+  PetscFunctionBeginUser;
+  const DragLaw *law;
+  PetscCall(drag_laws().find("-drag_type", cp.drag_name, &law));
+  const double g = std::sqrt(dp.gravity[0] * dp.gravity[0] + dp.gravity[1] * dp.gravity[1] + dp.gravity[2] * dp.gravity[2]);
+  *v             = 0.0;
+  for (const auto &s : dp.species) *v = std::max(*v, terminal_velocity(law->coefficient, s.diameter, s.density, rho_f, mu_f, g));
+  PetscFunctionReturn(0);
+}
+
 void Coupling::request_fields(dem::DemParams *p, const CouplingParams &cp)
 {
   std::vector<std::pair<const char *, int>> want{{field::fluid_velocity, 3}, {field::fixed_force, 3}, {field::eps, 1},
@@ -104,6 +115,7 @@ void Coupling::request_fields(dem::DemParams *p, const CouplingParams &cp)
     for (auto &e : p->extra_fields) have = have || e.first == f.first;
     if (!have) p->extra_fields.emplace_back(f.first, (PetscInt)f.second);
   }
+  p->extra_fields_setting = std::string("-fluid navier_stokes -coupling_added_mass ") + (cp.added_mass ? "true" : "false");
 }
 
 PetscErrorCode Coupling::setup(MPI_Comm comm, const CouplingParams &p, fluid::FluidSolver *fluid, dem::DemSolver *dem, const DrumGeometry &drum, const double gravity[3])

@@ -42,6 +42,7 @@ PetscErrorCode DemSolver::write_state(io::CheckpointWriter *w)
   PetscCall(w->add_attribute("dem_decomposition", decomp_.text()));
   PetscCall(w->add_attribute("dem_rebuilds", (std::int64_t)rebuilds_));
   PetscCall(w->add_attribute("dem_scene", scene_text()));
+  PetscCall(w->add_attribute("dem_extra_fields_setting", p_.extra_fields_setting));
   request_rebuild();
   PetscFunctionReturn(0);
 }
@@ -141,21 +142,28 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   copy(s.t, t.data(), 3 * sizeof(double));
   copy(s.wall_history, wh.data(), 9 * sizeof(double));
   PetscCall(swarm_restore_view(sw_, &s));
-  // the per-grain fields a model adds (added mass: the grain's last fluid reads) must be there, and
-  // ones this run does not use are said, not silently dropped
-  for (const auto &ef : p_.extra_fields)
-    TUMBLER_CHECK_INPUT(r.has_array("dem_extra_" + ef.first),
-                        "-restart: the checkpoint has no per-grain field '%s', which this run uses: it was written by a run without the model that adds it "
-                        "(e.g. -coupling_added_mass off); restart with the options of the run that wrote it",
-                        ef.first.c_str());
-  for (const auto &name : r.array_names())
-    if (name.rfind("dem_extra_", 0) == 0) {
+  // the per-grain fields other modules add (the coupling's frozen fluid data; added mass: the grain's
+  // last fluid reads) must be the same set: a field missing would start from nothing, one left over
+  // would be dropped, and either changes the run. The options that decide the set are named.
+  {
+    std::string mine, theirs, setting = "the options of an older build";
+    for (const auto &ef : p_.extra_fields) mine += (mine.empty() ? "" : ", ") + ef.first;
+    std::vector<std::string> ckpt;
+    for (const auto &name : r.array_names())
+      if (name.rfind("dem_extra_", 0) == 0) ckpt.push_back(name.substr(10));
+    bool same = ckpt.size() == p_.extra_fields.size();
+    for (const auto &name : ckpt) {
+      theirs += (theirs.empty() ? "" : ", ") + name;
       bool used = false;
-      for (const auto &ef : p_.extra_fields) used = used || name == "dem_extra_" + ef.first;
-      if (!used)
-        PetscCall(PetscPrintf(comm_, "tumbler: -restart: the checkpoint's per-grain field '%s' is not used by this run (a model of the run that wrote it is off): dropped\n",
-                              name.c_str() + 10));
+      for (const auto &ef : p_.extra_fields) used = used || name == ef.first;
+      same = same && used;
     }
+    if (r.has_attribute("dem_extra_fields_setting")) PetscCall(r.read_attribute("dem_extra_fields_setting", &setting));
+    TUMBLER_CHECK_INPUT(same,
+                        "-restart: the checkpoint was written with %s (per-grain fields: %s); this run has %s (per-grain fields: %s): restart with the options of the run that "
+                        "wrote it",
+                        setting.c_str(), theirs.empty() ? "none" : theirs.c_str(), p_.extra_fields_setting.c_str(), mine.empty() ? "none" : mine.c_str());
+  }
   for (const auto &ef : p_.extra_fields) {
     std::vector<double> data;
     PetscCall(r.read_array("dem_extra_" + ef.first, &data));

@@ -32,8 +32,20 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   // --- physics checks before any work ---------------------------------------------------
   table_ = contact_table(p);
   const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
-  // a grain can at most fall across the drum, or be hit by the wall at twice its speed
-  derived_.impact_speed = std::max({std::sqrt(2.0 * g * 2.0 * drum.radius), 2.0 * std::fabs(drum.omega()) * drum.radius, 1e-3});
+  // a grain can at most fall across the drum (in a liquid: at most settle at its terminal speed
+  // while the liquid moves at most with the wall), or be hit by the wall at twice its speed
+  const double free_fall = std::sqrt(2.0 * g * 2.0 * drum.radius), wall = std::fabs(drum.omega()) * drum.radius;
+  derived_.impact_speed      = free_fall;
+  derived_.impact_speed_from = "free fall across the drum";
+  if (p.liquid && p.terminal_speed + wall < free_fall) {
+    derived_.impact_speed      = p.terminal_speed + wall;
+    derived_.impact_speed_from = "terminal speed in the liquid plus the wall speed";
+  }
+  if (2.0 * wall > derived_.impact_speed) {
+    derived_.impact_speed      = 2.0 * wall;
+    derived_.impact_speed_from = "twice the wall speed";
+  }
+  derived_.impact_speed = std::max(derived_.impact_speed, 1e-3);
   derived_.collision_time = 1e300;
   derived_.rayleigh_time  = 1e300;
   derived_.grain_mass.clear();

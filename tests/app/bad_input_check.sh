@@ -3,6 +3,7 @@
 # Args: tumbler-executable
 set -uo pipefail
 exe=$1
+src=$(cd "$(dirname "$0")/../.." && pwd)
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 pass=0 fail=0
@@ -56,10 +57,18 @@ expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${
 expect "-voidfrac_min = 0. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 0
 expect "-voidfrac_min = 1. - is out of range: allowed (0, 1)" "${fl[@]}" -voidfrac_min 1
 expect "-coupling_added_mass_coefficient = -0.5 - is out of range: allowed \[0, 10\]" "${fl[@]}" -coupling_added_mass true -coupling_added_mass_coefficient -0.5
+# the DEM step check: dry, a grain falls across the paper drum (1.72 m/s: 5e-5 s is refused at E 5 MPa);
+# in water, grains of about the water's density settle at most at their terminal speed (the check takes
+# twice the wall speed, 0.0785 m/s, and accepts the step)
+expect "-dem_dt = 5e-05 s is too large: the Hertz collision time of the stiffest pair (species 0 - species 0) at the largest expected impact speed 1.72 m/s" -options_file "$src/cases/paper_dry_steel_pom.opts" -species_density 1000,1001 -species_count 100,100 -dem_dt 5e-5 -settle_time 0 -t_end 0
+if "$exe" -options_file "$src/cases/paper_water_pom_glass.opts" -species_density 1000,1001 -species_count 100,100 -dem_dt 5e-5 -settle_time 0 -t_end 0 -output_dir "$d/neutral" > "$d/neutral.log" 2>&1 &&
+  grep -q "at 0.0785 m/s (twice the wall speed)" "$d/neutral.log"; then pass=$((pass+1)); else echo "FAIL: grains of the liquid's density in water: the step check did not take the wall speed:"; grep -m2 "DEM step\|error" "$d/neutral.log"; fail=$((fail+1)); fi
 # restarts from a checkpoint that does not fit: written without a model this run uses, damaged, cut short
 "$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -output_dir "$d/ck" > "$d/ck.log" 2>&1 || { echo "FAIL: the run writing a checkpoint"; tail -5 "$d/ck.log"; fail=$((fail+1)); }
 ck=$d/ck/checkpoint.h5
-expect "the checkpoint has no per-grain field 'cpl_fluid_accel', which this run uses" "${fl[@]}" -t_end 0.02 -restart "$ck" -coupling_added_mass true
+expect "the checkpoint was written with -fluid navier_stokes -coupling_added_mass false (per-grain fields: cpl_drag_impulse, cpl_drag_kdt, cpl_eps, cpl_fixed_force, cpl_fluid_velocity, cpl_frozen_at); this run has -fluid navier_stokes -coupling_added_mass true" "${fl[@]}" -t_end 0.02 -restart "$ck" -coupling_added_mass true
+"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -coupling_added_mass true -output_dir "$d/ckam" > "$d/ckam.log" 2>&1 || { echo "FAIL: the run writing a checkpoint with added mass"; tail -5 "$d/ckam.log"; fail=$((fail+1)); }
+expect "the checkpoint was written with -fluid navier_stokes -coupling_added_mass true" "${fl[@]}" -t_end 0.02 -restart "$d/ckam/checkpoint.h5" -coupling_added_mass false
 size=$(stat -c %s "$ck")
 cp "$ck" "$d/flipped.h5"
 # 256 bytes of junk at 70 % of the file: the grains' arrays fill most of it

@@ -6,7 +6,8 @@
 // the simulated velocity against it over 0.1 s, for a glass grain (m_a / m = 0.2) and a light
 // grain (rho_p = 200 kg/m3, m_a / m = 2.5, where an added-mass force lagged by a step is
 // unstable). The same runs with added mass off follow the equation without the C m_f term; the
-// two equations differ by much more than the tolerance, so the test tells them apart.
+// two equations differ by much more than the tolerance, so the test tells them apart; and the first
+// CFD step's mean acceleration must be the added-mass equation's within 1 %.
 // Tolerance 2 % of the terminal speed, on cells of 6 d: the grain drags the fluid along (the
 // undisturbed-velocity error) and reads it back; a light grain, whose relaxation time (2.5 ms
 // without added mass) is close to the CFD step, follows that disturbance most. Measured: glass
@@ -123,7 +124,10 @@ TEST_CASE("a sphere released from rest accelerates with its added mass", "[verif
                 "%-5s rho_p %6.0f: terminal %.4f m/s; added mass on: largest gap to its equation %.2f %% of v_t, first-step acceleration %.4f m/s2 (equation %.4f, "
                 "lone-sphere (rho_p - rho_f) g / (rho_p + C rho_f) = %.4f); off: gap %.2f %%; the two equations %.1f %% apart\n",
                 gr.name, gr.rho_p, vt_on, 100 * e_on, a0, a0_model, -(gr.rho_p - rho_f) * g / (gr.rho_p + C * rho_f), 100 * e_off, 100 * apart);
-    CHECK(vt_on == Approx(vt_off).epsilon(1e-12)); // added mass does not change the terminal speed
+    // the release: the first step's mean acceleration is the added-mass equation's (measured within
+    // 0.03 %); without the C m_f term it would be (rho_p - rho_f) g / rho_p, 20 % (glass) and 3.5 times
+    // (light) the added-mass value
+    CHECK(std::fabs(a0 / a0_model - 1.0) < 0.01);
     CHECK(e_on < 0.02);
     CHECK(e_off < 0.02);
     CHECK(apart > 0.05); // the runs tell the two models apart by more than twice the tolerance

@@ -103,6 +103,9 @@ struct CouplingStats {
 
 /// Settling speed of a lone sphere (eps = 1) under drag law @p fn: (rho_p - rho_f) V g = K v [m/s].
 double terminal_velocity(DragFn fn, double d, double rho_p, double rho_f, double mu_f, double g);
+/// The largest terminal_velocity() over the species of @p dp in the liquid (rho_f, mu_f) under the
+/// drag law @p cp names (its error lists the laws), for the DEM's step check.
+PetscErrorCode largest_terminal_velocity(const CouplingParams &cp, double rho_f, double mu_f, const dem::DemParams &dp, double *v);
 
 class Coupling : public dem::GrainForce {
 public:

@@ -34,6 +34,11 @@ struct DemParams {
   double               dt   = 5e-5;   ///< DEM step [s]
   double               skin = 0.4e-3; ///< Verlet skin [m]
   double               gravity[3] = {0.0, -9.81, 0.0}; ///< [m/s2]
+  /// A liquid fills the drum (set by the app for a submerged run, not an option): a grain then moves
+  /// relative to the wall at most at terminal_speed, the largest lone-grain settling speed of the
+  /// species in that liquid [m/s], which the step check takes when it is below free fall.
+  bool                 liquid         = false;
+  double               terminal_speed = 0.0;
   /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
   double               min_steps_per_collision = 3.5;
   PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
@@ -44,6 +49,9 @@ struct DemParams {
   /// Extra real per-grain fields (name, components) kept for another module (the fluid
   /// coupling's frozen fluid data): they migrate, sort and checkpoint with their grain.
   std::vector<std::pair<std::string, PetscInt>> extra_fields;
+  /// The options of that module that decide which extra fields there are, with their values, as a
+  /// user would type them (checkpointed: a restart with another set names both).
+  std::string extra_fields_setting = "-fluid none";
 
   double max_radius() const
   {

@@ -47,6 +47,7 @@ struct PairDerived {
 /// Numbers derived from the parameters at set-up (reported in summary.json).
 struct DemDerived {
   double impact_speed;        ///< largest expected impact speed used in the step check [m/s]
+  const char *impact_speed_from = ""; ///< what set it: free fall across the drum, the terminal speed in the liquid plus the wall speed, or twice the wall speed
   double collision_time;      ///< Hertz collision time of the stiffest pair at that speed [s]
   double rayleigh_time;       ///< smallest Rayleigh time over the species [s]
   double steps_per_collision; ///< collision_time / dt
