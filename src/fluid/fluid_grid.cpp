@@ -171,30 +171,39 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(build_pressure_nullspace());
 
   PetscCall(create_solvers());
+  PetscCall(read_lazy_solver_options());
   PetscCall(update_pressure_total());
   PetscFunctionReturn(0);
 }
 
-// The two KSPs, configured from their prefixes; the operators are (re)assembled and handed to them.
-PetscErrorCode FluidSolver::create_solvers()
+// A momentum and a pressure KSP, configured from their prefixes (not yet given operators).
+PetscErrorCode FluidSolver::new_solvers(KSP *m, KSP *p) const
 {
   PetscFunctionBeginUser;
-  PetscCall(KSPCreate(comm_, &kspm_));
-  PetscCall(KSPSetOptionsPrefix(kspm_, "momentum_"));
-  PetscCall(KSPSetType(kspm_, KSPGMRES));
-  PetscCall(KSPSetTolerances(kspm_, 1e-10, 1e-50, PETSC_DEFAULT, 500));
-  PetscCall(KSPSetInitialGuessNonzero(kspm_, PETSC_TRUE));
-  PetscCall(KSPCreate(comm_, &kspp_));
-  PetscCall(KSPSetOptionsPrefix(kspp_, "pressure_"));
-  PetscCall(KSPSetType(kspp_, KSPCG));
+  PetscCall(KSPCreate(comm_, m));
+  PetscCall(KSPSetOptionsPrefix(*m, "momentum_"));
+  PetscCall(KSPSetType(*m, KSPGMRES));
+  PetscCall(KSPSetTolerances(*m, 1e-10, 1e-50, PETSC_DEFAULT, 500));
+  PetscCall(KSPSetInitialGuessNonzero(*m, PETSC_TRUE));
+  PetscCall(KSPCreate(comm_, p));
+  PetscCall(KSPSetOptionsPrefix(*p, "pressure_"));
+  PetscCall(KSPSetType(*p, KSPCG));
   PC pc;
-  PetscCall(KSPGetPC(kspp_, &pc));
+  PetscCall(KSPGetPC(*p, &pc));
   PetscCall(PCSetType(pc, PCGAMG)); // default: CG + smoothed-aggregation AMG (scales; options/ has others)
   if (p_.ib_closed_projection) {      // the wall rows cut off cells (identity rows): measured 33 -> 13 iterations
     PetscReal threshold = 0.02;
     PetscCall(PCGAMGSetThreshold(pc, &threshold, 1));
   }
-  PetscCall(KSPSetTolerances(kspp_, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  PetscCall(KSPSetTolerances(*p, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  PetscFunctionReturn(0);
+}
+
+// The two KSPs; the operators are (re)assembled and handed to them.
+PetscErrorCode FluidSolver::create_solvers()
+{
+  PetscFunctionBeginUser;
+  PetscCall(new_solvers(&kspm_, &kspp_));
   pressure_solves_ = 0;
   momentum_dirty_ = pressure_dirty_ = true;
   PetscCall(refresh_coefficients());
@@ -202,6 +211,28 @@ PetscErrorCode FluidSolver::create_solvers()
   PetscCall(assemble_pressure());
   PetscCall(KSPSetFromOptions(kspm_));
   PetscCall(KSPSetFromOptions(kspp_));
+  PetscFunctionReturn(0);
+}
+
+// Some preconditioners read their options only when they are set up (block Jacobi its
+// -pressure_sub_*), and the app refuses options nobody read right after set-up, before any work: a
+// shipped recipe (options/pressure_cg_icc.opts) was refused. A throwaway pair of solvers is set up on
+// the operators so that every option a recipe gives is read; the solvers the steps use are left as
+// they are (a preconditioner set up once more would carry that set-up into its next ones, and a
+// restarted run would then differ from an uninterrupted one).
+PetscErrorCode FluidSolver::read_lazy_solver_options()
+{
+  PetscFunctionBeginUser;
+  KSP m, p;
+  PetscCall(new_solvers(&m, &p));
+  PetscCall(KSPSetOperators(m, Am_, Am_));
+  PetscCall(KSPSetOperators(p, Ap_, Ap_));
+  PetscCall(KSPSetFromOptions(m));
+  PetscCall(KSPSetFromOptions(p));
+  PetscCall(KSPSetUp(m));
+  PetscCall(KSPSetUp(p));
+  PetscCall(KSPDestroy(&m));
+  PetscCall(KSPDestroy(&p));
   PetscFunctionReturn(0);
 }
 

@@ -206,7 +206,9 @@ private:
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
   void           classify_grain_cells(); ///< fills holds_ (after classify: needs the wall rows)
+  PetscErrorCode new_solvers(KSP *momentum, KSP *pressure) const;
   PetscErrorCode create_solvers();
+  PetscErrorCode read_lazy_solver_options(); ///< sets up a throwaway copy of the solvers so that every option they take is read
   PetscErrorCode build_pressure_nullspace();
   PetscErrorCode build_defect_transfer();
   PetscErrorCode build_source_map();
