@@ -70,9 +70,13 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
       // rank 0 reads the file alone: a file it cannot read is told to every rank, so that all
       // fail together (one message, every rank leaves at once) instead of waiting for rank 0
       PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
-      read_err = io::read_particle_csv(r_.particles_init, &t);
+      read_err = io::read_particle_csv(r_.particles_init, &t, (int)p_.species.size());
+      if (!read_err && t.size() == 0) { // a header alone: no grains to start from
+        read_err = PETSC_ERR_USER_INPUT;
+        std::snprintf(read_msg, sizeof read_msg, "-particles_init %s: the file has a header and no grains", r_.particles_init.c_str());
+      }
       PetscCall(PetscPopErrorHandler());
-      if (read_err) {
+      if (read_err && !read_msg[0]) {
         char *m = nullptr;
         PetscCall(PetscErrorMessage(read_err, nullptr, &m));
         std::snprintf(read_msg, sizeof read_msg, "%s", m ? m : "the particle file could not be read");

@@ -45,7 +45,7 @@ PetscErrorCode parse_header(const std::string &path, int lineno, const std::vect
 
 } // namespace
 
-PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
+PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, int n_species)
 {
   PetscFunctionBeginUser;
   std::ifstream in(path);
@@ -84,6 +84,8 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out)
     TUMBLER_CHECK_INPUT(detail::parse_int64(fields[where[SPECIES]], &species), "%s:%d: column 'species': cannot read '%s' as an integer", path.c_str(), lineno,
                         fields[where[SPECIES]].c_str());
     TUMBLER_CHECK_INPUT(species >= 0 && species <= INT_MAX, "%s:%d: species = %" PRId64 " must be >= 0 (species are 0-based)", path.c_str(), lineno, species);
+    TUMBLER_CHECK_INPUT(n_species < 0 || species < n_species, "%s:%d: species = %" PRId64 " is out of range: this run defines %d species (0 to %d, -species_density)", path.c_str(), lineno,
+                        species, n_species, n_species - 1);
     TUMBLER_CHECK_INPUT(val[RADIUS] > 0, "%s:%d: radius = %s m must be > 0", path.c_str(), lineno, fields[where[RADIUS]].c_str());
     const auto seen = first_line.emplace(id, lineno);
     TUMBLER_CHECK_INPUT(seen.second, "%s:%d: duplicate id %" PRId64 " (first on line %d)", path.c_str(), lineno, id, seen.first->second);

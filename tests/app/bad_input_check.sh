@@ -30,6 +30,10 @@ expect "-gravity needs 3 components" -gravity 0,-9.81
 expect "-fluid: unknown value" -fluid water
 expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
+printf 'id,species,radius,x,y,z,vx,vy,vz\n' > "$d/header_only.csv"
+expect "-particles_init $d/header_only.csv: the file has a header and no grains" -particles_init "$d/header_only.csv"
+printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,2,0.001,0.01,0,0.005,0,0,0\n' > "$d/species2.csv"
+expect "$d/species2.csv:3: species = 2 is out of range: this run defines 2 species (0 to 1, -species_density)" -particles_init "$d/species2.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n0,0,0.001,0,0,0.005,0,0,0\n1,1,0.001,0.05,0,0.005,0,0,0\n' > "$d/outside.csv"
 expect "grain in data row 2 has its centre outside the drum" -particles_init "$d/outside.csv"
 # two light grains 15 % of a diameter into each other: as deep as a 5.9 m/s impact, where the

@@ -17,10 +17,12 @@ namespace tumbler::io {
 ///
 /// Every problem is a PETSC_ERR_USER_INPUT error of the form "path:line: problem": a missing
 /// or repeated column, a row with the wrong number of fields, a field that is not a number
-/// (or not an integer for id and species), NaN or infinity, radius <= 0, species < 0, an id
+/// (or not an integer for id and species), NaN or infinity, radius <= 0, species < 0 (or, with
+/// @p n_species >= 0, >= n_species), an id
 /// seen before (the message gives both lines). A missing file is PETSC_ERR_FILE_OPEN.
 /// out->has_omega tells whether wx, wy, wz were present (otherwise w is zero).
-PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out);
+/// With @p n_species >= 0, a grain of species n_species or above is refused naming the file and its line.
+PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, int n_species = -1);
 
 /// @brief Writes every rank's rows of @p local to @p path, sorted by id (collective on @p comm).
 ///
