@@ -67,13 +67,12 @@ with open(f"{OUT}/results.md", "w") as f:
     f.write("| run | setting | M_vis | M_3d | z_hh | z_ll | z_hl | angle [deg] | core x/R | core y/R | s per revolution |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
     for n, m in res.items():
         f.write(f"| {n} | {WHAT[n]} | " + " | ".join(f"{m[k]:.3f}" for k in keys[:5]) + f" | {m['angle_deg']:.1f} | {m['core_x']:.3f} | {m['core_y']:.3f} | {m['s_per_rev']:.0f} |\n")
-    f.write("\n| run | dM_vis | dz_hl | d angle [deg] | d core x/R | d core y/R | largest difference in units of the packing spread |\n|---|---|---|---|---|---|---|\n")
+    f.write("\n| run | dM_vis | dM_3d | dz_hl | d angle [deg] | d core x/R | d core y/R | M_vis sd in the window |\n|---|---|---|---|---|---|---|---|\n")
     for n, m in res.items():
         if n == "default":
             continue
         d = {k: m[k] - ref[k] for k in keys}
-        worst = max(abs(d[k]) / max(spread[k], 1e-12) for k in ("lacey_visible", "z_hl", "angle_deg", "core_x", "core_y")) if spread else float("nan")
-        f.write(f"| {n} | {d['lacey_visible']:+.3f} | {d['z_hl']:+.3f} | {d['angle_deg']:+.1f} | {d['core_x']:+.3f} | {d['core_y']:+.3f} | {worst:.1f} |\n")
+        f.write(f"| {n} | {d['lacey_visible']:+.3f} | {d['lacey_3d']:+.3f} | {d['z_hl']:+.3f} | {d['angle_deg']:+.1f} | {d['core_x']:+.3f} | {d['core_y']:+.3f} | {m['lacey_visible_sd']:.3f} |\n")
 try:
     import matplotlib
     matplotlib.use("Agg")
