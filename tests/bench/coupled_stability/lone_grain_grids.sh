@@ -9,7 +9,7 @@
 # libtumbler.so of its own folder (a frozen copy of a build keeps its own library).
 # Writes lone_grain_grids.csv and lone_grain_grids.md beside this script; a run already in the CSV is not
 # rerun (resumable; delete the CSV to start over). DRUMS="R,W R,W ..." and NS="13 14 ..." choose others;
-# OLD_DRUMS limits the OLD_EXE runs (default: the first drum).
+# OLD_DRUMS limits the OLD_EXE runs (default: the first drum); REPORT_ONLY=1 writes the page from the CSV alone.
 #   bash tests/bench/coupled_stability/lone_grain_grids.sh [EXE]   (about an hour of one core; OLD_EXE adds half)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -50,6 +50,7 @@ t = rows[-1]["t"] if rows else "nan"
 print(f"{b},{R},{W},{N},{float(cell):.6g},{ended},{t},{ke:.4g},{keg:.4g},{cont:.4g}")
 PY
 }
+[ -n "${REPORT_ONLY:-}" ] && drums=""   # REPORT_ONLY=1: only the page, from the CSV as it is
 for drum in $drums; do
   R=${drum%,*} W=${drum#*,}
   for N in $ns; do
