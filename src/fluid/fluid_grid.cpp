@@ -295,6 +295,37 @@ PetscErrorCode FluidSolver::build_pressure_nullspace()
   PetscFunctionReturn(0);
 }
 
+// For every cell of the grid (cell_index), the natural index of the nearest cell of its section plane
+// that has @p seed (itself if it has), by a breadth-first search from all such cells at once; -1 in a
+// plane with none. Geometry only: every rank computes it for the whole grid.
+std::vector<PetscInt> FluidSolver::nearest_in_plane(const std::function<bool(PetscInt, PetscInt, PetscInt)> &seed) const
+{
+  const PetscInt        nx = n_[0], ny = n_[1];
+  std::vector<PetscInt> nearest((size_t)nx * ny * n_[2], -1), queue;
+  for (PetscInt k = 0; k < n_[2]; ++k) {
+    queue.clear();
+    for (PetscInt j = 0; j < ny; ++j)
+      for (PetscInt i = 0; i < nx; ++i)
+        if (seed(i, j, k)) {
+          const PetscInt q    = (PetscInt)cell_index(i, j, k);
+          nearest[(size_t)q] = q;
+          queue.push_back(q);
+        }
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const PetscInt q = queue[h], i = q % nx, j = (q / nx) % ny;
+      const PetscInt nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+      for (auto &b : nb) {
+        if (b[0] < 0 || b[1] < 0 || b[0] >= nx || b[1] >= ny) continue;
+        const size_t r = cell_index(b[0], b[1], k);
+        if (nearest[r] >= 0) continue;
+        nearest[r] = nearest[(size_t)q];
+        queue.push_back((PetscInt)r);
+      }
+    }
+  }
+  return nearest;
+}
+
 // The closed projection keeps mass: the band's cells (cut off by the wall rows, not projected) carry
 // fixed velocities and the grains' d(eps)/dt, so their continuity defect div(eps u) + d(eps)/dt is
 // not zero; and since the box as a whole neither gains nor loses volume (its walls move rigidly with
@@ -308,30 +339,8 @@ PetscErrorCode FluidSolver::build_pressure_nullspace()
 PetscErrorCode FluidSolver::build_defect_transfer()
 {
   PetscFunctionBeginUser;
-  const PetscInt         nx = n_[0], ny = n_[1], ns = nx * ny;
-  std::vector<PetscInt>  receiver((size_t)ns * n_[2], -1); // natural index of the receiving liquid cell
-  std::vector<PetscInt>  queue;
-  for (PetscInt k = 0; k < n_[2]; ++k) {
-    queue.clear();
-    for (PetscInt j = 0; j < ny; ++j)
-      for (PetscInt i = 0; i < nx; ++i)
-        if (!decoupled_cell(i, j, k)) {
-          const PetscInt q = (PetscInt)cell_index(i, j, k);
-          receiver[(size_t)q] = q;
-          queue.push_back(q);
-        }
-    for (size_t h = 0; h < queue.size(); ++h) { // breadth first from every liquid cell at once
-      const PetscInt q = queue[h], i = q % nx, j = (q / nx) % ny;
-      const PetscInt nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-      for (auto &b : nb) {
-        if (b[0] < 0 || b[1] < 0 || b[0] >= nx || b[1] >= ny) continue;
-        const size_t r = cell_index(b[0], b[1], k);
-        if (receiver[r] >= 0) continue;
-        receiver[r] = receiver[(size_t)q];
-        queue.push_back((PetscInt)r);
-      }
-    }
-  }
+  // natural index of the receiving liquid cell, per cell
+  const std::vector<PetscInt> receiver = nearest_in_plane([&](PetscInt i, PetscInt j, PetscInt k) { return !decoupled_cell(i, j, k); });
   PetscInt nloc;
   PetscCall(VecGetLocalSize(coupled_, &nloc));
   PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, &Dtransfer_));
@@ -373,37 +382,15 @@ bool FluidSolver::fluid_row(int c, PetscInt i, PetscInt j, PetscInt k) const
 PetscErrorCode FluidSolver::build_source_map()
 {
   PetscFunctionBeginUser;
-  const PetscInt nx = n_[0], ny = n_[1], nz = n_[2];
-  const size_t   N  = (size_t)nx * ny * nz;
+  const PetscInt nx = n_[0], ny = n_[1];
   // donor[c][cell]: the cell whose faces of component c take this cell's share (itself if it has a fluid face)
-  std::vector<PetscInt> donor[3], queue;
-  for (int c = 0; c < 3; ++c) {
-    donor[c].assign(N, -1);
-    for (PetscInt k = 0; k < nz; ++k) {
-      queue.clear();
-      for (PetscInt j = 0; j < ny; ++j)
-        for (PetscInt i = 0; i < nx; ++i) {
-          PetscInt L[3] = {i, j, k};
-          L[c] -= 1;
-          if (fluid_row(c, i, j, k) || fluid_row(c, L[0], L[1], L[2])) {
-            const PetscInt q     = (PetscInt)cell_index(i, j, k);
-            donor[c][(size_t)q] = q;
-            queue.push_back(q);
-          }
-        }
-      for (size_t h = 0; h < queue.size(); ++h) {
-        const PetscInt q = queue[h], i = q % nx, j = (q / nx) % ny;
-        const PetscInt nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-        for (auto &b : nb) {
-          if (b[0] < 0 || b[1] < 0 || b[0] >= nx || b[1] >= ny) continue;
-          const size_t r = cell_index(b[0], b[1], k);
-          if (donor[c][r] >= 0) continue;
-          donor[c][r] = donor[c][(size_t)q];
-          queue.push_back((PetscInt)r);
-        }
-      }
-    }
-  }
+  std::vector<PetscInt> donor[3];
+  for (int c = 0; c < 3; ++c)
+    donor[c] = nearest_in_plane([&](PetscInt i, PetscInt j, PetscInt k) {
+      PetscInt L[3] = {i, j, k};
+      L[c] -= 1;
+      return fluid_row(c, i, j, k) || fluid_row(c, L[0], L[1], L[2]);
+    });
   PetscInt nloc;
   PetscCall(VecGetLocalSize(U_, &nloc));
   PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, &source_map_));

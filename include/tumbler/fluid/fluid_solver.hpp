@@ -211,6 +211,8 @@ private:
   PetscErrorCode read_lazy_solver_options(); ///< sets up a throwaway copy of the solvers so that every option they take is read
   PetscErrorCode build_pressure_nullspace();
   PetscErrorCode build_defect_transfer();
+  /// Per cell, the nearest cell of its section plane with @p seed (breadth first; -1 if none).
+  std::vector<PetscInt> nearest_in_plane(const std::function<bool(PetscInt, PetscInt, PetscInt)> &seed) const;
   PetscErrorCode build_source_map();
   /// True if the velocity point (component c, cell (i, j, k)) is an immersed-boundary row (solid or
   /// forcing), from the geometry as classify() decides it (also for points other ranks own).
