@@ -258,16 +258,24 @@ PetscErrorCode Coupling::build_remap()
       remap_[(size_t)(i + nx * j)]    = ib ? walk(i, j, centre_inside) : i + nx * j;
       remap_vf_[(size_t)(i + nx * j)] = ib ? walk(i, j, may_hold) : i + nx * j;
     }
+  // the same maps as (i, j) pairs, for the per-grain stencils (no division per cell)
+  for (auto [from, to] : {std::pair{&remap_, &remap_ij_}, std::pair{&remap_vf_, &remap_vf_ij_}}) {
+    to->resize(2 * from->size());
+    for (size_t q = 0; q < from->size(); ++q) {
+      (*to)[2 * q]     = (*from)[q] % nx;
+      (*to)[2 * q + 1] = (*from)[q] / nx;
+    }
+  }
   PetscFunctionReturn(0);
 }
 
-void Coupling::remap(Stencil *s, const std::vector<PetscInt> &table) const
+void Coupling::remap(Stencil *s, const std::vector<PetscInt> &table_ij) const
 {
   const PetscInt nx = grid_.n[0];
   for (int a = 0; a < s->count; ++a) {
-    const PetscInt t = table[(size_t)(s->ijk[a][0] + nx * s->ijk[a][1])];
-    s->ijk[a][0]     = t % nx;
-    s->ijk[a][1]     = t / nx;
+    const PetscInt *t = &table_ij[2 * (size_t)(s->ijk[a][0] + nx * s->ijk[a][1])];
+    s->ijk[a][0]      = t[0];
+    s->ijk[a][1]      = t[1];
   }
 }
 
@@ -423,28 +431,25 @@ PetscErrorCode Coupling::deposit()
   const PetscInt n = dem_->local_count();
   const double   T = (double)derived_.n_sub * dt_dem_;
   double         grain_volume_local = 0.0;
-  // One pass deposits into the window; a grain whose stencil leaves it (grains moved far since
-  // the window was built) only widens the box, and every rank then rebuilds and deposits again.
+  // One pass deposits into the window; a grain whose stencil leaves it (grains moved far since the
+  // window was built) stops the pass, every rank then finds the box its grains touch, rebuilds and
+  // deposits again.
+  for (PetscInt i = 0; i < n; ++i) grain_volume_local += sphere_volume(s.radius[i]);
   for (int attempt = 0;; ++attempt) {
     const PetscInt m = window_.size();
     wv_.assign((size_t)m, 0.0);
     wb_.assign((size_t)m, 0.0);
     wf_.assign((size_t)(3 * m), 0.0);
-    std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
-    int                   miss = !window_.built();
-    Stencil               sv, si;
-    grain_volume_local = 0.0;
-    for (PetscInt i = 0; i < n; ++i) {
-      grain_volume_local += sphere_volume(s.radius[i]);
+    int     miss = !window_.built();
+    Stencil sv, si;
+    for (PetscInt i = 0; i < n && !miss; ++i) {
       stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
       stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si); // where the grain read u_f: the exchange is exact
-      remap(&sv, remap_vf_);
-      remap(&si, remap_);
-      grow_box(sv, &bbox);
-      grow_box(si, &bbox);
-      if (miss || !in_window(sv) || !in_window(si)) {
+      remap(&sv, remap_vf_ij_);
+      remap(&si, remap_ij_);
+      if (!in_window(sv) || !in_window(si)) {
         miss = 1;
-        continue;
+        break;
       }
       const double V = sphere_volume(s.radius[i]);
       for (int a = 0; a < sv.count; ++a) wv_[(size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2])] += sv.w[a] * V;
@@ -465,6 +470,15 @@ PetscErrorCode Coupling::deposit()
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &miss, 1, MPI_INT, MPI_LOR, comm_));
     if (!miss) break;
     PetscCheck(attempt == 0, comm_, PETSC_ERR_PLIB, "coupling window rebuilt but still missed cells");
+    std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
+    for (PetscInt i = 0; i < n; ++i) {
+      stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
+      stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si);
+      remap(&sv, remap_vf_ij_);
+      remap(&si, remap_ij_);
+      grow_box(sv, &bbox);
+      grow_box(si, &bbox);
+    }
     if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
     PetscCall(rebuild_window(bbox));
   }
@@ -515,55 +529,80 @@ PetscErrorCode Coupling::interpolate()
   dem::SwarmView      s;
   PetscCall(dem::swarm_get_view(sw, &s));
   const PetscInt n = dem_->local_count();
-  { // the window of the last deposit holds these cells unless grains moved since
+  ExtraFields    e;
+  PetscCall(get_extra(sw, p_.added_mass, &e));
+  const double T = dt_dem_ * derived_.n_sub;
+  // The window of the last deposit holds these cells unless grains moved since: one pass reads the
+  // fluid at every grain whose stencil lies in the window; if a grain's does not, every rank rebuilds
+  // its window around all of its grains and a second pass does the grains the first one left (a
+  // window's cell values are moved from the fluid's vectors, never recomputed: the same numbers).
+  std::vector<char> done((size_t)n, 0);
+  auto              read = [&]() -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    PetscCall(window_.read_from(u, 3, &wu));
+    PetscCall(window_.read_from(gp, 3, &wg));
+    if (dtau) PetscCall(window_.read_from(dtau, 3, &wt));
+    PetscCall(window_.read_from(fluid_->fluid_fraction(), 1, &we));
+    PetscFunctionReturn(0);
+  };
+  auto pass = [&]() {
+    int     miss = 0;
+    Stencil si;
+    for (PetscInt i = 0; i < n; ++i) {
+      if (done[(size_t)i]) continue;
+      stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
+      remap(&si, remap_ij_);
+      if (!in_window(si)) {
+        miss = 1;
+        continue;
+      }
+      done[(size_t)i] = 1;
+      double uf[3] = {0, 0, 0}, g[3] = {0, 0, 0}, t[3] = {0, 0, 0}, ep = 0.0;
+      for (int a = 0; a < si.count; ++a) {
+        const size_t c = (size_t)window_.index(si.ijk[a][0], si.ijk[a][1], si.ijk[a][2]);
+        ep += si.w[a] * we[c];
+        for (int d = 0; d < 3; ++d) {
+          uf[d] += si.w[a] * wu[3 * c + d];
+          g[d] += si.w[a] * wg[3 * c + d];
+          if (dtau) t[d] += si.w[a] * wt[3 * c + d];
+        }
+      }
+      const double V = sphere_volume(s.radius[i]);
+      if (e.af) { // the fluid acceleration along the grain's path, from its last two reads
+        const bool two = e.reads[i] >= 1.0;
+        for (int d = 0; d < 3; ++d) e.af[3 * i + d] = two ? (uf[d] - e.u[3 * i + d]) / T : 0.0;
+        e.reads[i] = std::min(2.0, e.reads[i] + 1.0);
+      }
+      e.eps[i] = std::max(p_.eps_min, std::min(1.0, ep));
+      for (int d = 0; d < 3; ++d) e.xf[3 * i + d] = s.x[3 * i + d];
+      for (int d = 0; d < 3; ++d) {
+        e.u[3 * i + d]     = uf[d];
+        e.fixed[3 * i + d] = V * (-g[d] + t[d]);
+      }
+    }
+    return miss;
+  };
+  auto rebuild = [&]() -> PetscErrorCode {
+    PetscFunctionBeginUser;
     std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
-    int                   miss = !window_.built();
     Stencil               si;
     for (PetscInt i = 0; i < n; ++i) {
       stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
-      remap(&si, remap_);
+      remap(&si, remap_ij_);
       grow_box(si, &bbox);
-      miss = miss || !in_window(si);
     }
-    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &miss, 1, MPI_INT, MPI_LOR, comm_));
-    if (miss) {
-      if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
-      PetscCall(rebuild_window(bbox));
-    }
-  }
-  PetscCall(window_.read_from(u, 3, &wu));
-  PetscCall(window_.read_from(gp, 3, &wg));
-  if (dtau) PetscCall(window_.read_from(dtau, 3, &wt));
-  PetscCall(window_.read_from(fluid_->fluid_fraction(), 1, &we));
-  ExtraFields e;
-  PetscCall(get_extra(sw, p_.added_mass, &e));
-  const double T = dt_dem_ * derived_.n_sub;
-  Stencil si;
-  for (PetscInt i = 0; i < n; ++i) {
-    stencil_interpolation(p_.interpolation, grid_, s.x + 3 * i, &si);
-    remap(&si, remap_);
-    double uf[3] = {0, 0, 0}, g[3] = {0, 0, 0}, t[3] = {0, 0, 0}, ep = 0.0;
-    for (int a = 0; a < si.count; ++a) {
-      const size_t c = (size_t)window_.index(si.ijk[a][0], si.ijk[a][1], si.ijk[a][2]);
-      ep += si.w[a] * we[c];
-      for (int d = 0; d < 3; ++d) {
-        uf[d] += si.w[a] * wu[3 * c + d];
-        g[d] += si.w[a] * wg[3 * c + d];
-        if (dtau) t[d] += si.w[a] * wt[3 * c + d];
-      }
-    }
-    const double V = sphere_volume(s.radius[i]);
-    if (e.af) { // the fluid acceleration along the grain's path, from its last two reads
-      const bool two = e.reads[i] >= 1.0;
-      for (int d = 0; d < 3; ++d) e.af[3 * i + d] = two ? (uf[d] - e.u[3 * i + d]) / T : 0.0;
-      e.reads[i] = std::min(2.0, e.reads[i] + 1.0);
-    }
-    e.eps[i]       = std::max(p_.eps_min, std::min(1.0, ep));
-    for (int d = 0; d < 3; ++d) e.xf[3 * i + d] = s.x[3 * i + d];
-    for (int d = 0; d < 3; ++d) {
-      e.u[3 * i + d]     = uf[d];
-      e.fixed[3 * i + d] = V * (-g[d] + t[d]);
-    }
+    if (n == 0) bbox = {0, 0, 0, 0, 0, 0};
+    PetscCall(rebuild_window(bbox));
+    PetscCall(read());
+    PetscFunctionReturn(0);
+  };
+  if (!window_.built()) PetscCall(rebuild()); // the same on every rank (windows are built together)
+  else PetscCall(read());
+  int miss = pass();
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &miss, 1, MPI_INT, MPI_LOR, comm_));
+  if (miss) {
+    PetscCall(rebuild());
+    PetscCheck(!pass(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "coupling window rebuilt but still missed cells");
   }
   PetscCall(restore_extra(sw, &e));
   PetscCall(dem::swarm_restore_view(sw, &s));

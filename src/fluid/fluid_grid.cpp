@@ -158,6 +158,10 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(VecSet(U_, 0.0));
   PetscCall(VecSet(Pdyn_, 0.0));
 
+  penalised_.assign((size_t)3 * n_[0] * n_[1], 0);
+  for (int c = 0; c < 3; ++c)
+    for (PetscInt j = 0; j < n_[1]; ++j)
+      for (PetscInt i = 0; i < n_[0]; ++i) penalised_[(size_t)c * n_[0] * n_[1] + (size_t)(i + n_[0] * j)] = penalised_at(c, i, j, c == 2 ? 0 : n_[2] / 2);
   PetscCall(classify());
   classify_grain_cells();
   PetscCall(build_source_map());
@@ -236,7 +240,7 @@ PetscErrorCode FluidSolver::read_lazy_solver_options()
   PetscFunctionReturn(0);
 }
 
-bool FluidSolver::penalised(int c, PetscInt i, PetscInt j, PetscInt k) const
+bool FluidSolver::penalised_at(int c, PetscInt i, PetscInt j, PetscInt k) const
 {
   const PetscInt I[3] = {i, j, k};
   if (!p_.immersed_boundary || I[c] < 0 || I[c] >= n_[c] - 1) return false; // box walls: given velocities, not penalised

@@ -80,7 +80,20 @@ PetscErrorCode FluidSolver::assemble_momentum()
   const PetscScalar ***eps, ****bface;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
-  PetscCall(MatZeroEntries(Am_));
+  // after the first assembly the values go straight to their places in the matrix (MatrixSlots)
+  const bool fast = mslots_.ready();
+  if (fast) PetscCall(mslots_.begin());
+  else PetscCall(MatZeroEntries(Am_));
+  auto emit = [&](const MatStencil &row, PetscInt nc, const MatStencil *cols, const PetscScalar *vals) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    if (fast)
+      for (PetscInt a = 0; a < nc; ++a) mslots_.add(vals[a]);
+    else {
+      mslots_.record(row, nc, cols);
+      PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
+    }
+    PetscFunctionReturn(0);
+  };
   const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
@@ -118,7 +131,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
             nc          = 1;
             if (!p_.viscous_implicit) {
               vals[0] = diag; // explicit viscosity: only the mass and the drag are implicit
-              PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES));
+              PetscCall(emit(row, nc, cols, vals));
               continue;
             }
             for (auto &nb : nbs) {
@@ -140,12 +153,16 @@ PetscErrorCode FluidSolver::assemble_momentum()
             }
             vals[0] = diag;
           }
-          PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
+          PetscCall(emit(row, nc, cols, vals));
         }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
-  PetscCall(MatAssemblyBegin(Am_, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(Am_, MAT_FINAL_ASSEMBLY));
+  if (fast) PetscCall(mslots_.end(Am_));
+  else {
+    PetscCall(MatAssemblyBegin(Am_, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(Am_, MAT_FINAL_ASSEMBLY));
+    PetscCall(mslots_.build(Am_));
+  }
   PetscCall(KSPSetOperators(kspm_, Am_, Am_));
   momentum_dirty_ = false;
   PetscFunctionReturn(0);
@@ -172,11 +189,11 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
           const PetscInt I[3] = {i, j, k};
           PetscInt       I2[3] = {i, j, k};
           I2[c] += 1;
-          double x[3];
-          position(c, i, j, k, x);
           const double ef = 0.5 * (eps[k][j][i] + eps[I2[2]][I2[1]][I2[0]]);
           const double m  = rho * ef / dt;
           const double un = u[k][j][i][c];
+          double       x[3]; // the point's position: only the wall and solid rows need it
+          if (type_[l] == WALL || type_[l] == SOLID) position(c, i, j, k, x);
           if (type_[l] == WALL) {
             double ub[3];
             boundary_value(t + dt, omega, x, ub);

@@ -152,7 +152,7 @@ private:
   PetscErrorCode rebuild_window(const std::vector<PetscInt> &bbox);
   bool           in_window(const Stencil &st) const;
   static void    grow_box(const Stencil &st, std::vector<PetscInt> *bbox);
-  void           remap(Stencil *s, const std::vector<PetscInt> &table) const;
+  void           remap(Stencil *s, const std::vector<PetscInt> &table_ij) const; ///< each cell through remap_ij_ or remap_vf_ij_
   PetscErrorCode checks(const DrumGeometry &drum, const double gravity[3]);
 
   MPI_Comm              comm_ = MPI_COMM_NULL;
@@ -164,6 +164,7 @@ private:
   CellGrid              grid_;
   std::vector<PetscInt> remap_;    ///< per section cell (i + nx j): the cell read instead (itself if its centre is inside the drum)
   std::vector<PetscInt> remap_vf_; ///< per section cell: the cell that takes its grain volume (itself if it may hold grains)
+  std::vector<PetscInt> remap_ij_, remap_vf_ij_; ///< the two maps as (i, j) pairs, 2 entries per section cell
   GridWindow            window_;
   Vec                   vs_ = nullptr, eps_ = nullptr, beta_ = nullptr, f_ = nullptr;
   Mat                   Asmooth_ = nullptr;

@@ -52,6 +52,7 @@
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/fluid/fluid_params.hpp"
+#include "tumbler/fluid/matrix_slots.hpp"
 
 #include <petscdmda.h>
 #include <petscksp.h>
@@ -216,7 +217,14 @@ private:
   PetscErrorCode build_source_map();
   /// True if the velocity point (component c, cell (i, j, k)) is an immersed-boundary row (solid or
   /// forcing), from the geometry as classify() decides it (also for points other ranks own).
-  bool penalised(int c, PetscInt i, PetscInt j, PetscInt k) const;
+  bool penalised(int c, PetscInt i, PetscInt j, PetscInt k) const
+  {
+    const PetscInt I[3] = {i, j, k};
+    if (!p_.immersed_boundary || I[c] < 0 || I[c] >= n_[c] - 1) return false; // box walls: given velocities, not penalised
+    if (i < 0 || j < 0 || i >= n_[0] || j >= n_[1]) return penalised_at(c, i, j, k);
+    return penalised_[(size_t)c * n_[0] * n_[1] + (size_t)(i + n_[0] * j)];
+  }
+  bool penalised_at(int c, PetscInt i, PetscInt j, PetscInt k) const; ///< penalised() from the geometry (it does not depend on k)
   size_t cell_index(PetscInt i, PetscInt j, PetscInt k) const { return ((size_t)k * n_[1] + (size_t)j) * n_[0] + (size_t)i; }
   /// In the closed projection: the pressure unknowns the wall rows cut off (identity rows, phi = 0).
   bool decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const;
@@ -261,6 +269,8 @@ private:
   bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
   std::vector<unsigned char> type_;
   std::vector<unsigned char> holds_; ///< per section cell i + nx j: holds_grains()
+  std::vector<unsigned char> penalised_; ///< per component and section cell (c nx ny + i + nx j): penalised_at(), once (it is read per face in every assembly and gradient)
+  MatrixSlots                mslots_, pslots_; ///< the momentum and pressure operators' value slots (in-place assembly after the first)
   std::vector<Forcing>       forcing_;
   std::vector<PetscInt>      forcing_of_; // index into forcing_ per owned point, -1 if none
   VelocityFn  boundary_fn_;

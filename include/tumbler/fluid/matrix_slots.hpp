@@ -1,0 +1,49 @@
+/// @file
+/// @brief Rewriting an assembled AIJ matrix's values in place on its fixed nonzero pattern.
+///
+/// The fluid's two operators keep their nonzero pattern for the whole run (the cell types do not change);
+/// only their values follow eps and the drag, every CFD step. Assembling them through
+/// MatSetValuesStencil costs an index conversion and a search of the row per entry, more than the
+/// values themselves: on the paper drum (38 x 38 x 8 cells) it was about a third of the momentum stage.
+/// MatrixSlots remembers, from one assembly through MatSetValuesStencil, where each entry landed in the
+/// matrix's value arrays (the diagonal and off-diagonal blocks of an MPIAIJ matrix, or the one SeqAIJ
+/// block); later assemblies that write the same entries in the same order add the values there
+/// directly. The sums are taken in the same order as MatSetValues (ADD_VALUES) takes them, from
+/// zeroed arrays, so the matrix is the same to the bit.
+#pragma once
+#include <petscdmda.h>
+#include <petscmat.h>
+
+#include <vector>
+
+namespace tumbler::fluid {
+
+class MatrixSlots {
+public:
+  bool ready() const { return ready_; }
+  /// Recording: the entries of the next MatSetValuesStencil assembly of the matrix, in order.
+  void record(const MatStencil &row, PetscInt n, const MatStencil *cols)
+  {
+    for (PetscInt a = 0; a < n; ++a) {
+      rows_.push_back(row);
+      cols_.push_back(cols[a]);
+    }
+  }
+  /// After that assembly (MatAssemblyEnd): every recorded entry's place in the value arrays.
+  PetscErrorCode build(Mat A);
+  /// In place: zero the values, then add() every entry in the recorded order, then end().
+  PetscErrorCode begin();
+  void           add(PetscScalar v) { (slot_[next_] >= 0 ? vd_[slot_[next_]] : vo_[-1 - slot_[next_]]) += v, ++next_; }
+  PetscErrorCode end(Mat A);
+  void           reset();
+
+private:
+  bool                    ready_ = false;
+  std::vector<MatStencil> rows_, cols_; // while recording
+  std::vector<PetscInt>   slot_;        // >= 0: index into the diagonal block's values; < 0: -1 - index into the off-diagonal block's
+  size_t                  next_ = 0, nzd_ = 0, nzo_ = 0;
+  Mat                     Ad_ = nullptr, Ao_ = nullptr;
+  PetscScalar            *vd_ = nullptr, *vo_ = nullptr;
+};
+
+} // namespace tumbler::fluid
