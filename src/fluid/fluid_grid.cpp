@@ -189,6 +189,13 @@ PetscErrorCode FluidSolver::new_solvers(KSP *m, KSP *p) const
   PetscCall(KSPSetType(*m, KSPGMRES));
   PetscCall(KSPSetTolerances(*m, 1e-10, 1e-50, PETSC_DEFAULT, 500));
   PetscCall(KSPSetInitialGuessNonzero(*m, PETSC_TRUE));
+  // Jacobi: the momentum operator is the mass rho eps / dt plus the drag on its diagonal and only the
+  // viscous coupling off it (mu eps / h^2: 1e-4 of the diagonal in water on 4 mm cells, 0.1 in a
+  // 0.1 Pa s liquid), so a diagonal preconditioner converges in a few iterations and costs no
+  // factorisation per CFD step (ILU's was a quarter of the momentum stage on the paper drum)
+  PC pcm;
+  PetscCall(KSPGetPC(*m, &pcm));
+  PetscCall(PCSetType(pcm, PCJACOBI));
   PetscCall(KSPCreate(comm_, p));
   PetscCall(KSPSetOptionsPrefix(*p, "pressure_"));
   PetscCall(KSPSetType(*p, KSPCG));

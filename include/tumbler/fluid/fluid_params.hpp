@@ -49,9 +49,11 @@ struct FluidParams {
   /// preconditions the steps between (1: built every step, or as -pressure_ksp_* options say).
   /// The solve still converges to its tolerance; the lag trades set-up time for iterations. The
   /// count restarts whenever the solvers are rebuilt (at a checkpoint and on -restart), so a
-  /// restarted run builds it at the same steps as an uninterrupted one. (The momentum ILU is
-  /// cheap to refactor and lagging it bought nothing measurable: not offered.)
-  PetscInt    pressure_pc_lag = 1;
+  /// restarted run builds it at the same steps as an uninterrupted one. Default 10: on the paper
+  /// drum the iterations per solve stay at 13 up to a lag of 20 while GAMG's set-up was about half
+  /// of the pressure stage (tests/bench/coupled_drum/pc_lag.md). (The momentum solve has no
+  /// factorisation to lag: Jacobi, see FluidSolver::new_solvers.)
+  PetscInt    pressure_pc_lag = 10;
   double      d_p_max      = 0.0;       ///< largest grain diameter the default cell was derived from [m]
 };
 
