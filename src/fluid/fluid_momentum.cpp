@@ -181,6 +181,10 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, fface_, &f));
   PetscCall(DMDAVecGetArrayDOF(da_v_, b, &rhs));
   const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt, mu = p_.viscosity;
+  // The fluid rows read some forty neighbours each: through flat arrays with fixed strides rather
+  // than the DMDA's nested pointers (three dependent loads per value), the same values.
+  const GhostedStrides sv = ghosted_strides(da_v_), ss = ghosted_strides(da_s_);
+  const PetscScalar   *ua = &u[sv.gs[2]][sv.gs[1]][sv.gs[0]][0], *ea = &eps[ss.gs[2]][ss.gs[1]][ss.gs[0]];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
       for (PetscInt i = xs_; i < xs_ + xm_; ++i)
@@ -222,8 +226,9 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             continue;
           }
           // fluid point
-          auto U = [&](int cc, PetscInt di, PetscInt dj, PetscInt dk) { return (double)u[k + dk][j + dj][i + di][cc]; };
-          auto E = [&](PetscInt di, PetscInt dj, PetscInt dk) { return (double)eps[k + dk][j + dj][i + di]; };
+          const PetscScalar *uc = ua + sv.at(i, j, k), *epc = ea + ss.at(i, j, k);
+          auto U = [&](int cc, PetscInt di, PetscInt dj, PetscInt dk) { return (double)uc[sv.off(di, dj, dk) + cc]; };
+          auto E = [&](PetscInt di, PetscInt dj, PetscInt dk) { return (double)epc[ss.off(di, dj, dk)]; };
           PetscInt ec[3] = {0, 0, 0};
           ec[c]          = 1;
           double r       = m * un - ef * (pd[I2[2]][I2[1]][I2[0]] - pd[k][j][i]) / h_[c];

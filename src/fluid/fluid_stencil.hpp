@@ -74,6 +74,27 @@ inline PetscErrorCode scalar_to_local(DM da, Vec g, Vec l)
   PetscFunctionReturn(0);
 }
 
+/// Flat indexing of a DMDA's ghosted local array: the values of cell (i, j, k) start at
+/// at(i, j, k) (times dof entries per cell), a neighbour at offset (di, dj, dk) off(di, dj, dk) away.
+/// The base is the address of the first ghosted value (a[gs[2]][gs[1]][gs[0]] of the DMDA's array).
+struct GhostedStrides {
+  PetscInt gs[3] = {0, 0, 0}, sx = 1, sy = 1, sz = 1;
+  PetscInt at(PetscInt i, PetscInt j, PetscInt k) const { return (k - gs[2]) * sz + (j - gs[1]) * sy + (i - gs[0]) * sx; }
+  PetscInt off(PetscInt di, PetscInt dj, PetscInt dk) const { return dk * sz + dj * sy + di * sx; }
+};
+
+inline GhostedStrides ghosted_strides(DM da)
+{
+  GhostedStrides g;
+  PetscInt       gm[3], dof;
+  DMDAGetGhostCorners(da, &g.gs[0], &g.gs[1], &g.gs[2], &gm[0], &gm[1], &gm[2]);
+  DMDAGetInfo(da, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, &dof, nullptr, nullptr, nullptr, nullptr, nullptr);
+  g.sx = dof;
+  g.sy = dof * gm[0];
+  g.sz = dof * gm[0] * gm[1];
+  return g;
+}
+
 /// How a viscous neighbour enters a fluid row.
 enum NbKind { NB_UNKNOWN, NB_KNOWN, NB_REFLECT, NB_NONE };
 

@@ -4,7 +4,7 @@
 /// The fluid's two operators keep their nonzero pattern for the whole run (the cell types do not change);
 /// only their values follow eps and the drag, every CFD step. Assembling them through
 /// MatSetValuesStencil costs an index conversion and a search of the row per entry, more than the
-/// values themselves: on the paper drum (38 x 38 x 8 cells) it was about a third of the momentum stage.
+/// values themselves: on the paper drum (38 x 38 x 8 cells) it was about a fifth of the momentum stage.
 /// MatrixSlots remembers, from one assembly through MatSetValuesStencil, where each entry landed in the
 /// matrix's value arrays (the diagonal and off-diagonal blocks of an MPIAIJ matrix, or the one SeqAIJ
 /// block); later assemblies that write the same entries in the same order add the values there
