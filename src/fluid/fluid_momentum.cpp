@@ -94,7 +94,10 @@ PetscErrorCode FluidSolver::assemble_momentum()
     }
     PetscFunctionReturn(0);
   };
-  const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
+  const double         rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
+  const GhostedStrides ss  = ghosted_strides(da_s_);
+  const PetscScalar   *ea  = &eps[ss.gs[2]][ss.gs[1]][ss.gs[0]];
+  const PetscInt       est[3] = {ss.sx, ss.sy, ss.sz};
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
       for (PetscInt i = xs_; i < xs_ + xm_; ++i)
@@ -126,7 +129,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
             }
           } else {
             ViscousNeighbour nbs[6];
-            viscous_neighbours(c, i, j, k, eps, nbs);
+            viscous_neighbours(c, i, j, k, ea + ss.at(i, j, k), est, nbs);
             double diag = m + bf;
             nc          = 1;
             if (!p_.viscous_implicit) {
@@ -185,6 +188,7 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
   // than the DMDA's nested pointers (three dependent loads per value), the same values.
   const GhostedStrides sv = ghosted_strides(da_v_), ss = ghosted_strides(da_s_);
   const PetscScalar   *ua = &u[sv.gs[2]][sv.gs[1]][sv.gs[0]][0], *ea = &eps[ss.gs[2]][ss.gs[1]][ss.gs[0]];
+  const PetscInt       est[3] = {ss.sx, ss.sy, ss.sz};
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
       for (PetscInt i = xs_; i < xs_ + xm_; ++i)
@@ -278,7 +282,7 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             // explicit viscosity on u^n; the ghosts already hold the wall values (same quadratic
             // ghost as the implicit rows, so the steady states of the two schemes coincide)
             ViscousNeighbour nbs[6];
-            viscous_neighbours(c, I[0], I[1], I[2], eps, nbs);
+            viscous_neighbours(c, I[0], I[1], I[2], epc, est, nbs);
             for (auto &nb : nbs) r += nb.a * (u[nb.J[2]][nb.J[1]][nb.J[0]][c] - un);
             rhs[k][j][i][c] = r;
             continue;
@@ -290,7 +294,7 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
             continue;
           }
           ViscousNeighbour nbs[6];
-          viscous_neighbours(c, I[0], I[1], I[2], eps, nbs);
+          viscous_neighbours(c, I[0], I[1], I[2], epc, est, nbs);
           for (auto &nb : nbs) {
             if (nb.kind == NB_KNOWN || nb.kind == NB_REFLECT) {
               double ub[3];

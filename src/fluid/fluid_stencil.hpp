@@ -108,12 +108,13 @@ struct FluidSolver::ViscousNeighbour {
   double         xb[3]; ///< where the known / wall value is taken
 };
 
-// The six neighbours of velocity point (c; i, j, k), in the order -x, +x, -y, +y, -z, +z. eps is the
-// ghosted cell-centred fluid fraction; on the faces normal to d != c it is the mean of four cells.
+// The six neighbours of velocity point (c; i, j, k), in the order -x, +x, -y, +y, -z, +z. epc points at
+// cell (i, j, k) of the ghosted cell-centred fluid fraction, st its strides along x, y, z (GhostedStrides);
+// on the faces normal to d != c the fraction is the mean of four cells.
 // Outside the box: along c the ghost face is a known wall value; across, a quadratic reflection
 // through the wall value (none for a slip end cap). The face on the upper box wall (index n-1
 // along c) is known too.
-inline void FluidSolver::viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar ***eps, ViscousNeighbour nbs[6]) const
+inline void FluidSolver::viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar *epc, const PetscInt st[3], ViscousNeighbour nbs[6]) const
 {
   const PetscInt I[3] = {i, j, k};
   int            q    = 0;
@@ -123,20 +124,9 @@ inline void FluidSolver::viscous_neighbours(int c, PetscInt i, PetscInt j, Petsc
       for (int e = 0; e < 3; ++e)
         nb.J[e] = I[e];
       nb.J[d] += s;
-      PetscInt C[3] = {I[0], I[1], I[2]};
-      double   ef;
-      if (d == c) {
-        if (s > 0)
-          C[c] += 1;
-        ef = eps[C[2]][C[1]][C[0]];
-      } else {
-        PetscInt C2[3] = {I[0], I[1], I[2]};
-        C2[c] += 1;
-        PetscInt C3[3] = {C[0], C[1], C[2]}, C4[3] = {C2[0], C2[1], C2[2]};
-        C3[d] += s;
-        C4[d] += s;
-        ef = 0.25 * (eps[C[2]][C[1]][C[0]] + eps[C2[2]][C2[1]][C2[0]] + eps[C3[2]][C3[1]][C3[0]] + eps[C4[2]][C4[1]][C4[0]]);
-      }
+      double ef;
+      if (d == c) ef = epc[s > 0 ? st[c] : 0];
+      else ef = 0.25 * (epc[0] + epc[st[c]] + epc[s * st[d]] + epc[st[c] + s * st[d]]);
       nb.a = p_.viscosity * ef / (h_[d] * h_[d]);
       if (nb.J[d] < 0 || nb.J[d] >= n_[d]) {
         position(c, nb.J[0], nb.J[1], nb.J[2], nb.xb);

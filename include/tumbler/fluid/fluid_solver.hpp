@@ -202,7 +202,7 @@ private:
   double drag_factor(double eps, double beta) const { return 1.0 / (1.0 + beta * p_.dt / (eps * p_.density)); }
   struct ViscousNeighbour; // src/fluid/fluid_stencil.hpp
   void position(int c, PetscInt i, PetscInt j, PetscInt k, double x[3]) const;
-  void viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar ***eps, ViscousNeighbour nbs[6]) const;
+  void viscous_neighbours(int c, PetscInt i, PetscInt j, PetscInt k, const PetscScalar *epc, const PetscInt st[3], ViscousNeighbour nbs[6]) const;
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
