@@ -21,7 +21,8 @@ void stencil_trilinear(const CellGrid &g, const double x[3], Stencil *s)
       t[d]  = 0.0;
       continue;
     }
-    PetscInt i = (PetscInt)std::floor(q);
+    PetscInt i = (PetscInt)q; // floor(q), without a call to floor() where the target has no rounding instruction
+    if ((double)i > q) --i;
     i          = i < 0 ? 0 : (i > g.n[d] - 2 ? g.n[d] - 2 : i);
     double f   = q - (double)i;
     t[d]       = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
