@@ -70,7 +70,7 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(choose(PetscOptionsObject, "-vortex_depth", "grains that enter the velocity average", depth_registry(), &p->vortex.depth));
   PetscCall(PetscOptionsReal("-vortex_layer", help("layer for -vortex_depth visible; 0 = -lacey_layer", "m").c_str(), "", p->vortex.layer, &p->vortex.layer,
                              nullptr));
-  PetscCall(PetscOptionsReal("-vortex_min_area", help("cores smaller than this are dropped; 0 = 4 grid cells", "m^2").c_str(), "", p->vortex.min_area,
+  PetscCall(PetscOptionsReal("-vortex_min_area", help("cores smaller than this are dropped; 0 = the Gamma2 neighbourhood, (2 halfwidth + 1)^2 grid cells", "m^2").c_str(), "", p->vortex.min_area,
                              &p->vortex.min_area, nullptr));
   PetscCall(PetscOptionsInt("-vortex_min_samples", help("grid cells with fewer grain samples (over all snapshots) have no velocity", "grains").c_str(), "",
                             p->vortex.min_samples, &p->vortex.min_samples, nullptr));

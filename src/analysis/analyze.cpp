@@ -48,8 +48,15 @@ void resolve_defaults(double d, AnalysisParams *p)
     p->vortex.grid = d;
   if (p->vortex.layer <= 0)
     p->vortex.layer = p->lacey.layer;
-  if (p->vortex.min_area <= 0)
-    p->vortex.min_area = 4 * p->vortex.grid * p->vortex.grid * (1 - 1e-12);
+  // The default floor is the Gamma2 neighbourhood's own area, (2k+1)^2 grid cells: Gamma2 at a point
+  // averages over that neighbourhood, so a core smaller than it is below the criterion's
+  // resolution (a few grains turning together, not a circulation of the bed). With the defaults
+  // (2 d grid, k = 2) that is 25 cells, about 32 grain areas; it was 4 cells (5 grain areas), which
+  // let cores of a few grains through at paper scale.
+  if (p->vortex.min_area <= 0) {
+    const double side   = (double)(2 * p->vortex.halfwidth + 1) * p->vortex.grid;
+    p->vortex.min_area  = side * side * (1 - 1e-12);
+  }
   if (p->grain_diameter <= 0)
     p->grain_diameter = d;
 }
@@ -320,6 +327,11 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
 
   for (int f = 0; f <= r->nspecies; ++f)
     r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
+  if (r->nspecies == 2) { // the paper's names: V1 heavy, V2 light, V3 light near the top centre of the bed
+    r->heavy_field = (int)p.heavy_species;
+    r->light_field = 1 - (int)p.heavy_species;
+    r->names       = name_vortices(r->fields[r->heavy_field].vortices, r->fields[r->light_field].vortices, p.drum.cx, p.drum.cy);
+  }
   PetscFunctionReturn(0);
 }
 

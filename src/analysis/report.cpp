@@ -25,10 +25,11 @@ static void field_name(JsonWriter &j, int field)
     j.value(field == -1 ? "all" : "given");
 }
 
-static void vortex_json(JsonWriter &j, const Vortex &v)
+static void vortex_json(JsonWriter &j, const Vortex &v, const std::string &name = "")
 {
   j.begin_object().key("species");
   field_name(j, v.field);
+  j.field("name", name);
   j.field("x", v.x).field("y", v.y).field("area", v.area).field("area_over_grain", v.area_over_grain).field("sense", v.sense);
   j.field("rotation", v.sense > 0 ? "ccw" : "cw").field("cells", (std::int64_t)v.cells).field("gamma1", v.gamma1_peak).end_object();
 }
@@ -92,11 +93,28 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.field("z_hh", r.z_hh).field("z_ll", r.z_ll).field("z_hl", r.z_hl);
   j.field("n_vortices", r.n_vortices());
   j.key("vortices").begin_array();
-  for (const FieldResult &f : r.fields)
-    if (r.counted(f.field))
-      for (const Vortex &v : f.vortices)
-        vortex_json(j, v);
+  for (int fi = 0; fi < (int)r.fields.size(); ++fi) {
+    const FieldResult &f = r.fields[(size_t)fi];
+    if (!r.counted(f.field))
+      continue;
+    const int named = fi == r.heavy_field ? 0 : (fi == r.light_field ? 1 : -1);
+    for (int i = 0; i < (int)f.vortices.size(); ++i)
+      vortex_json(j, f.vortices[(size_t)i], named >= 0 ? r.names.name_of(named, i) : "");
+  }
   j.end_array();
+  // the paper's names with their areas (null where the bed has no such core)
+  j.key("named_vortices").begin_object();
+  for (int n = 0; n < 3; ++n) {
+    const std::string key = "V" + std::to_string(n + 1);
+    if (r.names.field[n] < 0) {
+      j.key(key).null();
+      continue;
+    }
+    const int fi = r.names.field[n] == 0 ? r.heavy_field : r.light_field;
+    j.key(key);
+    vortex_json(j, r.fields[(size_t)fi].vortices[(size_t)r.names.index[n]], key);
+  }
+  j.end_object();
   j.key("vortices_other_fields").begin_array();
   for (const FieldResult &f : r.fields)
     if (!r.counted(f.field))

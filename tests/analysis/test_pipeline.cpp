@@ -291,7 +291,7 @@ TEST_CASE("pipeline: the default d is the mean diameter of the largest species",
   CHECK(p.lacey.layer == Approx(3e-3));
   CHECK(p.vortex.grid == Approx(3e-3));
   CHECK(p.vortex.layer == Approx(3e-3));
-  CHECK(p.vortex.min_area == Approx(4 * 9e-6));
+  CHECK(p.vortex.min_area == Approx(25 * 9e-6)); // the Gamma2 neighbourhood: (2 * 2 + 1)^2 grid cells
   CHECK(p.grain_diameter == Approx(3e-3));
 }
 

@@ -27,7 +27,7 @@ from . import steady, stokes
 from .runner import read_timeseries
 
 COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "window_start", "M_visible", "M_visible_std",
-           "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "wall_seconds", "ranks", "grains",
+           "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "A_V1", "A_V2", "A_V3", "wall_seconds", "ranks", "grains",
            "St", "gammadot", "layer_thickness", "layer_cells", "M_visible_segregated", "M_3d_segregated"]
 
 
@@ -64,8 +64,8 @@ def _stale(report, folder, snaps, drum, t0):
         return True
     with open(report) as f:
         rep = json.load(f)
-    if "lacey_visible_segregated" not in rep:
-        return True  # made by a tumbler-analyze before the segregated reference
+    if "lacey_visible_segregated" not in rep or "named_vortices" not in rep:
+        return True  # made by a tumbler-analyze before the segregated reference or the paper's vortex names
     had = rep["inputs"]
     same = [(had.get("drum", {}).get(k), v) for k, v in drum.items()] + [(had.get("average_from"), t0)]
     return any(a is None or abs(a - b) > 1e-9 * max(1.0, abs(b)) for a, b in same)
@@ -113,6 +113,17 @@ def vortices(rep):
     return int(rep["n_vortices"]), areas
 
 
+def named_areas(rep):
+    """{A_V1, A_V2, A_V3}: the areas over pi d^2/4 of the cores the report names as the paper does
+    (V1 heavy, V2 light, V3 light near the top centre of the bed; nan where there is none)."""
+    named = (rep or {}).get("named_vortices") or {}
+    out = {}
+    for k in ("V1", "V2", "V3"):
+        v = named.get(k)
+        out["A_" + k] = float("nan") if not v else float(v["area_over_grain"])
+    return out
+
+
 def collect(study, with_window=True):
     rows = []
     for p in study.points:
@@ -140,6 +151,7 @@ def collect(study, with_window=True):
                 rep = json.load(f)
         n, areas = vortices(rep)
         row["N"], row["areas"] = n, ";".join(f"{x:.4g}" for x in areas)
+        row.update(named_areas(rep))
         row["wall_seconds"] = rec.get("wall_seconds", 0.0)
         row["ranks"] = run_ranks(study, p, rec, setup)
         sh = stokes.from_analysis(win[1], setup, par["mu_f"]) if win else {"St": float("nan"), "gammadot": float("nan"), "thickness": float("nan"), "cells": 0}

@@ -28,7 +28,7 @@ def read_table(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     num = ("rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "M_visible", "M_visible_std", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "M_visible_segregated", "M_3d_segregated",
-           "St", "gammadot", "layer_thickness", "layer_cells")
+           "A_V1", "A_V2", "A_V3", "St", "gammadot", "layer_thickness", "layer_cells")
     for r in rows:
         for k in num:
             try:
@@ -181,10 +181,16 @@ def plot_all(table, out_dir, analyze=None):
     for k, D in enumerate(Ds):
         sel = sorted((r for r in have if round(r["D"], 6) == D), key=lambda r: r["rpm"])
         col = cmap(k / max(1, len(Ds) - 1))
-        for v, ls in zip(range(3), ("-", "--", ":")):
-            pts = [(r["rpm"], r["area_list"][v]) for r in sel if len(r["area_list"]) > v]
+        for v, (ls, mk) in enumerate(zip(("-", "--", ":"), ("o", "s", "^"))):
+            # by the paper's names (tumbler-analyze's named_vortices), not by size; tables collected
+            # before the names existed fall back to the size ranking
+            named = any(math.isfinite(r["A_V1"]) or math.isfinite(r["A_V2"]) or math.isfinite(r["A_V3"]) for r in sel)
+            if named:
+                pts = [(r["rpm"], r[f"A_V{v + 1}"]) for r in sel if math.isfinite(r[f"A_V{v + 1}"])]
+            else:
+                pts = [(r["rpm"], r["area_list"][v]) for r in sel if len(r["area_list"]) > v]
             if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o" + ls, color=col, label=f"D = {D:.3g}, V{v + 1}")
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], mk + ls, color=col, label=f"D = {D:.3g}, V{v + 1}" + ("" if named else " (by size)"))
     ax.set_xlabel(r"$\omega$ [rpm]")
     ax.set_ylabel(r"vortex area / ($\pi d^2/4$)")
     if ax.get_legend_handles_labels()[0]:

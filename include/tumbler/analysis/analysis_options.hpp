@@ -29,7 +29,7 @@ struct VortexParams {
   Frame         frame       = Frame::lab;            ///< -vortex_frame
   Depth         depth       = Depth::all;            ///< -vortex_depth
   double        layer       = 0.0;                   ///< -vortex_layer [m]; 0: the Lacey layer
-  double        min_area    = 0.0;                   ///< -vortex_min_area [m^2]; 0: 4 grid cells
+  double        min_area    = 0.0;                   ///< -vortex_min_area [m^2]; 0: the Gamma2 neighbourhood, (2 halfwidth + 1)^2 grid cells
   PetscInt      min_samples = 5;                     ///< -vortex_min_samples [grains per cell]
 };
 

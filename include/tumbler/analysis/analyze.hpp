@@ -9,6 +9,7 @@
 #include "tumbler/analysis/analysis_options.hpp"
 #include "tumbler/analysis/contact_ratio.hpp"
 #include "tumbler/analysis/gamma_vortex.hpp"
+#include "tumbler/analysis/vortex_naming.hpp"
 #include "tumbler/analysis/lacey.hpp"
 #include "tumbler/analysis/mixing_fit.hpp"
 #include "tumbler/analysis/particle_input.hpp"
@@ -78,6 +79,10 @@ struct AnalysisReport {
   bool counted(int f) const;
   /// N, the number of counted cores.
   int n_vortices() const;
+  /// The paper's names V1, V2, V3 of a binary mixture's cores (vortex_naming.hpp); field 0 is the
+  /// heavy species' field, 1 the light one's. Empty with other than two species.
+  VortexNames names;
+  int         heavy_field = -1, light_field = -1; ///< indices into fields of the two named fields
 };
 
 /// Reads and measures @p files (collective on @p comm); fills series, averages, fields.
