@@ -23,6 +23,11 @@ from . import steady
 from .sweepfile import SweepError
 
 
+# Inputs of the set-up summary that change how fast the solves converge, not what they converge to
+# (the pressure solve keeps its tolerance at any preconditioner lag): a point may continue across them.
+SOLVER_ONLY = ("fluid_pressure_pc_lag",)
+
+
 def read_timeseries(path):
     """Columns of a tumbler timeseries.csv as lists of floats ({} if missing or empty)."""
     if not os.path.isfile(path):
@@ -155,7 +160,7 @@ class Study:
             old = json.load(f).get("inputs", {})
         with open(new_summary) as f:
             new = json.load(f).get("inputs", {})
-        changed = [k for k in old if k in new and old[k] != new[k]]
+        changed = [k for k in old if k in new and old[k] != new[k] and k not in SOLVER_ONLY]
         if changed:
             what = "; ".join(f"-{k} was {old[k]}, now {new[k]}" for k in changed[:4]) + ("; ..." if len(changed) > 4 else "")
             raise SweepError(self.sweep.path, p.lines[0] if p.lines else 0,
