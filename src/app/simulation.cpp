@@ -138,14 +138,14 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
                             k, c.terminal_velocity[k], c.relaxation_stokes[k], c.stokes_number[k], c.relaxation_dense[k], c.archimedes[k]));
     if (fp_.deps_dt && !coupling::continuous(cp_.voidfrac) && cp_.smooth_length == 0.0)
       PetscCall(PetscPrintf(comm, "tumbler: warning: -voidfrac_type %s moves a grain's volume between cells at once and d(eps)/dt is on (-fluid_deps_dt): the fluid is driven "
-                            "where grains cross cell faces, more so with a smaller CFD step (README, Known problems); use -voidfrac_type trilinear or -voidfrac_smooth_length\n",
+                            "where grains cross cell faces, more so with a smaller CFD step (docs/known-problems.md); use -voidfrac_type trilinear or -voidfrac_smooth_length\n",
                             cp_.voidfrac_name.c_str()));
   }
   times_.setup = now() - t0;
   PetscFunctionReturn(0);
 }
 
-// One CFD step before the n_sub DEM sub-steps it spans (DESIGN.md section 3): the grains'
+// One CFD step before the n_sub DEM sub-steps it spans (docs/physics.md section 3): the grains'
 // volume and drag reaction go to the fluid, the fluid steps, its fields reach the grains.
 PetscErrorCode Simulation::cfd_step()
 {

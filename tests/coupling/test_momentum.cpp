@@ -30,7 +30,7 @@
 // e tends to a constant: asserted bounded, order > -0.25 (measured e = 0.038, 0.041, 0.043, orders
 // -0.10 and -0.05). The divided kernel gave e = 0.48, 0.96, 1.9 (order -1): a part that crosses a
 // cell face moves its volume at once, d(eps)/dt ~ 1/T drives a fluid velocity ~ 1/T that the
-// grains never saw (the sharp-kernel d(eps)/dt problem of DESIGN.md, section 2; it is why the
+// grains never saw (the sharp-kernel d(eps)/dt problem of docs/physics.md, section 3; it is why the
 // default kernel is trilinear). At t = 4 ms the defaults' defect is first order again (asserted
 // > 0.8, measured 1.00).
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 /// @brief The fluid-grain coupling: void fraction and drag reaction from the grains to the
 /// fluid's DMDA, fluid fields from the DMDA to the grains, and the force on each grain.
 ///
-/// Unresolved CFD-DEM after CFDEM's model A (DESIGN.md section 2): the fluid keeps -eps grad p
+/// Unresolved CFD-DEM after CFDEM's model A (docs/physics.md section 2): the fluid keeps -eps grad p
 /// and receives only the drag reaction; a grain of volume V feels
 ///   f = K (u_f - v) + V (-grad p + div tau)
 /// with K from the drag law (-drag_type; a law that gives the total fluid-grain force, the

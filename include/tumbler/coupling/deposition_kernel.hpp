@@ -14,7 +14,7 @@
 /// crosses a cell face moves its volume within one CFD step, so the continuity equation's
 /// d(eps)/dt grows as 1/dt_CFD and drives fluid the grains never pushed (in a bed of 2 mm grains
 /// in a 0.03 Pa s liquid, grain Reynolds numbers 5 times the bound settling and the wall speed
-/// allow at a CFD step of 1 ms, 20 times at 0.25 ms; README, Known problems). Trilinear is the
+/// allow at a CFD step of 1 ms, 20 times at 0.25 ms; docs/known-problems.md). Trilinear is the
 /// default.
 /// Interpolation kernels (-coupling_interpolation): cell (the value of the cell that holds the
 /// grain's centre) or trilinear (the same weights as the trilinear deposition). The drag

@@ -1,6 +1,6 @@
 /// @file
 /// @brief Gidaspow drag (Ergun 1952 / Wen & Yu 1966, combined by Gidaspow 1994) as the
-/// study's paper writes it, with its typos mended (DESIGN.md section 2).
+/// study's paper writes it, with its typos mended (docs/physics.md section 2).
 ///
 /// Per grain, F = K (u_f - v) with K = beta V / (eps (1 - eps)), V = pi d^3 / 6, and
 ///

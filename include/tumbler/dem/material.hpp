@@ -15,7 +15,7 @@
 namespace tumbler::dem {
 
 struct Material {
-  double young       = 5e6;    ///< Young's modulus E [Pa] (softened; see DESIGN.md section 1)
+  double young       = 5e6;    ///< Young's modulus E [Pa] (softened; see docs/physics.md section 1)
   double poisson     = 0.3;    ///< Poisson's ratio nu [-]
   double restitution = 0.5;    ///< normal (and tangential) coefficient of restitution e [-]
   double friction    = 0.3;    ///< sliding friction mu_s [-]

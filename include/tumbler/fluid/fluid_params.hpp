@@ -2,7 +2,7 @@
 /// @brief Parameters of the fluid phase and the one options block that reads them (-fluid_*).
 ///
 /// The fluid module solves the locally averaged incompressible Navier-Stokes equations
-/// (DESIGN.md section 2, the paper's Eq. 1-2) on a 3-D DMDA over the drum's bounding box.
+/// (docs/physics.md section 2, the paper's Eq. 1-2) on a 3-D DMDA over the drum's bounding box.
 /// It knows nothing of particles: the coupling hands it a fluid fraction eps and a
 /// momentum source (beta, f) per cell.
 #pragma once

@@ -2,7 +2,7 @@
 /// @brief The fluid phase of the drum: locally averaged incompressible Navier-Stokes on a DMDA
 /// over the drum's bounding box, with a rotating-wall immersed boundary.
 ///
-/// Equations (DESIGN.md section 2; paper Eq. 1-2), with eps the fluid fraction:
+/// Equations (docs/physics.md section 2; paper Eq. 1-2), with eps the fluid fraction:
 ///   d(eps)/dt + div(eps u) = 0
 ///   eps rho (du/dt + u.grad u) = -eps grad p + div(eps tau) + eps rho g + f - beta u
 /// with the Newtonian stress tau = mu (grad u + grad u^T - (2/3) (div u) I) (the interstitial u is not
