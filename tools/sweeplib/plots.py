@@ -88,16 +88,23 @@ def plot_all(table, out_dir, analyze=None):
     rpms = sorted({r["rpm"] for r in rows})
     cmap = plt.get_cmap("viridis")
 
-    # Fig. 2a
+    # Fig. 2a: as the paper marks them, one marker per fluid density and each point labelled with
+    # its rho_h / rho_l
     fig, ax = plt.subplots(figsize=(6, 5))
-    sc = ax.scatter([r["rho_h"] - r["rho_f"] for r in rows], [r["rho_l"] - r["rho_f"] for r in rows], c=[r["M_visible"] for r in rows], cmap="coolwarm_r",
-                    vmin=0, vmax=1, s=60, edgecolors="k")
+    sc = None
+    for k, rf in enumerate(sorted({r["rho_f"] for r in rows})):
+        sel = [r for r in rows if r["rho_f"] == rf]
+        sc = ax.scatter([r["rho_h"] - r["rho_f"] for r in sel], [r["rho_l"] - r["rho_f"] for r in sel], c=[r["M_visible"] for r in sel], cmap="coolwarm_r",
+                        vmin=0, vmax=1, s=60, edgecolors="k", marker="os^Dv<>"[k % 7], label=rf"$\rho_f$ = {rf:g} kg/m$^3$")
+        for r in sel:
+            ax.annotate(f"{r['rho_h']:g}/{r['rho_l']:g}", (r["rho_h"] - r["rho_f"], r["rho_l"] - r["rho_f"]), fontsize=6, xytext=(4, 3), textcoords="offset points")
     xs = [0, max([r["rho_h"] - r["rho_f"] for r in rows] + [1])]
     ax.plot(xs, [x / 5 for x in xs], "k--", label="D = 5")
     ax.set_xlabel(r"$\rho_h - \rho_f$ [kg/m$^3$]")
     ax.set_ylabel(r"$\rho_l - \rho_f$ [kg/m$^3$]")
-    fig.colorbar(sc, label="M (visible layer)")
-    ax.legend()
+    if sc is not None:
+        fig.colorbar(sc, label="M (visible layer)")
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "fig2a.png"), dpi=120)
     plt.close(fig)
@@ -110,6 +117,10 @@ def plot_all(table, out_dir, analyze=None):
         sel = sorted((r for r in rows if r["rpm"] == rpm), key=lambda r: r["D"])
         col = cmap(k / max(1, len(rpms) - 1))
         ax[0].errorbar([r["D"] for r in sel], [r["M_visible"] for r in sel], yerr=[r["M_visible_std"] for r in sel], fmt="o", color=col, label=f"{rpm:g} rpm")
+        # a group pools fluids of several densities under one rate: each point carries its own Re_g
+        if len({round(r["Re_g"], 6) for r in sel}) > 1:
+            for r in sel:
+                ax[0].annotate(f"{r['Re_g']:.3g}", (r["D"], r["M_visible"]), fontsize=6, xytext=(3, 3), textcoords="offset points", color=col)
         if f:
             for g in f.get("groups", []):
                 gf = g["fit"]
@@ -147,13 +158,17 @@ def plot_all(table, out_dir, analyze=None):
     plt.close(fig)
     made.append("fig3a.png")
 
-    # Fig. 3b
+    # Fig. 3b, coloured by rate as the paper's inset (faster rotation, larger z_d = z_hl)
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    sc = None
     for key, mk in (("z_hh", "o"), ("z_ll", "s"), ("z_hl", "^")):
         sel = sorted(rows, key=lambda r: r["D"])
-        ax.plot([r["D"] for r in sel], [r[key] for r in sel], mk, label=key)
+        sc = ax.scatter([r["D"] for r in sel], [r[key] for r in sel], c=[r["rpm"] for r in sel], cmap="viridis", marker=mk, edgecolors="k", linewidths=0.4,
+                        vmin=min(rpms) if rpms else 0, vmax=max(rpms) if rpms and max(rpms) > min(rpms) else (min(rpms) + 1 if rpms else 1), label=key)
     ax.set_xlabel("D")
     ax.set_ylabel("contact-number ratio z")
+    if sc is not None and len(rpms) > 1:
+        fig.colorbar(sc, label=r"$\omega$ [rpm]")
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "fig3b.png"), dpi=120)
