@@ -78,6 +78,10 @@ try:
     check(all(float(x["revolutions"]) <= 1.0 + 1e-9 and float(x["wall_seconds"]) > 0 for x in rows), "no point ran past max_revolutions; wall times recorded")
     secs = sorted(os.listdir(os.path.join(sa, "tiny", "sections"))) if os.path.isdir(os.path.join(sa, "tiny", "sections")) else []
     check(len(secs) == 3, f"a front-layer section of each point's last snapshot for the gallery ({len(secs)} of 3)")
+    series = sorted(glob.glob(os.path.join(sa, "tiny", "runs", "*_timeseries.csv")))
+    cores = sorted(glob.glob(os.path.join(sa, "tiny", "vortices", "*.json")))
+    check(len(series) == 3 and len(cores) == 3 and all("cores" in json.load(open(c)) for c in cores),
+          f"each finished point's time series in runs/ and its named cores in vortices/ ({len(series)} and {len(cores)} of 3)")
     omega = 60 * 2 * math.pi / 60  # the tiny drum's 60 rpm
     gd = [float(x.get("gammadot") or "nan") for x in rows]
     check(len(rows) == 3 and all(x.get("St") == "nan" for x in rows) and all(omega < g < 100 * omega for g in gd) and all(int(x["layer_cells"]) > 0 for x in rows),

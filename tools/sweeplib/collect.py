@@ -215,4 +215,39 @@ def export_sections(study, out_dir):
     for f in glob.glob(os.path.join(dest, "*.csv")):
         if os.path.basename(f) not in names:
             os.remove(f)
+    export_vortices(study, os.path.join(out_dir, "vortices"))
+    export_timeseries(study, out_dir)
     return n
+
+
+def export_vortices(study, dest):
+    """vortices/<index>_<label>.json: the cores of each finished point's steady window
+    (tumbler-analyze, drum frame, visible layer) with their names, for the point's picture."""
+    for p in study.points:
+        rep = os.path.join(study.point_dir(p), "vortices.json")
+        if study.record(p)["status"] not in ("steady", "max_revolutions") or not os.path.isfile(rep):
+            continue
+        with open(rep) as f:
+            r = json.load(f)
+        cores = [{k: v.get(k) for k in ("name", "species", "x", "y", "area", "area_over_grain", "rotation")} for v in r.get("vortices", [])]
+        os.makedirs(dest, exist_ok=True)
+        with open(os.path.join(dest, f"{p.index:03d}_{p.label}.json"), "w") as f:
+            json.dump({"drum": r.get("inputs", {}).get("drum"), "vortex_min_area": r.get("inputs", {}).get("vortex_min_area"), "cores": cores}, f, indent=1)
+
+
+def export_timeseries(study, out_dir):
+    """runs/<index>_<label>_timeseries.csv: each finished point's time series (the M(t) of its
+    picture), runs/<index>_<label>_timeseries_in_progress.csv for a point still running."""
+    dest = os.path.join(out_dir, "runs")
+    for p in study.points:
+        src = os.path.join(study.point_dir(p), "run", "timeseries.csv")
+        status = study.record(p)["status"]
+        if status == "new" or not os.path.isfile(src):
+            continue
+        os.makedirs(dest, exist_ok=True)
+        done = status in ("steady", "max_revolutions")
+        name = f"{p.index:03d}_{p.label}_timeseries{'' if done else '_in_progress'}.csv"
+        shutil.copyfile(src, os.path.join(dest, name))
+        other = os.path.join(dest, f"{p.index:03d}_{p.label}_timeseries{'_in_progress' if done else ''}.csv")
+        if os.path.isfile(other):
+            os.remove(other)

@@ -6,6 +6,9 @@
     fig3b.png  contact ratios z_hh, z_ll, z_hl against D (Fig. 3b)
     fig4a.png  the number of vortices N over omega and D (Fig. 4a)
     fig4b.png  vortex areas over pi d^2 / 4 against omega per D (Fig. 4b)
+    point_<label>.png  per point with a section: the steady section coloured by species with the
+               named vortex cores drawn (circles of their area), and M_visible(t) of every packing
+               of that label (this table's runs/ and those of sibling tables: the paper's Fig. 1b/2b)
     fig5_stokes.png  M_visible and N against the local Stokes number St of the flowing layer
                (stokes.py; log St), coloured by the table's own parameter (grains of a fill sweep,
                mu_f of a viscosity sweep), one marker per D; only when the table has a finite St
@@ -13,6 +16,7 @@
                (the paper's Fig. 1b, bottom row), from sections/ beside the table when it is there
 """
 import csv
+import glob
 import json
 import math
 import os
@@ -276,4 +280,62 @@ def plot_all(table, out_dir, analyze=None):
         fig.savefig(os.path.join(out_dir, "gallery.png"), dpi=120)
         plt.close(fig)
         made.append("gallery.png")
+        made += point_figures(secs, os.path.dirname(os.path.abspath(table)), out_dir)
+    return made
+
+
+def _series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    out = [(float(r["revolutions"]), float(r["lacey_visible"])) for r in rows if r.get("lacey_visible") not in (None, "", "nan") and float(r["t"]) >= 0]
+    return [x for x in out if x[0] >= 0]
+
+
+def point_figures(secs, table_dir, out_dir):
+    """point_<label>.png per point with a section (see the module's docstring)."""
+    made = []
+    for r, path in secs:
+        with open(path) as f:
+            g = list(csv.DictReader(f))
+        vpath = os.path.join(table_dir, "vortices", os.path.basename(path)[:-4] + ".json")
+        cores = []
+        if os.path.isfile(vpath):
+            with open(vpath) as f:
+                cores = json.load(f).get("cores", [])
+        fig, (a0, a1) = plt.subplots(1, 2, figsize=(10, 4.5))
+        R = max([math.hypot(float(x["x"]), float(x["y"])) + float(x["radius"]) for x in g] + [1e-9])
+        for sp, colour in ((0, "tab:red"), (1, "tab:blue")):
+            sel = [x for x in g if int(x["species"]) == sp]
+            a0.scatter([float(x["x"]) for x in sel], [float(x["y"]) for x in sel], s=[(2 * float(x["radius"]) / (2.2 * R) * 4.5 * 72 * 0.8) ** 2 for x in sel],
+                       c=colour, linewidths=0, label=f"species {sp}")
+        for c in cores:
+            if c.get("x") is None:
+                continue
+            rad = math.sqrt(float(c["area"]) / math.pi)
+            named = bool(c.get("name"))
+            a0.add_patch(plt.Circle((float(c["x"]), float(c["y"])), rad, fill=False, lw=1.5 if named else 0.7, ls="-" if named else ":", color="k"))
+            if named:
+                a0.annotate(c["name"], (float(c["x"]), float(c["y"])), fontsize=9, ha="center", va="center", weight="bold")
+        a0.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.5))
+        a0.set_xlim(-1.1 * R, 1.1 * R)
+        a0.set_ylim(-1.1 * R, 1.1 * R)
+        a0.set_aspect("equal")
+        a0.set_title(f"{r['label']}: D = {r['D']:.3g}, {r['rpm']:g} rpm, M = {r['M_visible']:.3f}, N = {r['N']:.0f}" if r["N"] == r["N"] else f"{r['label']}", fontsize=9)
+        # M(t) of every packing of this label: this table's and its sibling tables' runs/
+        runs = sorted(glob.glob(os.path.join(os.path.dirname(table_dir), "*", "runs", f"*_{r['label']}_timeseries*.csv")))
+        for rp in runs:
+            ser = _series(rp)
+            if ser:
+                a1.plot([x[0] for x in ser], [x[1] for x in ser], lw=1, label=os.path.basename(os.path.dirname(os.path.dirname(rp))) + ("" if "in_progress" not in rp else " (running)"))
+        a1.axhline(0.32, color="gray", ls=":", lw=1)
+        a1.axhline(0.29, color="gray", ls="--", lw=1)
+        a1.set_xlabel("revolutions")
+        a1.set_ylabel("M (visible layer)")
+        if runs:
+            a1.legend(fontsize=7)
+        fig.tight_layout()
+        name = f"point_{r['label']}.png"
+        fig.savefig(os.path.join(out_dir, name), dpi=110)
+        plt.close(fig)
+        made.append(name)
     return made
