@@ -16,7 +16,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # -DTUMBLER_MARCH=native (or any -march value): code for that processor (wider vectors, FMA);
 # empty, the default: the compiler's portable x86-64. Results differ from the portable build in
 # the last bits (fused multiply-adds), so compare runs of one build; every test passes with either
-# (tests/bench/dem_drum/results.md gives both speeds).
+# (bench/dem_drum/results.md gives both speeds).
 set(TUMBLER_MARCH "" CACHE STRING "-march value for every target (empty: the portable default)")
 if(TUMBLER_MARCH)
   add_compile_options(-march=${TUMBLER_MARCH})

@@ -7,7 +7,7 @@ Copy k has z + k * LENGTH (LENGTH: the drum length the bed was made in) and ids 
 press into an end cap only as far as their contact with it (refused past a tenth of a radius), so
 two copies meet with overlaps no deeper than the bed's own contacts (printed): the scaling
 cases grow the settled paper bed instead of settling a new one (cases/scaling_long_drum.opts,
-tests/bench/decomposition/weak.sh). The copies join where the caps were: at the start the bed is
+bench/decomposition/weak.sh). The copies join where the caps were: at the start the bed is
 layered there as it was against a wall; it mixes along the axis as the drum turns.
 """
 import csv

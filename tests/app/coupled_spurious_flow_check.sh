@@ -12,7 +12,7 @@
 #   - the control: the divided kernel, which moves a part of a grain to the next cell at once
 #     (d(eps)/dt ~ 1/dt_CFD in the continuity equation), at 2.5e-4 s exceeds the bound (measured
 #     65; 12 at 1e-3 s) and its start-up says so in a warning. This is the defect that drove the
-#     viscosity sweep's POM-glass point at 0.03 Pa s unstable (tests/bench/study/NOTES.md), so the
+#     viscosity sweep's POM-glass point at 0.03 Pa s unstable (studies/NOTES.md), so the
 #     check is known to catch it.
 # Args: tumbler-executable source-dir python3
 set -euo pipefail

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A submerged run whose fluid goes unstable mid-way (issue 10) stops with what, where and when,
 # and the checkpoint it wrote before stays readable. The scene is a point of the coupled
-# stability map (tests/bench/coupled_stability): the reduced study drum settled 1 s in water,
+# stability map (bench/coupled_stability): the reduced study drum settled 1 s in water,
 # then POM and glass in a 0.03 Pa s liquid at 60 rpm with a CFD step of 8 ms (160 DEM sub-steps;
 # the start-up coupling checks lifted), whose liquid reaches CFL 1.3 at t = 0.096 s. Checked:
 #   - it stops with status 2 and one line naming the CFL, the velocity component, its value,

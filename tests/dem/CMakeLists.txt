@@ -17,8 +17,8 @@ tumbler_test(NAME dem_neighbor_list SOURCES test_neighbor_list.cpp LABELS unit M
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp LABELS unit MODULES config io dem)
 tumbler_test(NAME dem_contact_history SOURCES test_contact_history.cpp RANKS 2 MODULES config io dem)
 tumbler_test(NAME dem_checkpoint_compat SOURCES test_checkpoint_compat.cpp LABELS unit MODULES config io dem)
-# Benchmark (outside ctest): tests/bench/dem_drum/loop_shape.sh builds and runs it.
-add_executable(bench_loop_shape EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/bench/dem_drum/loop_shape.cpp)
+# Benchmark (outside ctest): bench/dem_drum/loop_shape.sh builds and runs it.
+add_executable(bench_loop_shape EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/dem_drum/loop_shape.cpp)
 target_link_libraries(bench_loop_shape PRIVATE libtumbler)
 target_compile_options(bench_loop_shape PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math)
 tumbler_scale_timeouts()

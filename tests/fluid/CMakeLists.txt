@@ -9,7 +9,7 @@ endforeach()
 tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regression ARGS ${FLUID_ARGS})
 tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regression RANKS 2 ARGS ${FLUID_ARGS})
 
-# Benchmarks (outside ctest): tests/bench/fluid/run_fluid_bench.py drives this program.
-add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/bench/fluid/bench_fluid.cpp)
+# Benchmarks (outside ctest): bench/fluid/run_fluid_bench.py drives this program.
+add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/fluid/bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE libtumbler)
 tumbler_scale_timeouts()

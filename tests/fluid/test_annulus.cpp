@@ -81,7 +81,7 @@ TEST_CASE("Taylor-Couette annulus between immersed cylinders converges to the an
   // fluctuates (measured here at t = 0.5: 1.47 and 1.94); over the factor 4 the scheme must be
   // clearly above first order (measured 1.70), and each pair above 1.3. At t = 0.5 a slow mode
   // (a few % of the error) has not quite died out; at the converged steady state (t = 16,
-  // tests/bench/fluid/results/annulus_steady.md) the orders are 1.41, 1.97 and 1.69.
+  // bench/fluid/results/annulus_steady.md) the orders are 1.41, 1.97 and 1.69.
   CHECK(o1 > 1.3);
   CHECK(o2 > 1.3);
   CHECK(o13 > 1.6);

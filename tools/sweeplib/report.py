@@ -188,7 +188,7 @@ def build(out_dir, analyze=None, shown=None):
             got = "mixed" if r["M_visible"] >= MIXED else ("segregated" if r["M_visible"] <= SEGREGATED else "central core")
             L.append(f"- {name}: {label} (D = {r['D']:.2f}): M = {_fmt(r['M_visible'])}, {got}; the paper: {want} -> "
                      f"{'agrees' if got == want else 'differs'}")
-    L.append("- The dry steel-POM central core (0.29 < M < 0.32) is not in these sweeps: see tests/bench/submerged_paper/ for the dry runs.")
+    L.append("- The dry steel-POM central core (0.29 < M < 0.32) is not in these sweeps: see bench/submerged_paper/ for the dry runs.")
 
     L += ["", "## 3. Vortices: N = 1 at low D and omega, 2 and 3 at high (Fig. 4a)", ""]
     for name, rows in omeg.items():

@@ -25,7 +25,7 @@ struct CouplingParams {
   /// particle CFL v_p dt_CFD / h and cell volume over grain volume
   double         max_dt_over_relaxation = 0.1;
   /// the CFD step over the same relaxation time: the coupled drum is unstable from 1.8 on
-  /// (tests/bench/coupled_stability: the grains and the liquid exchange momentum once per CFD step)
+  /// (bench/coupled_stability: the grains and the liquid exchange momentum once per CFD step)
   double         max_cfd_dt_over_relaxation = 1.5;
   double         max_particle_cfl       = 0.5;
   double         min_cell_volume_ratio  = 1.0;

@@ -113,7 +113,7 @@ public:
   /// The start-up step check for a given start state (after initialize()): the step check
   /// assumes no contact is deeper than an impact at its impact speed makes it; a bed settled
   /// with softer contacts (a file from another code or another modulus) can hold deeper ones,
-  /// and releases them at once (tests/bench/stability). For each pair type the deepest initial
+  /// and releases them at once (bench/stability). For each pair type the deepest initial
   /// overlap gives the impact speed that reaches it; where that exceeds the check's impact
   /// speed, the Hertz collision time at it must still hold -dem_min_steps_per_collision steps,
   /// or the run is refused naming @p source, the pair, the overlap and the step it needs.

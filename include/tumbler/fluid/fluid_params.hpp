@@ -51,7 +51,7 @@ struct FluidParams {
   /// count restarts whenever the solvers are rebuilt (at a checkpoint and on -restart), so a
   /// restarted run builds it at the same steps as an uninterrupted one. Default 10: on the paper
   /// drum the iterations per solve stay at 13 up to a lag of 20 while GAMG's set-up was about half
-  /// of the pressure stage (tests/bench/coupled_drum/pc_lag.md). (The momentum solve has no
+  /// of the pressure stage (bench/coupled_drum/pc_lag.md). (The momentum solve has no
   /// factorisation to lag: Jacobi, see FluidSolver::new_solvers.)
   PetscInt    pressure_pc_lag = 10;
   double      d_p_max      = 0.0;       ///< largest grain diameter the default cell was derived from [m]
