@@ -283,6 +283,11 @@ try:
                 if k == 3:
                     c[i_n] = str(int(float(c[i_n])) + 1)
                 f.write(",".join(c) + "\n")
+        # without the paper's claims beside the tables the report refuses, naming the file
+        r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        check(r.returncode != 0 and "paper_claims.json is missing" in r.stdout and not os.path.isfile(os.path.join(rep, "REPORT.md")),
+              f"the report refuses a folder without paper_claims.json ({r.stdout.strip()[-200:]})")
+        shutil.copy(os.path.join(src, "studies", "paper_claims.json"), rep)
         r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         text = open(os.path.join(rep, "REPORT.md")).read() if os.path.isfile(os.path.join(rep, "REPORT.md")) else ""
         check(r.returncode == 0 and all(h in text for h in ("## 1.", "## 2.", "## 3.", "## 4.", "## 5.")) and "b = -0.295" in text,
