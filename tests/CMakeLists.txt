@@ -38,6 +38,11 @@ function(tumbler_test)
     add_test(NAME ${T_NAME} COMMAND test_${T_NAME}_exe ${T_ARGS})
     set(tname ${T_NAME})
   endif()
+  # quick: the edit-test loop's set (ctest -L quick, under a minute on 2 cores): every unit test,
+  # and the short runs each directory names (tumbler_quick)
+  if("unit" IN_LIST T_LABELS)
+    list(APPEND T_LABELS quick)
+  endif()
   set_tests_properties(${tname} PROPERTIES LABELS "${T_LABELS}" PROCESSORS ${T_RANKS}
                        ENVIRONMENT "TUMBLER_SOURCE_DIR=${CMAKE_SOURCE_DIR};TUMBLER_BINARY_DIR=${CMAKE_BINARY_DIR}")
   if(T_TIMEOUT)
@@ -66,6 +71,13 @@ function(tumbler_scale_timeouts)
     endif()
     math(EXPR limit "${limit} * ${TUMBLER_TIMEOUT_SCALE}")
     set_tests_properties(${t} PROPERTIES TIMEOUT ${limit})
+  endforeach()
+endfunction()
+
+# Adds the label quick to tests of the calling directory (short runs of each app and module).
+function(tumbler_quick)
+  foreach(t ${ARGN})
+    set_property(TEST ${t} APPEND PROPERTY LABELS quick)
   endforeach()
 endfunction()
 

@@ -48,4 +48,6 @@ add_test(NAME app_disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_c
 set_tests_properties(app_disk_full PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 add_test(NAME app_rank_kill_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rank_kill_check.sh $<TARGET_FILE:tumbler> ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_rank_kill_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
+# the quick set (tests/CMakeLists.txt): short runs of this directory
+tumbler_quick(app_help app_monitor app_monitor_np2 app_coupled_outputs app_solver_vs_analyze app_restart app_coupled_restart app_module_order)
 tumbler_scale_timeouts()

@@ -17,4 +17,6 @@ foreach(t ergun fluidization buoyancy momentum added_mass)
   tumbler_test(NAME coupling_${t} SOURCES test_${t}.cpp LABELS verification MODULES config coupling dem fluid io ARGS -- -options_left)
   tumbler_test(NAME coupling_${t} SOURCES test_${t}.cpp LABELS verification MODULES config coupling dem fluid io RANKS 2 ARGS -- -options_left)
 endforeach()
+# the quick set (tests/CMakeLists.txt): short runs of this directory
+tumbler_quick(coupling_momentum coupling_drag coupling_deposition_np2)
 tumbler_scale_timeouts()

@@ -21,6 +21,8 @@ tumbler_test(NAME dem_checkpoint_compat SOURCES test_checkpoint_compat.cpp LABEL
 add_executable(bench_loop_shape EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/dem_drum/loop_shape.cpp)
 target_link_libraries(bench_loop_shape PRIVATE libtumbler)
 target_compile_options(bench_loop_shape PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math)
+# the quick set (tests/CMakeLists.txt): short runs of this directory
+tumbler_quick(dem_ranks_np2 dem_contact dem_walls)
 tumbler_scale_timeouts()
 # a portable x86-64 build carries the block kernel for wider vectors too: their objects must not
 # leak code for those instructions into the rest of the library

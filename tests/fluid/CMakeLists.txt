@@ -12,4 +12,6 @@ tumbler_test(NAME fluid_run_only SOURCES test_run_fluid_only.cpp LABELS regressi
 # Benchmarks (outside ctest): bench/fluid/run_fluid_bench.py drives this program.
 add_executable(bench_fluid EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/fluid/bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE libtumbler)
+# the quick set (tests/CMakeLists.txt): short runs of this directory
+tumbler_quick(fluid_run_only fluid_projection fluid_matrix_slots_np2)
 tumbler_scale_timeouts()
