@@ -1,7 +1,6 @@
 #include "tumbler/dem/contact_table.hpp"
 #include "tumbler/dem/contact_normal_hertz.hpp"
 
-#include <cstring>
 #include <map>
 
 namespace tumbler::dem {
@@ -22,16 +21,7 @@ void wall_elastic(const DemParams &p, int a, double *young, double *poisson)
 
 namespace {
 double pick(const std::vector<double> &v, int k, double fallback) { return v.empty() ? fallback : v.size() == 1 ? v[0] : v[k]; }
-
-bool same(const ContactLaw &x, const ContactLaw &y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 } // namespace
-
-void ContactTable::update_uniform()
-{
-  uniform = true;
-  for (const auto &l : grain) uniform = uniform && same(l, grain[0]);
-  for (const auto &l : wall) uniform = uniform && same(l, grain[0]);
-}
 
 ContactTable contact_table(const DemParams &p)
 {
@@ -78,7 +68,6 @@ ContactTable contact_table(const DemParams &p)
     l.alpha  = alpha(l.e);
     t.wall[a] = l;
   }
-  t.update_uniform();
   return t;
 }
 

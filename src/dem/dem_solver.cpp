@@ -109,7 +109,6 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
     e.restitution_at_impact_speed = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, derived_.impact_speed, p.dt);
     e.restitution_at_wall_speed   = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, wall_speed, p.dt);
   }
-  table_.update_uniform();
   make_pair_consts();
   TUMBLER_CHECK_INPUT(contact_block_select(p.simd), "-dem_simd: '%s' is not available in this build on this processor", p.simd.c_str());
   const PairDerived &st                = derived_.pairs[worst];

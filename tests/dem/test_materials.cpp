@@ -134,16 +134,17 @@ TEST_CASE("effective moduli of two materials follow Hertz-Mindlin and reduce to 
   const Material one{5e6, 0.3};
   CHECK(effective_young(5e6, 0.3, 5e6, 0.3) == one.e_star()); // bit for bit: one-material runs unchanged
   CHECK(effective_shear(5e6, 0.3, 5e6, 0.3) == one.g_star());
-  // the table: symmetric, one law per pair, uniform only for one material
+  // the table: symmetric, one law per pair; one material gives every entry the same law
   const auto t = tumbler::dem::contact_table(two_materials(1e-6));
-  CHECK(!t.uniform);
   CHECK(t.of(0, 1).e == 0.5);
   CHECK(t.of(1, 0).mu_s == 0.2);
   CHECK(t.of(1, 1).e == 0.3);
   CHECK(t.wall[1].e == 0.4);
   CHECK(t.wall[0].e_star == Approx(effective_young(5e6, 0.3, 200e9, 0.3)).epsilon(1e-14));
-  const auto u = tumbler::dem::contact_table(make_params({{2500.0, 2e-3, 0}, {7800.0, 3e-3, 0}}, one, 1e-6));
-  CHECK(u.uniform);
+  const auto u    = tumbler::dem::contact_table(make_params({{2500.0, 2e-3, 0}, {7800.0, 3e-3, 0}}, one, 1e-6));
+  auto       same = [](const tumbler::dem::ContactLaw &x, const tumbler::dem::ContactLaw &y) { return x.e_star == y.e_star && x.g_star == y.g_star && x.e == y.e && x.mu_s == y.mu_s && x.mu_r == y.mu_r && x.alpha == y.alpha; };
+  CHECK((same(u.of(0, 0), u.of(0, 1)) && same(u.of(0, 1), u.of(1, 1)) && same(u.of(1, 1), u.wall[0]) && same(u.wall[0], u.wall[1])));
+  CHECK(!same(t.of(0, 0), t.of(1, 1)));
 }
 
 TEST_CASE("each pair of species collides with its own E* and returns its own e", "[verification][dem]")

@@ -83,11 +83,4 @@ template <class Rolling> inline ContactResult contact(const PairConst &c, double
   return out;
 }
 
-/// The same from the law and the pair's reduced quantities (constants made per call).
-template <class Rolling>
-inline ContactResult contact(const ContactLaw &law, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double r_star, double m_star, double i_star, double *stretch)
-{
-  return contact<Rolling>(pair_const(law, r_star, m_star, i_star), delta, n, v_rel, w_rel, stretch);
-}
-
 } // namespace tumbler::dem

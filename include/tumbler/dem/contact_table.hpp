@@ -4,7 +4,7 @@
 ///
 /// A law holds E* and G* from both sides' E and nu (material.hpp), the pair's own e, mu_s,
 /// mu_r and the damping ratio alpha(e) of the pair. Without overrides (one material) every
-/// entry is the same law and `uniform` is set: the contact loop then skips the lookup.
+/// entry is the same law.
 #pragma once
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/dem_params.hpp"
@@ -17,11 +17,8 @@ struct ContactTable {
   int                     n = 0;   ///< species
   std::vector<ContactLaw> grain;   ///< n x n, symmetric: grain[a n + b]
   std::vector<ContactLaw> wall;    ///< per species, against the drum (curved wall and caps)
-  bool                    uniform = true; ///< every entry the same law
 
   const ContactLaw &of(int a, int b) const { return grain[a * n + b]; }
-  /// Recomputes `uniform` (after alphas were recalibrated).
-  void update_uniform();
 };
 
 /// Resolves the materials of @p p (base material and overrides) into the table, with alpha

@@ -128,7 +128,6 @@ public:
   PetscInt64 global_count() const;
   const PairList &pairs() const { return pairs_; }
   const DemDerived &derived() const { return derived_; }
-  const ContactTable &contact_laws() const { return table_; }
   const DemParams &params() const { return p_; }
   PetscInt64 rebuilds() const { return rebuilds_; }
   /// The ranks' boxes (restored from a checkpoint to continue exactly).
