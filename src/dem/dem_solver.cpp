@@ -3,7 +3,7 @@
 #include "tumbler/dem/collision_time.hpp"
 #include "tumbler/dem/drum_walls.hpp"
 
-#include <petsc/private/dmswarmimpl.h>
+#include "petsc_swarm_compat.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -24,101 +24,10 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   drum_ = drum;
   PetscCallMPI(MPI_Comm_rank(comm, &rank_));
   PetscCallMPI(MPI_Comm_size(comm, &size_));
-  TUMBLER_CHECK_INPUT(!p.species.empty(), "-species_density: at least one species is needed");
-  for (const auto &s : p.species)
-    TUMBLER_CHECK_INPUT(s.diameter < drum.radius && s.diameter < drum.length, "-species_diameter = %g m does not fit a drum of radius %g m and length %g m", s.diameter,
-                        drum.radius, drum.length);
-
-  // --- physics checks before any work ---------------------------------------------------
-  table_ = contact_table(p);
-  const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2]);
-  // a grain can at most fall across the drum (in a liquid: at most settle at its terminal speed
-  // while the liquid moves at most with the wall), or be hit by the wall at twice its speed
-  const double free_fall = std::sqrt(2.0 * g * 2.0 * drum.radius), wall = std::fabs(drum.omega()) * drum.radius;
-  derived_.impact_speed      = free_fall;
-  derived_.impact_speed_from = "free fall across the drum";
-  if (p.liquid && p.terminal_speed + wall < free_fall) {
-    derived_.impact_speed      = p.terminal_speed + wall;
-    derived_.impact_speed_from = "terminal speed in the liquid plus the wall speed";
-  }
-  if (2.0 * wall > derived_.impact_speed) {
-    derived_.impact_speed      = 2.0 * wall;
-    derived_.impact_speed_from = "twice the wall speed";
-  }
-  derived_.impact_speed = std::max(derived_.impact_speed, 1e-3);
-  derived_.collision_time = 1e300;
-  derived_.rayleigh_time  = 1e300;
-  derived_.grain_mass.clear();
-  derived_.pairs.clear();
-  const int   n = (int)p.species.size();
-  double      v_grains = 0;
-  for (int a = 0; a < n; ++a) {
-    const double ra = p.species[a].diameter / 2, ma = grain_mass(p.species[a].density, ra);
-    double       ea, nua;
-    species_elastic(p, a, &ea, &nua);
-    derived_.grain_mass.push_back(ma);
-    v_grains += p.species[a].count * 4.0 / 3.0 * M_PI * ra * ra * ra;
-    derived_.rayleigh_time = std::min(derived_.rayleigh_time, rayleigh_time(ra, p.species[a].density, ea / (2.0 * (1.0 + nua)), nua));
-  }
-  // every pair of species, then every species against the wall (b = -1; the curved wall's
-  // Hertz radius, slightly above the flat caps' r, is the stiffer)
-  auto add_entry = [&](int a, int b) {
-    const double ra = p.species[a].diameter / 2, ma = derived_.grain_mass[a];
-    PairDerived  e;
-    e.a = a;
-    e.b = b;
-    if (b >= 0) {
-      const double rb = p.species[b].diameter / 2, mb = derived_.grain_mass[b];
-      e.m_star = ma * mb / (ma + mb);
-      e.r_star = ra * rb / (ra + rb);
-      e.law    = table_.of(a, b);
-    } else {
-      e.m_star = ma;
-      e.r_star = ra * drum.radius / (drum.radius - ra);
-      e.law    = table_.wall[a];
-    }
-    e.collision_time = hertz_collision_time(e.m_star, e.r_star, e.law.e_star, derived_.impact_speed);
-    derived_.pairs.push_back(e);
-  };
-  for (int a = 0; a < n; ++a)
-    for (int b = a; b < n; ++b) add_entry(a, b);
-  for (int a = 0; a < n; ++a) add_entry(a, -1);
-  size_t worst = 0;
-  for (size_t k = 0; k < derived_.pairs.size(); ++k)
-    if (derived_.pairs[k].collision_time < derived_.pairs[worst].collision_time) worst = k;
-  derived_.stiffest       = worst;
-  derived_.collision_time = derived_.pairs[worst].collision_time;
-  const std::string worst_name = derived_.pair_name(worst);
-  derived_.steps_per_collision = derived_.collision_time / p.dt;
-  TUMBLER_CHECK_INPUT(derived_.steps_per_collision >= p.min_steps_per_collision,
-                      "-dem_dt = %g s is too large: the Hertz collision time of the stiffest pair (%s) at the largest expected impact speed %.3g m/s is %.4g s, "
-                      "so -dem_dt must lie in (0, %.4g] s (%g steps per collision, -dem_min_steps_per_collision); lower -dem_dt or the moduli (-contact_young, -species_young, -wall_young)",
-                      p.dt, worst_name.c_str(), derived_.impact_speed, derived_.collision_time, derived_.collision_time / p.min_steps_per_collision, p.min_steps_per_collision);
-  const double wall_speed = std::max(std::fabs(drum.omega()) * drum.radius, 1e-3);
-  for (size_t k = 0; k < derived_.pairs.size(); ++k) {
-    PairDerived &e = derived_.pairs[k];
-    const double kh = HertzNormal::stiffness(e.law.e_star, e.r_star);
-    if (p.damping_discrete) { // each pair's alpha from its own collision at this step
-      const double v = p.calibration_speed > 0 ? p.calibration_speed : wall_speed;
-      e.law.alpha    = hertz_alpha_discrete(e.law.e, kh, e.m_star, v, p.dt);
-      TUMBLER_CHECK_INPUT(e.law.alpha >= 0, "-contact_damping_calibration discrete: no damping makes -dem_dt %g s return e = %g for %s at %g m/s; use continuous or a smaller -dem_dt",
-                          p.dt, e.law.e, derived_.pair_name(k).c_str(), v);
-      if (e.b >= 0) table_.grain[e.a * n + e.b].alpha = table_.grain[e.b * n + e.a].alpha = e.law.alpha;
-      else table_.wall[e.a].alpha = e.law.alpha;
-    }
-    e.restitution_at_impact_speed = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, derived_.impact_speed, p.dt);
-    e.restitution_at_wall_speed   = hertz_restitution_discrete(e.law.alpha, kh, e.m_star, wall_speed, p.dt);
-  }
+  // --- physics checks before any work (dem_inspection.cpp) ------------------------------
+  PetscCall(inspect_inputs(p, drum, &table_, &derived_));
   make_pair_consts();
   TUMBLER_CHECK_INPUT(contact_block_select(p.simd), "-dem_simd: '%s' is not available in this build on this processor", p.simd.c_str());
-  const PairDerived &st                = derived_.pairs[worst];
-  derived_.alpha                       = st.law.alpha;
-  derived_.restitution                 = st.law.e;
-  derived_.restitution_at_impact_speed = st.restitution_at_impact_speed;
-  derived_.restitution_at_wall_speed   = st.restitution_at_wall_speed;
-  const double rcp = 0.64;
-  TUMBLER_CHECK_INPUT(v_grains <= rcp * drum.volume(), "-species_count: the grains fill %.3g m3, more than random close packing (%.2f) of the drum (%.3g m3) allows", v_grains,
-                      rcp, drum.volume());
 
   // --- PETSc objects ---------------------------------------------------------------------
   PetscCall(log.neighbor.registered("DEM neighbour search", "DEMNeighbor"));
@@ -145,8 +54,8 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(DMSwarmSetLocalSizes(sw_, 0, 1024));
   PetscCall(DMSetUp(sw_)); // sets the PIC migrate type; overridden below
   // Migrate by the rank field we set from the boxes (cheap), not by point location in
-  // the cell DM. PETSc 3.18 has no DMSwarmSetMigrateType (3.19 does): set it on the struct.
-  ((DM_Swarm *)sw_->data)->migrate_type = DMSWARM_MIGRATE_BASIC;
+  // the cell DM (petsc_swarm_compat.hpp: the private header PETSc 3.18 needs for it).
+  PetscCall(compat::swarm_set_basic_migration(sw_));
   n_local_       = 0;
   force_rebuild_ = true;
   PetscFunctionReturn(0);
