@@ -24,10 +24,7 @@ static PetscErrorCode run()
   PetscCall(PetscOptionsHasHelp(nullptr, &help_only));
   // Skip what a scene doesn't need: a dry run builds no fluid objects, a fluid-only run no swarm.
   tumbler::fluid::FluidParams fp;
-  // with grains in it the wall rows are closed to the projection by default: the whole-box
-  // projection lets the pressure next to the wall drift, and grains there read it (docs/known-problems.md)
-  fp.ib_closed_projection = r.particles != "none";
-  if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius()));
+  if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius(), r.particles != "none"));
   fp.enabled = r.fluid != "none";
   tumbler::coupling::CouplingParams cp;
   if ((r.fluid != "none" && r.particles != "none") || help_only) PetscCall(tumbler::coupling::coupling_params_from_options(&cp));

@@ -29,7 +29,7 @@ const char *advection_name(Advection a)
   return "?";
 }
 
-PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
+PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max, bool with_grains)
 {
   using options::help;
   using options::Range;
@@ -38,6 +38,7 @@ PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max)
   PetscCall(PetscStrncpy(adv, advection_name(p->advection), sizeof adv));
   PetscCall(PetscStrncpy(caps, p->end_caps == EndCaps::slip ? "slip" : "noslip", sizeof caps));
   p->d_p_max = d_p_max;
+  if (with_grains) p->ib_closed_projection = true; // the default with grains (the header says why)
   char visc[32], ibp[32];
   PetscCall(PetscStrncpy(ibp, p->ib_closed_projection ? "closed" : "whole", sizeof ibp));
   PetscCall(PetscStrncpy(visc, p->viscous_implicit ? "implicit" : "explicit", sizeof visc));

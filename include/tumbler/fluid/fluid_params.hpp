@@ -59,8 +59,11 @@ struct FluidParams {
 
 /// @brief Reads every -fluid_* option (one PetscOptionsBegin block; -help shows units and ranges).
 /// @param d_p_max diameter of the largest species [m]: the default cell is 2 d_p_max.
+/// @param with_grains true for a submerged drum: the wall rows are then closed to the projection
+/// by default (-fluid_ib_projection closed: with the whole-box projection the pressure next to the
+/// wall drifts and grains there read it, docs/known-problems.md); the fluid alone keeps whole.
 /// Range errors name the option, the value and the allowed range.
-PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max);
+PetscErrorCode fluid_params_from_options(FluidParams *p, double d_p_max, bool with_grains = false);
 
 /// Name of an advection scheme as used by -fluid_advection.
 const char *advection_name(Advection a);
