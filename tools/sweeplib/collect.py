@@ -78,9 +78,11 @@ def analyze_window(study, p, window_start, t_rev, setup):
     start is not the point's (the drum frame and the visible layer need the drum's R, W and omega)."""
     run = os.path.join(study.point_dir(p), "run")
     snaps = sorted(glob.glob(os.path.join(run, "particles_*.h5")))
+    out, folder = os.path.join(study.point_dir(p), "vortices.json"), os.path.join(study.point_dir(p), "window")
+    if not snaps and os.path.isfile(out) and os.path.isfile(os.path.join(folder, "velocity_all.csv")):
+        return out, folder  # a finished point brought over without its snapshots: its window's report stands
     if not snaps or not os.path.isfile(study.analyze):
         return None
-    out, folder = os.path.join(study.point_dir(p), "vortices.json"), os.path.join(study.point_dir(p), "window")
     inp = setup["inputs"]
     drum = {"radius": float(inp["drum_radius"]), "length": float(inp["drum_length"]), "rpm": float(inp["drum_rpm"])}
     t0 = window_start * t_rev
