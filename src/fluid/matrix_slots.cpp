@@ -16,14 +16,6 @@ PetscInt find_in_row(const PetscInt *ia, const PetscInt *ja, PetscInt r, PetscIn
 
 } // namespace
 
-void MatrixSlots::reset()
-{
-  ready_ = false;
-  rows_.clear();
-  cols_.clear();
-  slot_.clear();
-}
-
 PetscErrorCode MatrixSlots::build(Mat A)
 {
   PetscFunctionBeginUser;

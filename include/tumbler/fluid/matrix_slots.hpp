@@ -4,7 +4,8 @@
 /// The fluid's two operators keep their nonzero pattern for the whole run (the cell types do not change);
 /// only their values follow eps and the drag, every CFD step. Assembling them through
 /// MatSetValuesStencil costs an index conversion and a search of the row per entry, more than the
-/// values themselves: on the paper drum (38 x 38 x 8 cells) it was about a fifth of the momentum stage.
+/// values themselves: on the paper drum (38 x 38 x 8 cells) this with two smaller leaks (a face's wall
+/// test and a row's position computed where nothing used them) was a fifth of the momentum stage.
 /// MatrixSlots remembers, from one assembly through MatSetValuesStencil, where each entry landed in the
 /// matrix's value arrays (the diagonal and off-diagonal blocks of an MPIAIJ matrix, or the one SeqAIJ
 /// block); later assemblies that write the same entries in the same order add the values there
@@ -35,7 +36,6 @@ public:
   PetscErrorCode begin();
   void           add(PetscScalar v) { (slot_[next_] >= 0 ? vd_[slot_[next_]] : vo_[-1 - slot_[next_]]) += v, ++next_; }
   PetscErrorCode end(Mat A);
-  void           reset();
 
 private:
   bool                    ready_ = false;
