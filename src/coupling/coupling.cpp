@@ -435,6 +435,13 @@ PetscErrorCode Coupling::deposit()
   // window was built) stops the pass, every rank then finds the box its grains touch, rebuilds and
   // deposits again.
   for (PetscInt i = 0; i < n; ++i) grain_volume_local += sphere_volume(s.radius[i]);
+  // grain i's volume stencil at its position and its reaction stencil where it read u_f (the exchange is exact)
+  auto stencils = [&](PetscInt i, Stencil *sv, Stencil *si) {
+    stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], sv);
+    stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, si);
+    remap(sv, remap_vf_ij_);
+    remap(si, remap_ij_);
+  };
   for (int attempt = 0;; ++attempt) {
     const PetscInt m = window_.size();
     wv_.assign((size_t)m, 0.0);
@@ -443,10 +450,7 @@ PetscErrorCode Coupling::deposit()
     int     miss = !window_.built();
     Stencil sv, si;
     for (PetscInt i = 0; i < n && !miss; ++i) {
-      stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
-      stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si); // where the grain read u_f: the exchange is exact
-      remap(&sv, remap_vf_ij_);
-      remap(&si, remap_ij_);
+      stencils(i, &sv, &si);
       if (!in_window(sv) || !in_window(si)) {
         miss = 1;
         break;
@@ -472,10 +476,7 @@ PetscErrorCode Coupling::deposit()
     PetscCheck(attempt == 0, comm_, PETSC_ERR_PLIB, "coupling window rebuilt but still missed cells");
     std::vector<PetscInt> bbox{PETSC_MAX_INT, PETSC_MAX_INT, PETSC_MAX_INT, -1, -1, -1};
     for (PetscInt i = 0; i < n; ++i) {
-      stencil_voidfrac(p_.voidfrac, grid_, s.x + 3 * i, s.radius[i], &sv);
-      stencil_interpolation(p_.interpolation, grid_, e.xf + 3 * i, &si);
-      remap(&sv, remap_vf_ij_);
-      remap(&si, remap_ij_);
+      stencils(i, &sv, &si);
       grow_box(sv, &bbox);
       grow_box(si, &bbox);
     }

@@ -81,21 +81,10 @@ PetscErrorCode FluidSolver::assemble_momentum()
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
   // after the first assembly the values go straight to their places in the matrix (MatrixSlots)
-  const bool fast = mslots_.ready();
-  if (fast) PetscCall(mslots_.begin());
-  else PetscCall(MatZeroEntries(Am_));
-  auto emit = [&](const MatStencil &row, PetscInt nc, const MatStencil *cols, const PetscScalar *vals) -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    if (fast)
-      for (PetscInt a = 0; a < nc; ++a) mslots_.add(vals[a]);
-    else {
-      mslots_.record(row, nc, cols);
-      PetscCall(MatSetValuesStencil(Am_, 1, &row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
-    }
-    PetscFunctionReturn(0);
-  };
+  PetscCall(mslots_.begin(Am_));
   const double         rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt;
-  const GhostedStrides ss  = ghosted_strides(da_s_);
+  GhostedStrides       ss;
+  PetscCall(ghosted_strides(da_s_, &ss));
   const PetscScalar   *ea  = &eps[ss.gs[2]][ss.gs[1]][ss.gs[0]];
   const PetscInt       est[3] = {ss.sx, ss.sy, ss.sz};
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -134,7 +123,7 @@ PetscErrorCode FluidSolver::assemble_momentum()
             nc          = 1;
             if (!p_.viscous_implicit) {
               vals[0] = diag; // explicit viscosity: only the mass and the drag are implicit
-              PetscCall(emit(row, nc, cols, vals));
+              PetscCall(mslots_.set(Am_, row, nc, cols, vals, ADD_VALUES));
               continue;
             }
             for (auto &nb : nbs) {
@@ -156,16 +145,11 @@ PetscErrorCode FluidSolver::assemble_momentum()
             }
             vals[0] = diag;
           }
-          PetscCall(emit(row, nc, cols, vals));
+          PetscCall(mslots_.set(Am_, row, nc, cols, vals, ADD_VALUES)); // ADD: a column may appear twice
         }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
-  if (fast) PetscCall(mslots_.end(Am_));
-  else {
-    PetscCall(MatAssemblyBegin(Am_, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(Am_, MAT_FINAL_ASSEMBLY));
-    PetscCall(mslots_.build(Am_));
-  }
+  PetscCall(mslots_.end(Am_));
   PetscCall(KSPSetOperators(kspm_, Am_, Am_));
   momentum_dirty_ = false;
   PetscFunctionReturn(0);
@@ -186,7 +170,9 @@ PetscErrorCode FluidSolver::momentum_rhs(double t, double omega, Vec b)
   const double rho = p_.density, dt = p_.dt, bib = p_.ib_stiffness * rho / dt, mu = p_.viscosity;
   // The fluid rows read some forty neighbours each: through flat arrays with fixed strides rather
   // than the DMDA's nested pointers (three dependent loads per value), the same values.
-  const GhostedStrides sv = ghosted_strides(da_v_), ss = ghosted_strides(da_s_);
+  GhostedStrides sv, ss;
+  PetscCall(ghosted_strides(da_v_, &sv));
+  PetscCall(ghosted_strides(da_s_, &ss));
   const PetscScalar   *ua = &u[sv.gs[2]][sv.gs[1]][sv.gs[0]][0], *ea = &eps[ss.gs[2]][ss.gs[1]][ss.gs[0]];
   const PetscInt       est[3] = {ss.sx, ss.sy, ss.sz};
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)

@@ -16,9 +16,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
   const PetscScalar ***eps, ****bface;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
-  const bool fast = pslots_.ready(); // after the first assembly: in place (MatrixSlots)
-  if (fast) PetscCall(pslots_.begin());
-  else PetscCall(MatZeroEntries(Ap_));
+  PetscCall(pslots_.begin(Ap_)); // after the first assembly: in place (MatrixSlots)
   const double V = h_[0] * h_[1] * h_[2];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
@@ -44,21 +42,11 @@ PetscErrorCode FluidSolver::assemble_pressure()
           }
         cols[0] = row;
         vals[0] = nc == 1 ? 1.0 : diag; // a cell the wall rows cut off: phi = 0 there
-        if (fast)
-          for (PetscInt a = 0; a < nc; ++a) pslots_.add(vals[a]);
-        else {
-          pslots_.record(row, nc, cols);
-          PetscCall(MatSetValuesStencil(Ap_, 1, &row, nc, cols, vals, INSERT_VALUES));
-        }
+        PetscCall(pslots_.set(Ap_, row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
   PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
-  if (fast) PetscCall(pslots_.end(Ap_));
-  else {
-    PetscCall(MatAssemblyBegin(Ap_, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(Ap_, MAT_FINAL_ASSEMBLY));
-    PetscCall(pslots_.build(Ap_));
-  }
+  PetscCall(pslots_.end(Ap_));
   PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
   pressure_dirty_ = false;
   PetscFunctionReturn(0);

@@ -83,16 +83,16 @@ struct GhostedStrides {
   PetscInt off(PetscInt di, PetscInt dj, PetscInt dk) const { return dk * sz + dj * sy + di * sx; }
 };
 
-inline GhostedStrides ghosted_strides(DM da)
+inline PetscErrorCode ghosted_strides(DM da, GhostedStrides *g)
 {
-  GhostedStrides g;
-  PetscInt       gm[3], dof;
-  DMDAGetGhostCorners(da, &g.gs[0], &g.gs[1], &g.gs[2], &gm[0], &gm[1], &gm[2]);
-  DMDAGetInfo(da, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, &dof, nullptr, nullptr, nullptr, nullptr, nullptr);
-  g.sx = dof;
-  g.sy = dof * gm[0];
-  g.sz = dof * gm[0] * gm[1];
-  return g;
+  PetscFunctionBeginUser;
+  PetscInt gm[3], dof;
+  PetscCall(DMDAGetGhostCorners(da, &g->gs[0], &g->gs[1], &g->gs[2], &gm[0], &gm[1], &gm[2]));
+  PetscCall(DMDAGetInfo(da, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, &dof, nullptr, nullptr, nullptr, nullptr, nullptr));
+  g->sx = dof;
+  g->sy = dof * gm[0];
+  g->sz = dof * gm[0] * gm[1];
+  PetscFunctionReturn(0);
 }
 
 /// How a viscous neighbour enters a fluid row.

@@ -16,6 +16,17 @@ PetscInt find_in_row(const PetscInt *ia, const PetscInt *ja, PetscInt r, PetscIn
 
 } // namespace
 
+PetscErrorCode MatrixSlots::record(Mat A, const MatStencil &row, PetscInt n, const MatStencil *cols, const PetscScalar *vals, InsertMode mode)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt a = 0; a < n; ++a) {
+    rows_.push_back(row);
+    cols_.push_back(cols[a]);
+  }
+  PetscCall(MatSetValuesStencil(A, 1, &row, n, cols, vals, mode));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode MatrixSlots::build(Mat A)
 {
   PetscFunctionBeginUser;
@@ -97,9 +108,15 @@ PetscErrorCode MatrixSlots::build(Mat A)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MatrixSlots::begin()
+PetscErrorCode MatrixSlots::begin(Mat A)
 {
   PetscFunctionBeginUser;
+  if (!ready_) {
+    rows_.clear();
+    cols_.clear();
+    PetscCall(MatZeroEntries(A));
+    PetscFunctionReturn(0);
+  }
   PetscCall(MatSeqAIJGetArray(Ad_, &vd_));
   std::fill(vd_, vd_ + nzd_, 0.0);
   if (Ao_) {
@@ -113,6 +130,12 @@ PetscErrorCode MatrixSlots::begin()
 PetscErrorCode MatrixSlots::end(Mat A)
 {
   PetscFunctionBeginUser;
+  if (!ready_) {
+    PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(build(A));
+    PetscFunctionReturn(0);
+  }
   PetscCheck(next_ == slot_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "MatrixSlots: %zu entries written, %zu recorded", next_, slot_.size());
   PetscCall(MatSeqAIJRestoreArray(Ad_, &vd_));
   if (Ao_) PetscCall(MatSeqAIJRestoreArray(Ao_, &vo_));

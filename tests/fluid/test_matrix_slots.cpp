@@ -33,8 +33,7 @@ PetscErrorCode assemble(DM da, Mat A, MatrixSlots *slots, double seed)
   PetscInt xs, ys, zs, xm, ym, zm, N[3];
   PetscCall(DMDAGetCorners(da, &xs, &ys, &zs, &xm, &ym, &zm));
   PetscCall(DMDAGetInfo(da, nullptr, &N[0], &N[1], &N[2], nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
-  const bool fast = slots && slots->ready();
-  if (fast) PetscCall(slots->begin());
+  if (slots) PetscCall(slots->begin(A));
   else PetscCall(MatZeroEntries(A));
   for (PetscInt k = zs; k < zs + zm; ++k)
     for (PetscInt j = ys; j < ys + ym; ++j)
@@ -54,18 +53,13 @@ PetscErrorCode assemble(DM da, Mat A, MatrixSlots *slots, double seed)
             }
           cols[n] = row, vals[n] = val(n), ++n;                       // the diagonal again: added to the first
           cols[n] = {k, j, i, (c + 1) % 3}, vals[n] = val(n), ++n;    // another component of the point
-          if (fast)
-            for (PetscInt a = 0; a < n; ++a) slots->add(vals[a]);
-          else {
-            if (slots) slots->record(row, n, cols);
-            PetscCall(MatSetValuesStencil(A, 1, &row, n, cols, vals, ADD_VALUES));
-          }
+          if (slots) PetscCall(slots->set(A, row, n, cols, vals, ADD_VALUES));
+          else PetscCall(MatSetValuesStencil(A, 1, &row, n, cols, vals, ADD_VALUES));
         }
-  if (fast) PetscCall(slots->end(A));
+  if (slots) PetscCall(slots->end(A));
   else {
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-    if (slots) PetscCall(slots->build(A));
   }
   PetscFunctionReturn(0);
 }
@@ -148,14 +142,18 @@ TEST_CASE("an entry outside the matrix's pattern is refused when the slots are b
   REQUIRE(make_da(&da) == 0);
   REQUIRE(DMCreateMatrix(da, &A) == 0);
   REQUIRE(assemble(da, A, nullptr, 1.0) == 0);
-  // record an entry the star stencil has no room for (a diagonal neighbour), as if it had been assembled
+  // an entry the star stencil has no room for (a diagonal neighbour): PETSc drops it (new nonzeros
+  // ignored), and building the slots at the assembly's end finds no place for it
+  REQUIRE(MatSetOption(A, MAT_NEW_NONZERO_LOCATIONS, PETSC_FALSE) == 0);
   PetscInt xs, ys, zs;
   REQUIRE(DMDAGetCorners(da, &xs, &ys, &zs, nullptr, nullptr, nullptr) == 0);
-  MatrixSlots slots;
-  MatStencil  row = {zs, ys, xs, 0}, col = {zs + 1, ys + 1, xs, 0};
-  slots.record(row, 1, &col);
+  MatrixSlots       slots;
+  const MatStencil  row = {zs, ys, xs, 0}, col = {zs + 1, ys + 1, xs, 0};
+  const PetscScalar v   = 1.0;
+  REQUIRE(slots.begin(A) == 0);
+  REQUIRE(slots.set(A, row, 1, &col, &v, ADD_VALUES) == 0);
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
-  const PetscErrorCode err = slots.build(A);
+  const PetscErrorCode err = slots.end(A);
   PetscPopErrorHandler();
   CHECK(err != 0);
   CHECK(!slots.ready());

@@ -19,25 +19,27 @@
 
 namespace tumbler::fluid {
 
+/// One assembly of A: begin(A), then set() for every row, in the same order each time, then end(A).
+/// The first assembly goes through MatSetValuesStencil (with @p mode) and records where its entries
+/// land; every later one adds the values at those places. INSERT_VALUES is for rows whose columns do
+/// not repeat (in place, every value is added to a zeroed entry).
 class MatrixSlots {
 public:
-  bool ready() const { return ready_; }
-  /// Recording: the entries of the next MatSetValuesStencil assembly of the matrix, in order.
-  void record(const MatStencil &row, PetscInt n, const MatStencil *cols)
+  bool           ready() const { return ready_; }
+  PetscErrorCode begin(Mat A);
+  PetscErrorCode set(Mat A, const MatStencil &row, PetscInt n, const MatStencil *cols, const PetscScalar *vals, InsertMode mode)
   {
-    for (PetscInt a = 0; a < n; ++a) {
-      rows_.push_back(row);
-      cols_.push_back(cols[a]);
-    }
+    if (!ready_) return record(A, row, n, cols, vals, mode);
+    for (PetscInt a = 0; a < n; ++a) add(vals[a]); // the hot path: no error stack per row
+    return 0;
   }
-  /// After that assembly (MatAssemblyEnd): every recorded entry's place in the value arrays.
-  PetscErrorCode build(Mat A);
-  /// In place: zero the values, then add() every entry in the recorded order, then end().
-  PetscErrorCode begin();
-  void           add(PetscScalar v) { (slot_[next_] >= 0 ? vd_[slot_[next_]] : vo_[-1 - slot_[next_]]) += v, ++next_; }
   PetscErrorCode end(Mat A);
 
 private:
+  PetscErrorCode record(Mat A, const MatStencil &row, PetscInt n, const MatStencil *cols, const PetscScalar *vals, InsertMode mode);
+  PetscErrorCode build(Mat A); ///< after the first assembly: every recorded entry's place in the value arrays
+  void           add(PetscScalar v) { (slot_[next_] >= 0 ? vd_[slot_[next_]] : vo_[-1 - slot_[next_]]) += v, ++next_; }
+
   bool                    ready_ = false;
   std::vector<MatStencil> rows_, cols_; // while recording
   std::vector<PetscInt>   slot_;        // >= 0: index into the diagonal block's values; < 0: -1 - index into the off-diagonal block's
