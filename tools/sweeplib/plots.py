@@ -6,7 +6,7 @@
     fig3b.png  contact ratios z_hh, z_ll, z_hl against D (Fig. 3b)
     fig4a.png  the number of vortices N over omega and D (Fig. 4a)
     fig4b.png  vortex areas over pi d^2 / 4 against omega per D (Fig. 4b)
-    point_<label>.png  per point with a section: the steady section coloured by species with the
+    point_<label>.png  per point with a section and a time series in runs/: the steady section coloured by species with the
                named vortex cores drawn (circles of their area), and M_visible(t) of every packing
                of that label (this table's runs/ and those of sibling tables: the paper's Fig. 1b/2b)
     fig5_stokes.png  M_visible and N against the local Stokes number St of the flowing layer
@@ -264,16 +264,7 @@ def plot_all(table, out_dir, analyze=None):
         for ax, (r, path) in zip(axs.flat, secs):
             with open(path) as f:
                 g = list(csv.DictReader(f))
-            # marker area [pt^2] from the grain diameter: the panel spans ~2.2 R over ~0.8 of 3 in
-            R = max([math.hypot(float(x["x"]), float(x["y"])) + float(x["radius"]) for x in g] + [1e-9])
-            for sp, colour in ((0, "tab:red"), (1, "tab:blue")):
-                sel = [x for x in g if int(x["species"]) == sp]
-                ax.scatter([float(x["x"]) for x in sel], [float(x["y"]) for x in sel], s=[(2 * float(x["radius"]) / (2.2 * R) * 3 * 72 * 0.8) ** 2 for x in sel],
-                           c=colour, linewidths=0)
-            ax.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.5))
-            ax.set_xlim(-1.1 * R, 1.1 * R)
-            ax.set_ylim(-1.1 * R, 1.1 * R)
-            ax.set_aspect("equal")
+            draw_section(ax, g, 3.0)
             ax.set_title(f"D = {r['D']:.3g}, {r['rpm']:g} rpm\nM = {r['M_visible']:.2f}, N = {r['N']:.0f}" if r["N"] == r["N"] else
                          f"D = {r['D']:.3g}, {r['rpm']:g} rpm\nM = {r['M_visible']:.2f}", fontsize=8)
         fig.tight_layout()
@@ -282,6 +273,21 @@ def plot_all(table, out_dir, analyze=None):
         made.append("gallery.png")
         made += point_figures(secs, os.path.dirname(os.path.abspath(table)), out_dir)
     return made
+
+
+def draw_section(ax, grains, inches):
+    """A section's grains (rows of x, y, species, radius) coloured by species, seen through the front
+    end cap, in the drum's outline, on a square panel of @p inches."""
+    # marker area [pt^2] from the grain diameter: the panel spans ~2.2 R over ~0.8 of its width
+    R = max([math.hypot(float(x["x"]), float(x["y"])) + float(x["radius"]) for x in grains] + [1e-9])
+    for sp, colour in ((0, "tab:red"), (1, "tab:blue")):
+        sel = [x for x in grains if int(x["species"]) == sp]
+        ax.scatter([float(x["x"]) for x in sel], [float(x["y"]) for x in sel], s=[(2 * float(x["radius"]) / (2.2 * R) * inches * 72 * 0.8) ** 2 for x in sel],
+                   c=colour, linewidths=0)
+    ax.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.5))
+    ax.set_xlim(-1.1 * R, 1.1 * R)
+    ax.set_ylim(-1.1 * R, 1.1 * R)
+    ax.set_aspect("equal")
 
 
 def _series(path):
@@ -295,6 +301,11 @@ def point_figures(secs, table_dir, out_dir):
     """point_<label>.png per point with a section (see the module's docstring)."""
     made = []
     for r, path in secs:
+        # M(t) of every packing of this label: this table's and its sibling tables' runs/; a point
+        # without a time series there has only its section, which the gallery shows
+        runs = sorted(glob.glob(os.path.join(os.path.dirname(table_dir), "*", "runs", f"*_{r['label']}_timeseries*.csv")))
+        if not runs:
+            continue
         with open(path) as f:
             g = list(csv.DictReader(f))
         vpath = os.path.join(table_dir, "vortices", os.path.basename(path)[:-4] + ".json")
@@ -303,11 +314,7 @@ def point_figures(secs, table_dir, out_dir):
             with open(vpath) as f:
                 cores = json.load(f).get("cores", [])
         fig, (a0, a1) = plt.subplots(1, 2, figsize=(10, 4.5))
-        R = max([math.hypot(float(x["x"]), float(x["y"])) + float(x["radius"]) for x in g] + [1e-9])
-        for sp, colour in ((0, "tab:red"), (1, "tab:blue")):
-            sel = [x for x in g if int(x["species"]) == sp]
-            a0.scatter([float(x["x"]) for x in sel], [float(x["y"]) for x in sel], s=[(2 * float(x["radius"]) / (2.2 * R) * 4.5 * 72 * 0.8) ** 2 for x in sel],
-                       c=colour, linewidths=0, label=f"species {sp}")
+        draw_section(a0, g, 4.5)
         for c in cores:
             if c.get("x") is None:
                 continue
@@ -316,13 +323,7 @@ def point_figures(secs, table_dir, out_dir):
             a0.add_patch(plt.Circle((float(c["x"]), float(c["y"])), rad, fill=False, lw=1.5 if named else 0.7, ls="-" if named else ":", color="k"))
             if named:
                 a0.annotate(c["name"], (float(c["x"]), float(c["y"])), fontsize=9, ha="center", va="center", weight="bold")
-        a0.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.5))
-        a0.set_xlim(-1.1 * R, 1.1 * R)
-        a0.set_ylim(-1.1 * R, 1.1 * R)
-        a0.set_aspect("equal")
         a0.set_title(f"{r['label']}: D = {r['D']:.3g}, {r['rpm']:g} rpm, M = {r['M_visible']:.3f}, N = {r['N']:.0f}" if r["N"] == r["N"] else f"{r['label']}", fontsize=9)
-        # M(t) of every packing of this label: this table's and its sibling tables' runs/
-        runs = sorted(glob.glob(os.path.join(os.path.dirname(table_dir), "*", "runs", f"*_{r['label']}_timeseries*.csv")))
         for rp in runs:
             ser = _series(rp)
             if ser:
@@ -331,8 +332,7 @@ def point_figures(secs, table_dir, out_dir):
         a1.axhline(0.29, color="gray", ls="--", lw=1)
         a1.set_xlabel("revolutions")
         a1.set_ylabel("M (visible layer)")
-        if runs:
-            a1.legend(fontsize=7)
+        a1.legend(fontsize=7)
         fig.tight_layout()
         name = f"point_{r['label']}.png"
         fig.savefig(os.path.join(out_dir, name), dpi=110)
