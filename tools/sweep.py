@@ -79,7 +79,7 @@ def main(argv=None):
             st.points = [p]
             st.check_points(1)  # also refuses to continue a point whose set-up changed since it started
             rec = st.run_point(p, log=lambda m: print(m, flush=True))
-            return 0 if rec["status"] in ("steady", "max_revolutions") else 1
+            return 0 if rec["status"] in runner.FINISHED else 1
         elif a.command == "status":
             done, running, left, eta, lines = st.status()
             print("\n".join(lines))

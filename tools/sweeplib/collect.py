@@ -24,7 +24,7 @@ import subprocess
 import tempfile
 
 from . import steady, stokes
-from .runner import read_timeseries
+from .runner import FINISHED, read_timeseries
 
 COLUMNS = ["index", "label", "status", "rho_h", "rho_l", "rho_f", "mu_f", "rpm", "D", "Re_g", "revolutions", "window_start", "M_visible", "M_visible_std",
            "M_visible_drift", "M_3d", "M_3d_std", "z_hh", "z_ll", "z_hl", "N", "areas", "A_V1", "A_V2", "A_V3", "wall_seconds", "ranks", "grains",
@@ -130,7 +130,7 @@ def collect(study, with_window=True):
     rows = []
     for p in study.points:
         rec = study.record(p)
-        if rec["status"] not in ("steady", "max_revolutions"):
+        if rec["status"] not in FINISHED:
             continue
         setup = study.setup_summary(p)
         par = point_parameters(setup)
@@ -187,7 +187,7 @@ def export_sections(study, out_dir):
     os.makedirs(dest, exist_ok=True)
     n = 0
     for p in study.points:
-        if study.record(p)["status"] not in ("steady", "max_revolutions"):
+        if study.record(p)["status"] not in FINISHED:
             continue
         snaps = sorted(glob.glob(os.path.join(study.point_dir(p), "run", "particles_*.h5")))
         if not snaps or not os.path.isfile(study.analyze):
@@ -227,7 +227,7 @@ def export_vortices(study, dest):
     (tumbler-analyze, drum frame, visible layer) with their names, for the point's picture."""
     for p in study.points:
         rep = os.path.join(study.point_dir(p), "vortices.json")
-        if study.record(p)["status"] not in ("steady", "max_revolutions") or not os.path.isfile(rep):
+        if study.record(p)["status"] not in FINISHED or not os.path.isfile(rep):
             continue
         with open(rep) as f:
             r = json.load(f)
@@ -247,7 +247,7 @@ def export_timeseries(study, out_dir):
         if status == "new" or not os.path.isfile(src):
             continue
         os.makedirs(dest, exist_ok=True)
-        done = status in ("steady", "max_revolutions")
+        done = status in FINISHED
         name = f"{p.index:03d}_{p.label}_timeseries{'' if done else '_in_progress'}.csv"
         shutil.copyfile(src, os.path.join(dest, name))
         other = os.path.join(dest, f"{p.index:03d}_{p.label}_timeseries{'_in_progress' if done else ''}.csv")

@@ -23,6 +23,9 @@ from . import steady
 from .sweepfile import SweepError
 
 
+# A point's status once it runs no more: steady, or stopped at max_revolutions.
+FINISHED = ("steady", "max_revolutions")
+
 # Inputs of the set-up summary that change how fast the solves converge, not what they converge to
 # (the pressure solve keeps its tolerance at any preconditioner lag): a point may continue across them.
 SOLVER_ONLY = ("fluid_pressure_pc_lag",)
@@ -181,7 +184,7 @@ class Study:
         d = self.point_dir(p)
         rundir = os.path.join(d, "run")
         rec = self.record(p)
-        if rec["status"] in ("steady", "max_revolutions"):
+        if rec["status"] in FINISHED:
             return rec
         lock = os.path.join(d, "running")
         os.makedirs(d, exist_ok=True)
@@ -286,7 +289,7 @@ class Study:
             revs = rec.get("revolutions", 0.0)
             if rec.get("wall_seconds", 0) > 0 and revs > 0:
                 per_rev.append(rec["wall_seconds"] / revs)
-            if st in ("steady", "max_revolutions"):
+            if st in FINISHED:
                 done += 1
             else:
                 running += st == "running"
