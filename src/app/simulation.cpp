@@ -296,7 +296,7 @@ PetscErrorCode Simulation::write_summary()
       list("wall_friction", o.wall_friction);
       list("wall_rolling_friction", o.wall_rolling);
     }
-    j.field("contact_normal_type", p_.normal_name).field("contact_rolling_type", p_.rolling_name);
+    j.field("contact_rolling_type", p_.rolling_name);
     j.field("contact_damping_calibration", p_.damping_discrete ? "discrete" : "continuous").field("contact_calibration_speed", p_.calibration_speed);
     j.field("dem_dt", p_.dt).field("dem_skin", p_.skin).field("settle_time", r_.settle_time).field("t_end", r_.t_end);
     j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid);

@@ -67,11 +67,16 @@ bool contact_block_select(const std::string &isa)
   return false;
 }
 
-template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt) { chosen()->kernels->f[Cdt][Made](blk, dt); }
+template <class Rolling, bool Made> void contact_block(ContactBlock &blk, double dt)
+{
+  static_assert(rolling_index<Rolling>() >= 0, "a rolling model of TUMBLER_ROLLING_MODELS");
+  chosen()->kernels->f[rolling_index<Rolling>()][Made](blk, dt);
+}
 
-template void contact_block<true, false>(ContactBlock &, double);
-template void contact_block<false, false>(ContactBlock &, double);
-template void contact_block<true, true>(ContactBlock &, double);
-template void contact_block<false, true>(ContactBlock &, double);
+#define TUMBLER_X(name, type, text)                             \
+  template void contact_block<type, false>(ContactBlock &, double); \
+  template void contact_block<type, true>(ContactBlock &, double);
+TUMBLER_ROLLING_MODELS(TUMBLER_X)
+#undef TUMBLER_X
 
 } // namespace tumbler::dem

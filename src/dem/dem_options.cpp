@@ -68,7 +68,7 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   std::string           roll_s = options::format_list(std::vector<double>{p->material.rolling});
   PetscReal             wall_e = 0, wall_nu = 0;
   PetscBool             wall_e_set = PETSC_FALSE, wall_nu_set = PETSC_FALSE;
-  std::string           normal = p->normal_name, rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
+  std::string           rolling = p->rolling_name, calib = p->damping_discrete ? "discrete" : "continuous";
   std::string           decomposition = p->decomposition_name;
   std::string           simd          = p->simd;
   std::string           isas          = "auto"; // -dem_simd's choices
@@ -96,8 +96,6 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(read_list("-wall_restitution", "restitution against the wall: one value, or one per species (default: the species' pair with itself)", "-", &wrest_s));
   PetscCall(read_list("-wall_friction", "sliding friction against the wall: one value, or one per species", "-", &wfric_s));
   PetscCall(read_list("-wall_rolling_friction", "rolling friction against the wall: one value, or one per species", "-", &wroll_s));
-  PetscCall(PetscOptionsString("-contact_normal_type", ("normal contact model: " + normal_models().names()).c_str(), "", normal.c_str(), buf, sizeof buf, &set));
-  if (set) normal = buf;
   PetscCall(PetscOptionsString("-contact_rolling_type", ("rolling resistance model: " + rolling_models().names()).c_str(), "", rolling.c_str(), buf, sizeof buf, &set));
   if (set) rolling = buf;
   PetscCall(PetscOptionsString("-contact_damping_calibration", "alpha(e) of the resolved impact (continuous) or of this run's step at -contact_calibration_speed (discrete)", "", calib.c_str(), buf, sizeof buf, &set));
@@ -167,13 +165,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
   p->damping_discrete = calib == "discrete";
   PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));
-  const NormalModel  *nm;
   const RollingModel *rm;
-  PetscCall(normal_models().find("-contact_normal_type", normal, &nm));
   PetscCall(rolling_models().find("-contact_rolling_type", rolling, &rm));
-  p->normal       = *nm;
   p->rolling      = *rm;
-  p->normal_name  = normal;
   p->rolling_name = rolling;
   const DecompositionType *dt;
   PetscCall(decomposition_types().find("-dem_decomposition", decomposition, &dt));

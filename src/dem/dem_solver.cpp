@@ -189,7 +189,7 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
   ContactBlock &blk = block_;
   blk.n             = 0;
   const auto flush  = [&] {
-    contact_block<std::is_same_v<Rolling, RollingCdt>, !Mono>(blk, p_.dt);
+    contact_block<Rolling, !Mono>(blk, p_.dt);
     for (int l = 0; l < blk.n; ++l) {
       const int a = blk.a[l], b = blk.b[l];
       store3(H + 3 * blk.pair[l], {blk.hx[l], blk.hy[l], blk.hz[l]});
@@ -263,9 +263,14 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
 
 void DemSolver::compute_forces(SwarmView &s, double omega)
 {
-  const bool cdt = p_.rolling == RollingModel::cdt;
-  if (mono_sized_) cdt ? forces<RollingCdt, true>(s, omega) : forces<RollingNone, true>(s, omega);
-  else cdt ? forces<RollingCdt, false>(s, omega) : forces<RollingNone, false>(s, omega);
+  switch (p_.rolling) { // the contact loop compiled for each model of the list (contact_rolling.hpp)
+#define TUMBLER_X(name, type, text)                                      \
+  case RollingModel::name:                                               \
+    mono_sized_ ? forces<type, true>(s, omega) : forces<type, false>(s, omega); \
+    break;
+    TUMBLER_ROLLING_MODELS(TUMBLER_X)
+#undef TUMBLER_X
+  }
 }
 
 PetscErrorCode DemSolver::initialize()

@@ -22,7 +22,6 @@ expect "-species_density: species 1 has density -5" -species_density 7803,-5
 expect "-species_diameter: species 0 has diameter 0" -species_diameter 0,0.002
 expect "-species_count: species 1 has count -3" -species_count 10,-3
 expect "more than random close packing" -species_count 100000,100000
-expect "valid choices: hertz" -contact_normal_type hooke
 expect "valid choices: cdt, none" -contact_rolling_type epsd
 expect "-contact_restitution = 1.5" -contact_restitution 1.5
 expect "either -t_end or -revolutions" -t_end 1 -revolutions 2

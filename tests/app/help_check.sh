@@ -9,7 +9,7 @@ with_unit="-drum_radius -drum_length -drum_rpm -gravity -t_end -settle_time -spe
   -contact_young -contact_restitution -contact_friction -contact_rolling_friction -dem_dt -dem_skin
   -checkpoint_interval -monitor_interval -output_snapshot_interval -lacey_cell -lacey_layer -fluid_density
   -fluid_viscosity -fluid_cell -fluid_dt"
-plain="-output_dir -revolutions -species_count -contact_poisson -contact_normal_type -contact_rolling_type -seed
+plain="-output_dir -revolutions -species_count -contact_poisson -contact_rolling_type -seed
   -particles_init -particles_final_csv -restart -lacey_min_count -fluid -particles"
 for o in $with_unit; do
   if grep -qE -- "^  $o <[^>]*>: .*\[[^]]+\]" <<<"$h"; then pass=$((pass+1)); else echo "FAIL: $o not listed with a default and a unit"; fail=$((fail+1)); fi

@@ -14,12 +14,10 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <type_traits>
 
 using tumbler::dem::ContactBlock;
 using tumbler::dem::PairConst;
 using tumbler::dem::RollingCdt;
-using tumbler::dem::RollingNone;
 using tumbler::dem::Vec3;
 
 namespace {
@@ -102,9 +100,8 @@ std::vector<Case> make_cases(int count, std::uint64_t seed)
 double scale_of(Vec3 a) { return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}); }
 
 /// Made: the block makes the constants from the masses and the law, as for grains not of their species' size.
-template <bool Cdt, bool Made> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped, int *capped = nullptr, int *sticking = nullptr)
+template <class Rolling, bool Made> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped, int *capped = nullptr, int *sticking = nullptr)
 {
-  using Rolling = std::conditional_t<Cdt, RollingCdt, RollingNone>;
 #ifdef __FMA__
   const double rel = 1e-12;
 #else
@@ -129,7 +126,7 @@ template <bool Cdt, bool Made> void check_block(const std::vector<Case> &cases, 
         blk->set_motion(l, k.va - k.vb, k.wa, k.wb, k.ma, k.mb, k.law, h);
       }
     }
-    tumbler::dem::contact_block<Cdt, Made>(*blk, dt);
+    tumbler::dem::contact_block<Rolling, Made>(*blk, dt);
     for (int l = 0; l < blk->n; ++l) {
       const Case &k = cases[blk->pair[l]];
       Vec3        f, ta, tb, h;
@@ -148,6 +145,17 @@ template <bool Cdt, bool Made> void check_block(const std::vector<Case> &cases, 
   }
 }
 
+// every model of the rolling list (contact_rolling.hpp), each checked lane by lane, so that a new
+// model is covered without an edit here
+template <bool Made> void check_every_model(const std::vector<Case> &cases, double dt)
+{
+  int sliding = 0, clamped = 0;
+#define CHECK_ONE_MODEL(name, type, text) check_block<tumbler::dem::type, Made>(cases, dt, &sliding, &clamped);
+  TUMBLER_ROLLING_MODELS(CHECK_ONE_MODEL)
+#undef CHECK_ONE_MODEL
+  CHECK(sliding > 0);
+}
+
 } // namespace
 
 TEST_CASE("the block kernel gives the pair-by-pair contact's bits, lane by lane", "[dem][contact]")
@@ -156,8 +164,8 @@ TEST_CASE("the block kernel gives the pair-by-pair contact's bits, lane by lane"
   const double dt    = 5e-5;
   FOR_EACH_ISA({
     int sliding = 0, clamped = 0, capped = 0, sticking = 0;
-    check_block<true, false>(cases, dt, &sliding, &clamped, &capped, &sticking);
-    check_block<false, false>(cases, dt, &sliding, &clamped);
+    check_block<RollingCdt, false>(cases, dt, &sliding, &clamped, &capped, &sticking);
+    check_every_model<false>(cases, dt);
     INFO("sliding " << sliding << ", sticking " << sticking << ", clamped " << clamped << ", rolling capped " << capped);
     // every branch was taken: cases slide and stick, an eighth separate fast, and in an eighth the
     // rolling torque is held to the cap that stops the rolling within a step
@@ -173,8 +181,8 @@ TEST_CASE("the block makes a pair's constants from masses and law as grain_pair_
   const auto cases = make_cases(2000, 99); // radii 0.8-1.2 mm: every pair of its own size
   FOR_EACH_ISA({
     int sliding = 0, clamped = 0, capped = 0;
-    check_block<true, true>(cases, 5e-5, &sliding, &clamped, &capped);
-    check_block<false, true>(cases, 5e-5, &sliding, &clamped);
+    check_block<RollingCdt, true>(cases, 5e-5, &sliding, &clamped, &capped);
+    check_every_model<true>(cases, 5e-5);
     INFO("sliding " << sliding << ", clamped " << clamped << ", rolling capped " << capped);
     CHECK(sliding > 100);
     CHECK(clamped > 100);
@@ -187,7 +195,7 @@ TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone
   const auto cases = make_cases(ContactBlock::capacity + 5, 7);
   FOR_EACH_ISA({
     int sliding = 0, clamped = 0;
-    check_block<true, false>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
+    check_block<RollingCdt, false>(cases, 5e-5, &sliding, &clamped); // one full block, then 5 lanes
     auto blk = std::make_unique<ContactBlock>();
     for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
     blk->n = 0;
@@ -197,7 +205,7 @@ TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone
       const double h[3] = {k.h.x, k.h.y, k.h.z};
       blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
     }
-    tumbler::dem::contact_block<true, false>(*blk, 5e-5);
+    tumbler::dem::contact_block<RollingCdt, false>(*blk, 5e-5);
     for (int l = 0; l < 5; ++l) CHECK(blk->fx[l] != -7.0);
     for (int l = 5; l < ContactBlock::capacity; ++l) {
       CHECK(blk->fx[l] == -7.0);

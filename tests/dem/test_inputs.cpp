@@ -108,10 +108,8 @@ TEST_CASE("more grains than random close packing of the drum are rejected", "[un
 
 TEST_CASE("unknown contact model names are rejected with the list of valid names", "[unit][dem]")
 {
-  const std::string normals  = tumbler::dem::normal_models().names();
   const std::string rollings = tumbler::dem::rolling_models().names();
   CHECK(rollings == "cdt, none");
-  expect_rejected({{"-contact_normal_type", "hooke"}}, false, {"-contact_normal_type", "'hooke'", normals});
   expect_rejected({{"-contact_rolling_type", "epsd"}}, false, {"-contact_rolling_type", "'epsd'", rollings});
   // the valid names are accepted
   PetscErrorCode rc = 1;

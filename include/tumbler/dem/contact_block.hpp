@@ -5,11 +5,11 @@
 /// The contact loop gathers the pairs found touching into a block (positions' difference,
 /// radii, velocities, spins, stretch and the pair's constants, one array per component),
 /// evaluates the block with contact_block(), then adds the forces and torques to the grains in
-/// the pairs' order. Each lane computes exactly what contact() (contact_kernel.hpp) and the
-/// loop around it compute for one pair, the same expressions in the same order, with the
-/// branches on the force clamp, the stretch rotation, the Coulomb cap and the rolling cap made
-/// selects: the results are the same bits (test_contact_block checks every field against
-/// contact() over random contacts that exercise each branch). A block is about 11 kB, so it stays
+/// the pairs' order. Each lane is the loop's geometry for one pair followed by a call of the
+/// contact law, contact() of contact_kernel.hpp, the one the wall loop runs too (its branches are
+/// selects, so one form serves the vector loop and the scalar one): the results are the same bits
+/// as the pair-by-pair path (test_contact_block checks every field over random contacts that
+/// exercise each branch, for every rolling model and instruction set). A block is about 11 kB, so it stays
 /// in the first-level cache between the gather, the kernel and the scatter.
 #pragma once
 #include "tumbler/dem/contact_kernel.hpp"
@@ -78,9 +78,9 @@ private:
 };
 
 /// Evaluates lanes [0, blk.n) of the block (every lane in contact: d2 < (ra + rb)^2, d2 > 0), DEM step dt;
-/// Cdt: the `cdt` rolling resistance, otherwise none; Made: the lanes carry masses and laws
-/// (set_motion's second form), the constants are made per lane, otherwise they are given.
-template <bool Cdt, bool Made> void contact_block(ContactBlock &blk, double dt);
+/// Rolling: a model of TUMBLER_ROLLING_MODELS (contact_rolling.hpp); Made: the lanes carry masses and
+/// laws (set_motion's second form), the constants are made per lane, otherwise they are given.
+template <class Rolling, bool Made> void contact_block(ContactBlock &blk, double dt);
 
 /// The instruction sets contact_block() can run with on this processor, widest first: in a
 /// portable x86-64 build "x86-64-v4" (AVX-512) and "x86-64-v3" (AVX2) where the processor has

@@ -7,8 +7,7 @@
 /// w_rel = w_i - w_partner. Returns the force on i; the partner gets the opposite.
 #pragma once
 #include "tumbler/dem/contact_normal_hertz.hpp"
-#include "tumbler/dem/contact_rolling_cdt.hpp"
-#include "tumbler/dem/contact_rolling_none.hpp"
+#include "tumbler/dem/contact_rolling.hpp"
 #include "tumbler/dem/contact_tangential_mindlin.hpp"
 #include "tumbler/dem/vec3.hpp"
 
@@ -68,18 +67,33 @@ inline PairConst grain_pair_const(const ContactLaw &law, double ra, double ma, d
 /// The constants of a grain (radius r, mass m) against a wall of Hertz radius r_star.
 inline PairConst wall_pair_const(const ContactLaw &law, double r_star, double r, double m) { return pair_const(law, r_star, m, 0.4 * m * r * r); }
 
-/// One contact of overlap delta > 0 along n (from the partner to i).
+/// The contact law: one contact of overlap delta > 0 along n (from the partner to i), in scalars,
+/// the one place the composition is written. The grain-pair block kernel calls it in its vector
+/// loop (contact_block_lanes.hpp: GCC vectorises it there only with scalar arguments and
+/// results, not through Vec3 or a returned aggregate), the wall loop and the tests through the
+/// Vec3 form below. v: the contact point's velocity relative to the partner; u = w_i - w_partner;
+/// h: the tangential stretch (in and out). Out: the normal force fn >= 0, the tangential force
+/// ft and the rolling torque m on i.
+template <class Rolling>
+[[gnu::always_inline]] inline void contact(const PairConst &c, double delta, double nx, double ny, double nz, double vx, double vy, double vz, double ux,
+                                           double uy, double uz, double &hx, double &hy, double &hz, double &fn, double &ftx, double &fty, double &ftz,
+                                           double &mx, double &my, double &mz)
+{
+  const double vn  = vx * nx + vy * ny + vz * nz;
+  const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
+  const double s = std::sqrt(delta), q = std::sqrt(s); // delta^1/2, delta^1/4
+  fn = HertzNormal::force(delta, s, q, vn, c.kn, c.cn);
+  MindlinTangential::force(c.kt1 * s, c.ct * q, c.mu_s, fn, nx, ny, nz, vtx, vty, vtz, c.dt, hx, hy, hz, ftx, fty, ftz);
+  Rolling::torque(c.mu_r, c.r_star, fn, nx, ny, nz, ux, uy, uz, c.i_star, c.dt, mx, my, mz);
+}
+
+/// The same contact with vectors (the wall loop, the tests): the stretch in stretch[3].
 template <class Rolling> inline ContactResult contact(const PairConst &c, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double *stretch)
 {
   ContactResult out;
-  const double  vn = dot(v_rel, n);
-  const Vec3    vt = v_rel - vn * n;
-  const double  s  = std::sqrt(delta), q = std::sqrt(s); // delta^1/2, delta^1/4
-  const double  fn = c.kn * delta * s - c.cn * q * vn;
-  out.fn           = fn > 0.0 ? fn : 0.0;
-  out.ft           = MindlinTangential::force_k(c.kt1 * s, c.ct * q, c.mu_s, out.fn, n, vt, c.dt, stretch);
-  out.force        = out.fn * n + out.ft;
-  out.rolling      = Rolling::torque(c.mu_r, c.r_star, out.fn, n, w_rel, c.i_star, c.dt);
+  contact<Rolling>(c, delta, n.x, n.y, n.z, v_rel.x, v_rel.y, v_rel.z, w_rel.x, w_rel.y, w_rel.z, stretch[0], stretch[1], stretch[2], out.fn,
+                   out.ft.x, out.ft.y, out.ft.z, out.rolling.x, out.rolling.y, out.rolling.z);
+  out.force = out.fn * n + out.ft;
   return out;
 }
 

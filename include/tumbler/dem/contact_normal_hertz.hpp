@@ -22,8 +22,13 @@ struct HertzNormal {
   /// Normal force magnitude (>= 0) for overlap delta > 0 and normal approach speed vn (< 0 approaching).
   static double force(double delta, double vn, double k, double alpha_sqrt_mk)
   {
-    const double s  = std::sqrt(delta);
-    const double q  = std::sqrt(s); // delta^{1/4}
+    const double s = std::sqrt(delta);
+    return force(delta, s, std::sqrt(s), vn, k, alpha_sqrt_mk);
+  }
+  /// The same with the powers s = delta^{1/2} and q = delta^{1/4} given (the contact law has
+  /// them for the tangential spring too). The one place the normal law is written.
+  static double force(double delta, double s, double q, double vn, double k, double alpha_sqrt_mk)
+  {
     const double fn = k * delta * s - alpha_sqrt_mk * q * vn;
     return fn > 0.0 ? fn : 0.0;
   }

@@ -29,24 +29,38 @@ struct MindlinTangential {
   /// and the powers of delta it computed for the normal force).
   static Vec3 force_k(double kt, double etat, double mu_s, double fn, Vec3 n, Vec3 vt, double dt, double *xi)
   {
-    Vec3         s   = load3(xi);
-    const double s2  = dot(s, s);
-    if (s2 > 0.0) { // rotate the stored stretch into the current tangent plane
-      Vec3         sp  = s - dot(s, n) * n;
-      const double sp2 = dot(sp, sp);
-      s                = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
-    }
-    s                 = s + dt * vt;
-    Vec3         ft   = -1.0 * (kt * s + etat * vt);
-    const double f2   = dot(ft, ft);
-    const double fmax = mu_s * fn;
-    if (f2 > fmax * fmax) {
-      const double f = std::sqrt(f2);
-      ft             = (fmax / f) * ft;
-      s              = (-1.0 / kt) * ft; // the spring alone carries the sliding force
-    }
-    store3(xi, s);
+    Vec3 ft;
+    force(kt, etat, mu_s, fn, n.x, n.y, n.z, vt.x, vt.y, vt.z, dt, xi[0], xi[1], xi[2], ft.x, ft.y, ft.z);
     return ft;
+  }
+  /// The law itself, in scalars (the one place it is written): the block kernel calls it in its
+  /// vector loop, which GCC does not vectorise through Vec3 aggregates, and force_k() wraps it.
+  /// Every branch is a select with its untaken side computed on a safe operand, so that one
+  /// form serves both. h: the stretch (in and out); ft: the force on grain i (out).
+  [[gnu::always_inline]] static inline void force(double kt, double etat, double mu_s, double fn, double nx, double ny, double nz, double vtx,
+                                                  double vty, double vtz, double dt, double &hx, double &hy, double &hz, double &ftx,
+                                                  double &fty, double &ftz)
+  {
+    // the stored stretch rotated into the current tangent plane, its length kept
+    const double h2   = hx * hx + hy * hy + hz * hz;
+    const double hn   = hx * nx + hy * ny + hz * nz;
+    const double px = hx - hn * nx, py = hy - hn * ny, pz = hz - hn * nz;
+    const double p2   = px * px + py * py + pz * pz;
+    const double rot  = std::sqrt(h2 / (p2 > 0.0 ? p2 : 1.0));
+    const bool   turn = h2 > 0.0;
+    double       sx = turn ? (p2 > 0.0 ? rot * px : 0.0) : hx;
+    double       sy = turn ? (p2 > 0.0 ? rot * py : 0.0) : hy;
+    double       sz = turn ? (p2 > 0.0 ? rot * pz : 0.0) : hz;
+    sx = sx + dt * vtx, sy = sy + dt * vty, sz = sz + dt * vtz;
+    double       fx = -1.0 * (kt * sx + etat * vtx), fy = -1.0 * (kt * sy + etat * vty), fz = -1.0 * (kt * sz + etat * vtz);
+    const double f2    = fx * fx + fy * fy + fz * fz;
+    const double fmax  = mu_s * fn;
+    const bool   slide = f2 > fmax * fmax;
+    const double cap   = fmax / (slide ? std::sqrt(f2) : 1.0);
+    fx = slide ? cap * fx : fx, fy = slide ? cap * fy : fy, fz = slide ? cap * fz : fz;
+    const double back = -1.0 / kt; // the spring alone carries the sliding force
+    hx = slide ? back * fx : sx, hy = slide ? back * fy : sy, hz = slide ? back * fz : sz;
+    ftx = fx, fty = fy, ftz = fz;
   }
 };
 

@@ -1,7 +1,6 @@
 /// @file
 /// @brief Parameters of the DEM: species, contact material and models, stepping.
 #pragma once
-#include "tumbler/dem/contact_normal.hpp"
 #include "tumbler/dem/contact_rolling.hpp"
 #include "tumbler/dem/decomposition.hpp"
 #include "tumbler/dem/material.hpp"
@@ -24,9 +23,8 @@ struct DemParams {
   std::vector<Species> species;
   Material             material;  ///< -contact_*: every species, pair and the wall unless overridden
   MaterialOverrides    overrides; ///< -species_young, per-pair -contact_* lists, -wall_*
-  NormalModel          normal  = NormalModel::hertz;
-  RollingModel         rolling = RollingModel::cdt;
-  std::string          normal_name = "hertz", rolling_name = "cdt";
+  RollingModel         rolling      = RollingModel::cdt; ///< -contact_rolling_type (the law itself is Hertz-Mindlin: contact_kernel.hpp)
+  std::string          rolling_name = "cdt";
   /// continuous: alpha(e) of the resolved impact (dt-independent); discrete: alpha that makes
   /// this run's integrator return e for the stiffest pair at calibration_speed
   bool                 damping_discrete  = false;
