@@ -2,18 +2,17 @@
 # Every bad input stops before any work with a message that names the option (and the range).
 # Args: tumbler-executable
 set -uo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1
 src=$(cd "$(dirname "$0")/../.." && pwd)
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
-pass=0 fail=0
+scratch
 expect() { # expected-text option...
   local want=$1; shift
   if "$exe" -output_dir "$d/out" "$@" > "$d/log" 2>&1; then
-    echo "FAIL: '$*' was accepted"; fail=$((fail+1)); return
+    bad "'$*' was accepted"; return
   fi
-  if grep -q -- "$want" "$d/log"; then pass=$((pass+1)); else echo "FAIL: '$*' did not say '$want':"; grep -m3 "ERROR" "$d/log"; fail=$((fail+1)); fi
-  if [ -e "$d/out/timeseries.csv" ]; then echo "FAIL: '$*' wrote outputs before failing"; fail=$((fail+1)); fi
+  if grep -q -- "$want" "$d/log"; then ok; else echo "FAIL: '$*' did not say '$want':"; grep -m3 "ERROR" "$d/log"; fail=$((fail + 1)); fi
+  if [ -e "$d/out/timeseries.csv" ]; then bad "'$*' wrote outputs before failing"; fi
 }
 expect "-drum_radius = -1. m is out of range: allowed (0, inf]" -drum_radius -1
 expect "-dem_dt = 0.001 s is too large" -dem_dt 1e-3
@@ -65,12 +64,12 @@ expect "-coupling_added_mass_coefficient = -0.5 - is out of range: allowed \[0, 
 # twice the wall speed, 0.0785 m/s, and accepts the step)
 expect "-dem_dt = 5e-05 s is too large: the Hertz collision time of the stiffest pair (species 0 - species 0) at the largest expected impact speed 1.72 m/s" -options_file "$src/cases/paper_dry_steel_pom.opts" -species_density 1000,1001 -species_count 100,100 -dem_dt 5e-5 -settle_time 0 -t_end 0
 if "$exe" -options_file "$src/cases/paper_water_pom_glass.opts" -species_density 1000,1001 -species_count 100,100 -dem_dt 5e-5 -settle_time 0 -t_end 0 -output_dir "$d/neutral" > "$d/neutral.log" 2>&1 &&
-  grep -q "at 0.0785 m/s (twice the wall speed)" "$d/neutral.log"; then pass=$((pass+1)); else echo "FAIL: grains of the liquid's density in water: the step check did not take the wall speed:"; grep -m2 "DEM step\|error" "$d/neutral.log"; fail=$((fail+1)); fi
+  grep -q "at 0.0785 m/s (twice the wall speed)" "$d/neutral.log"; then ok; else echo "FAIL: grains of the liquid's density in water: the step check did not take the wall speed:"; grep -m2 "DEM step\|error" "$d/neutral.log"; fail=$((fail + 1)); fi
 # restarts from a checkpoint that does not fit: written without a model this run uses, damaged, cut short
-"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -output_dir "$d/ck" > "$d/ck.log" 2>&1 || { echo "FAIL: the run writing a checkpoint"; tail -5 "$d/ck.log"; fail=$((fail+1)); }
+"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -output_dir "$d/ck" > "$d/ck.log" 2>&1 || { echo "FAIL: the run writing a checkpoint"; tail -5 "$d/ck.log"; fail=$((fail + 1)); }
 ck=$d/ck/checkpoint.h5
 expect "the checkpoint was written with -fluid navier_stokes -coupling_added_mass false (per-grain fields: cpl_drag_impulse, cpl_drag_kdt, cpl_eps, cpl_fixed_force, cpl_fluid_velocity, cpl_frozen_at); this run has -fluid navier_stokes -coupling_added_mass true" "${fl[@]}" -t_end 0.02 -restart "$ck" -coupling_added_mass true
-"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -coupling_added_mass true -output_dir "$d/ckam" > "$d/ckam.log" 2>&1 || { echo "FAIL: the run writing a checkpoint with added mass"; tail -5 "$d/ckam.log"; fail=$((fail+1)); }
+"$exe" "${fl[@]}" -settle_time 0.01 -t_end 0.01 -checkpoint_interval 0.01 -output_snapshot_interval 0 -coupling_added_mass true -output_dir "$d/ckam" > "$d/ckam.log" 2>&1 || { echo "FAIL: the run writing a checkpoint with added mass"; tail -5 "$d/ckam.log"; fail=$((fail + 1)); }
 expect "the checkpoint was written with -fluid navier_stokes -coupling_added_mass true" "${fl[@]}" -t_end 0.02 -restart "$d/ckam/checkpoint.h5" -coupling_added_mass false
 size=$(stat -c %s "$ck")
 cp "$ck" "$d/flipped.h5"
@@ -84,9 +83,8 @@ expect "damaged" "${fl[@]}" -t_end 0.02 -restart "$d/short.h5"
 "$exe" -output_dir "$d/out" -drum_radius -1 > "$d/log" 2>&1
 rc=$?
 if [ "$rc" -eq 2 ] && [ "$(wc -l < "$d/log")" -le 4 ] && ! grep -q "PETSC ERROR\|Configure options" "$d/log"; then
-  pass=$((pass+1))
+  ok
 else
-  echo "FAIL: an input error printed $(wc -l < "$d/log") lines with exit status $rc:"; head -5 "$d/log"; fail=$((fail+1))
+  echo "FAIL: an input error printed $(wc -l < "$d/log") lines with exit status $rc:"; head -5 "$d/log"; fail=$((fail + 1))
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -8,12 +8,11 @@
 # the others; the run says so once and ends normally, in seconds (checked last).
 # Args: tumbler-executable mpiexec [mpiexec flags...]
 set -uo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1
 shift
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
-pass=0 fail=0
+scratch
 expect() { # ranks expected-text option...
   local n=$1 want=$2
   shift 2
@@ -22,17 +21,17 @@ expect() { # ranks expected-text option...
   timeout 60 "${mpi[@]}" -n "$n" "$exe" -output_dir "$d/out" -progress_interval 1e9 "$@" > "$d/log" 2>&1
   local rc=$? took=$((SECONDS - t0)) said
   said=$(grep -c "input error" "$d/log")
-  if [ "$rc" -ne 2 ]; then echo "FAIL: $n ranks, '$*': exit status $rc, expected 2"; fail=$((fail + 1)); return; fi
+  if [ "$rc" -ne 2 ]; then bad "$n ranks, '$*': exit status $rc, expected 2"; return; fi
   if [ "$said" -ne 1 ] || ! grep -q -- "input error: .*$want" "$d/log"; then
     echo "FAIL: $n ranks, '$*': $said input-error lines, expected one saying '$want':"; grep -v "^-\|^ *$" "$d/log" | head -5; fail=$((fail + 1)); return
   fi
-  if grep -q "PETSC ERROR" "$d/log"; then echo "FAIL: $n ranks, '$*': PETSc's error report printed"; fail=$((fail + 1)); return; fi
+  if grep -q "PETSC ERROR" "$d/log"; then bad "$n ranks, '$*': PETSc's error report printed"; return; fi
   # every rank fails the same check at once: none waits out the 5 s meeting in finish() (measured
   # against the first case, an option check every rank makes, so that a slow start does not count)
   [ -n "${base:-}" ] || base=$took
-  if [ "$took" -ge $((base + 4)) ]; then echo "FAIL: $n ranks, '$*': took $took s, the option check $base s (a rank waited for the others)"; fail=$((fail + 1)); return; fi
+  if [ "$took" -ge $((base + 4)) ]; then bad "$n ranks, '$*': took $took s, the option check $base s (a rank waited for the others)"; return; fi
   echo "$n ranks, $*: exit 2 after ${took} s: $(grep -o 'input error: .*' "$d/log" | cut -c1-110)"
-  pass=$((pass + 1))
+  ok
 }
 small=(-drum_radius 0.006 -drum_length 0.01 -species_count 20,20 -t_end 0.01)
 expect 2 "-drum_radius = -1. m is out of range" -drum_radius -1
@@ -48,9 +47,8 @@ timeout 120 "${mpi[@]}" -n 3 "$exe" -output_dir "$d/few" -progress_interval 1e9 
 rc=$? took=$((SECONDS - t0))
 notes=$(grep -c "2 grains on 3 ranks: 1 of the ranks hold no grain" "$d/few.log")
 if [ "$rc" -eq 0 ] && [ "$notes" -eq 1 ]; then
-  echo "3 ranks, 2 grains: exit 0 after ${took} s, said once: $(grep -o 'note: .*' "$d/few.log")"; pass=$((pass + 1))
+  echo "3 ranks, 2 grains: exit 0 after ${took} s, said once: $(grep -o 'note: .*' "$d/few.log")"; ok
 else
   echo "FAIL: 3 ranks, 2 grains: exit $rc after $took s, $notes notes:"; grep -v "^ *$" "$d/few.log" | head -5; fail=$((fail + 1))
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

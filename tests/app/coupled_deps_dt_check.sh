@@ -21,9 +21,9 @@
 # 1 % during settling), so the option is not ignored.
 # Args: tumbler-executable source-dir python3
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 src=$2 py=$3
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 for v in true false; do
   "$exe" -options_file "$src/cases/demo_submerged_drum.opts" -settle_time 0.2 -t_end 0.3 -monitor_interval 0.01 -output_snapshot_interval 0 \
     -checkpoint_interval 0 -progress_interval 1e9 -fluid_deps_dt $v -output_dir "$d/$v" > "$d/$v.log" 2>&1 || { cat "$d/$v.log"; echo "FAIL: run with -fluid_deps_dt $v"; exit 1; }

@@ -12,9 +12,9 @@
 #     the band's defect was spread over the liquid and the residual did not move with the tolerance).
 # Args: tumbler-executable python3
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 py=$2
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 printf 'id,species,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,0,0.001,0.01,0.03,0.02,0,0,0,0,0,0\n' > "$d/one.csv"
 run() { # name options...
   local n=$1

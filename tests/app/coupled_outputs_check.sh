@@ -3,9 +3,9 @@
 # collection whose every step holds a particle grid and a fluid grid at the same time, every HDF5
 # file it names on disk. Args: tumbler-executable python3
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 py=${2:-python3}
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 "$exe" -species_count 150,150 -drum_radius 0.02 -drum_length 0.008 -settle_time 0.02 -t_end 0.02 -output_snapshot_interval 0.01 -monitor_interval 0.01 \
        -fluid navier_stokes -fluid_cell 0.004 -output_dir "$d/o" -options_left 0 > "$d/log"
 "$py" - "$d/o" <<'PY'

@@ -24,10 +24,10 @@
 # contact or drag force times dt^2 / m (>= 1e-9 m in one step), above the bound within a few steps.
 # Args: tumbler-executable source-dir python3 mpiexec [mpiexec flags...]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 src=$2 py=$3; shift 3
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 o=(-options_file "$src/cases/demo_submerged_drum.opts" -monitor_interval 0.001 -output_snapshot_interval 0 -progress_interval 1e9 -options_left 0)
 # the inserted grains, once, so that every run starts from the same file
 "$exe" "${o[@]}" -settle_time 0 -t_end 0 -output_dir "$d/i" -particles_final_csv "$d/init.csv" > "$d/i.log"

@@ -4,11 +4,10 @@
 # of the CFD step), so the grains' accumulated drag and frozen fluid fields must come back too.
 # Args: tumbler-executable ranks mpiexec [mpiexec flags...]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 ranks=$2; shift 2
-run=("$exe")
-[ "$ranks" -gt 1 ] && run=("$@" -n "$ranks" "$exe")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+launcher "$exe" "$ranks" "$@"
+scratch
 o=(-species_count 200,200 -drum_radius 0.02 -drum_length 0.008 -drum_rpm 30 -settle_time 0.0301 -checkpoint_interval 0.0301 -monitor_interval 0.0301
    -output_snapshot_interval 0 -fluid navier_stokes -fluid_cell 0.004 -fluid_dt 1e-3 -drag_type gidaspow_cfdem -options_left 0)
 # once as the defaults have it, once with the pressure preconditioner built every 7th CFD step:

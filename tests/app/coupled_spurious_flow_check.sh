@@ -16,9 +16,9 @@
 #     check is known to catch it.
 # Args: tumbler-executable source-dir python3
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 src=$2 py=$3
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 run() { # name options...
   local n=$1
   shift

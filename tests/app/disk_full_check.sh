@@ -11,16 +11,15 @@
 # longer straddle it fails here with the sizes, instead of testing nothing.
 # Args: tumbler-executable [mpiexec flags...]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1
 shift
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 # 24,000 grains: checkpoints of 5.4 MB and more (about 230 B per grain and 32 B per spring end),
 # snapshots of 2.2 MB: the checkpoint passes the limit, the snapshot does not
 o=(-species_count 12000,12000 -drum_radius 0.05 -drum_length 0.06 -settle_time 0.02 -checkpoint_interval 0.01 -monitor_interval 0.005
    -output_snapshot_interval 0.01 -progress_interval 1e9)
-fail=0
 "$exe" "${o[@]}" -t_end 0.01 -output_dir "$d/a" > "$d/a.log" 2>&1
 cp "$d/a/checkpoint.h5" "$d/start.h5"
 ckpt_kb=$(( $(stat -c %s "$d/a/checkpoint.h5") / 1024 ))
@@ -43,9 +42,9 @@ check_limited() { # label command... : run under the limit, expect the output er
   if ! grep -q "output error: .*checkpoint.h5.*file-size limit" "$d/$label.log"; then
     echo "FAIL: $label: no output error naming the checkpoint and the limit (exit $rc):"; grep -v "Configure options" "$d/$label.log" | tail -5; fail=1
   fi
-  [ "$rc" -ne 0 ] || { echo "FAIL: $label: exit status 0 after a failed write"; fail=1; }
-  cmp -s "$d/start.h5" "$d/a/checkpoint.h5" || { echo "FAIL: $label: the checkpoint it started from changed"; fail=1; }
-  if ls -a "$d/a" | grep -q '\.tmp$'; then echo "FAIL: $label: a temporary file was left behind"; fail=1; fi
+  [ "$rc" -ne 0 ] || { bad "$label: exit status 0 after a failed write"; }
+  cmp -s "$d/start.h5" "$d/a/checkpoint.h5" || { bad "$label: the checkpoint it started from changed"; }
+  if ls -a "$d/a" | grep -q '\.tmp$'; then bad "$label: a temporary file was left behind"; fi
   echo "$label: $(grep -o 'output error: .*' "$d/$label.log" | head -1) (exit $rc)"
 }
 check_limited np1 "$exe" "${o[@]}" -t_end 0.03 -output_dir "$d/a" -restart "$d/a/checkpoint.h5"
@@ -55,6 +54,5 @@ fi
 # the intact checkpoint restarts and ends where the run left alone ends
 "$exe" "${o[@]}" -t_end 0.03 -output_dir "$d/a" -restart "$d/a/checkpoint.h5" -particles_final_csv "$d/a.csv" > "$d/resume.log" 2>&1 ||
   { echo "FAIL: the checkpoint left by the failed run does not restart:"; tail -3 "$d/resume.log"; fail=1; }
-cmp -s "$d/a.csv" "$d/whole.csv" || { echo "FAIL: the restarted run does not end bit for bit where the run left alone ends"; fail=1; }
-[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: refused before writing, checkpoint intact, restart exact"
-exit "$fail"
+cmp -s "$d/a.csv" "$d/whole.csv" || { bad "the restarted run does not end bit for bit where the run left alone ends"; }
+finish_one "refused before writing, checkpoint intact, restart exact"

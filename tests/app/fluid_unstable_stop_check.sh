@@ -14,21 +14,20 @@
 #     line naming the solve, t, the solver, the reason and the iterations.
 # Args: tumbler-executable source-dir [mpiexec [flags...]]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 src=$2
 shift 2
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 base=(-options_file "$src/cases/reduced_study_base.opts" -output_snapshot_interval 0 -progress_interval 1e9)
 "$exe" "${base[@]}" -settle_time 1.0 -t_end 0 -checkpoint_interval 0 -output_dir "$d/bed" -particles_final_csv "$d/bed.csv" > "$d/bed.log" 2>&1
 o=("${base[@]}" -particles_init "$d/bed.csv" -settle_time 0 -species_density 2363,1382 -fluid_viscosity 3e-2 -drum_rpm 60 -fluid_dt 8e-3 -t_end 0.3
    -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -coupling_max_cfd_dt_over_relaxation 1e9 -monitor_interval 0.008 -checkpoint_interval 0.04)
-fail=0
 stop() { # log: sets $line to its one 'unstable run' line; fails the test otherwise (not in a subshell)
   local n
   n=$(grep -c "unstable run" "$1" || true)
-  [ "$n" -eq 1 ] || { echo "FAIL: $1: $n lines saying 'unstable run', expected 1"; fail=1; }
-  if grep -q "PETSC ERROR" "$1"; then echo "FAIL: $1: PETSc's error report printed"; fail=1; fi
+  [ "$n" -eq 1 ] || { bad "$1: $n lines saying 'unstable run', expected 1"; }
+  if grep -q "PETSC ERROR" "$1"; then bad "$1: PETSc's error report printed"; fi
   line=$(grep "unstable run" "$1" | head -1 | sed 's/^.*unstable run/unstable run/')
 }
 set +e
@@ -39,7 +38,7 @@ stop "$d/run.log"
 first=$line
 echo "1 rank: $line"
 echo "$line" | grep -Eq "the fluid step ending at t = [0-9.e-]+ s reached CFL \|u\| dt / h = [0-9.e+-]+ > 1: u_[xyz] = [0-9.e+-]+ m/s on the face at \([0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+\) m \(-fluid_dt = 0.008 s\)" ||
-  { echo "FAIL: the line does not name the CFL, the component, the speed, the face and t"; fail=1; }
+  { bad "the line does not name the CFL, the component, the speed, the face and t"; }
 t_stop=$(echo "$first" | sed -E 's/.*ending at t = ([0-9.e-]+) s.*/\1/')
 python3 - "$d/run/timeseries.csv" "$t_stop" <<'PY' || fail=1
 import csv, math, sys
@@ -57,7 +56,7 @@ set -e
 [ "$rc" -eq 2 ] || { echo "FAIL: restarted from the checkpoint, the run exited with status $rc, expected 2 (the same stop)"; tail -5 "$d/restart.log"; fail=1; }
 stop "$d/restart.log"
 [ "$line" = "$first" ] && echo "restarted from its checkpoint: the same stop, the same line" ||
-  { echo "FAIL: restarted from the checkpoint, the stop differs: $line"; fail=1; }
+  { bad "restarted from the checkpoint, the stop differs: $line"; }
 if [ "${#mpi[@]}" -gt 0 ]; then
   set +e
   "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/run2" > "$d/run2.log" 2>&1; rc=$?
@@ -75,6 +74,5 @@ set -e
 stop "$d/ksp.log"
 echo "pressure solve: $line"
 echo "$line" | grep -Eq "the fluid pressure solve of the step ending at t = [0-9.e-]+ s \(KSP prefix pressure_, [a-z]+ \+ [a-z]+\) diverged: DIVERGED_ITS after 1 iterations" ||
-  { echo "FAIL: the line does not name the solve, t, the solver, the reason and the iterations"; fail=1; }
-[ "$fail" -eq 0 ] && echo "passed: the fluid's unstable stops say what, where and when; the checkpoint restarts to the same stop"
-exit "$fail"
+  { bad "the line does not name the solve, t, the solver, the reason and the iterations"; }
+finish_one "the fluid's unstable stops say what, where and when; the checkpoint restarts to the same stop"

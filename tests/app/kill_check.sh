@@ -8,10 +8,10 @@
 #     many as the run left alone wrote, with no temporary file left behind.
 # Args: tumbler-executable tumbler-analyze-executable [seed]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 analyze=$2
 RANDOM=${3:-20261218}
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 o=(-species_count 300,300 -drum_radius 0.02 -drum_length 0.008 -settle_time 0.05 -t_end 2.0 -checkpoint_interval 0.01 -monitor_interval 0.005
    -output_snapshot_interval 0.02 -progress_interval 1e9)
 t0=$(date +%s.%N)
@@ -37,16 +37,14 @@ for attempt in $(seq 1 60); do
   break
 done
 [ -f "$d/b.csv" ] || { echo "FAIL: the killed run never finished in 60 attempts"; exit 1; }
-fail=0
-[ "$kills" -ge 3 ] || { echo "FAIL: only $kills kills: the run ended too soon to test anything"; fail=1; }
-cmp -s "$d/a.csv" "$d/b.csv" || { echo "FAIL: the final state after $kills kills differs from the uninterrupted run's"; fail=1; }
+[ "$kills" -ge 3 ] || { bad "only $kills kills: the run ended too soon to test anything"; }
+cmp -s "$d/a.csv" "$d/b.csv" || { bad "the final state after $kills kills differs from the uninterrupted run's"; }
 if ! diff <(cut -d, -f1-12 "$d/a/timeseries.csv") <(cut -d, -f1-12 "$d/b/timeseries.csv") > "$d/ts.diff"; then
   echo "FAIL: the time series differ:"; head -5 "$d/ts.diff"; fail=1
 fi
 na=$(ls "$d/a"/particles_*.h5 | wc -l) nb=$(ls "$d/b"/particles_*.h5 | wc -l)
-[ "$na" -eq "$nb" ] || { echo "FAIL: $nb snapshots after the kills, $na without"; fail=1; }
+[ "$na" -eq "$nb" ] || { bad "$nb snapshots after the kills, $na without"; }
 left=$(find "$d/b" -name '.*' -type f | wc -l)
-[ "$left" -eq 0 ] || { echo "FAIL: $left temporary files left behind"; fail=1; }
+[ "$left" -eq 0 ] || { bad "$left temporary files left behind"; }
 "$analyze" -o "$d/report.json" "$d/b"/particles_*.h5 > "$d/analyze.log" 2>&1 || { echo "FAIL: tumbler-analyze cannot read the snapshot series:"; tail -3 "$d/analyze.log"; fail=1; }
-[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: $kills kills, restarts reach the uninterrupted state bit for bit, $nb snapshots readable"
-exit "$fail"
+finish_one "$kills kills, restarts reach the uninterrupted state bit for bit, $nb snapshots readable"

@@ -7,11 +7,11 @@
 #     run left alone ends.
 # Args: tumbler-executable mpiexec [mpiexec flags...]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1
 shift
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 o=(-species_count 400,400 -drum_radius 0.025 -drum_length 0.008 -settle_time 0.05 -t_end 1.0 -checkpoint_interval 0.02 -monitor_interval 0.01
    -output_snapshot_interval 0.1 -progress_interval 1e9)
 "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/a" -particles_final_csv "$d/a.csv" > "$d/a.log" 2>&1
@@ -23,7 +23,6 @@ for _ in $(seq 1 300); do
   sleep 0.1
 done
 victim=$(pgrep -f -- "-output_dir $d/b" | while read -r p; do [ "$(cat /proc/"$p"/comm 2>/dev/null)" = tumbler ] && echo "$p"; done | tail -1)
-fail=0
 [ -n "$victim" ] || { echo "FAIL: no tumbler process of the run found to kill"; kill "$launcher" 2>/dev/null; exit 1; }
 kill -KILL "$victim"
 t0=$(date +%s.%N)
@@ -40,11 +39,10 @@ set +e
 wait "$launcher"
 rc=$?
 set -e
-[ "$rc" -ne 0 ] || { echo "FAIL: the run exited 0 after one rank was killed"; fail=1; }
+[ "$rc" -ne 0 ] || { bad "the run exited 0 after one rank was killed"; }
 echo "one rank killed: the run stopped after $(python3 -c "print(f'{$t1 - $t0:.2f}')") s with status $rc"
 # the checkpoint left behind restarts and ends where the run left alone ends
 "${mpi[@]}" -n 2 "$exe" "${o[@]}" -output_dir "$d/b" -restart "$d/b/checkpoint.h5" -particles_final_csv "$d/b.csv" > "$d/resume.log" 2>&1 ||
   { echo "FAIL: the checkpoint left behind does not restart:"; grep -v "Configure options" "$d/resume.log" | tail -3; fail=1; }
-cmp -s "$d/a.csv" "$d/b.csv" || { echo "FAIL: the restart does not end bit for bit where the run left alone ends"; fail=1; }
-[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: stopped within 10 s, checkpoint intact, restart exact"
-exit "$fail"
+cmp -s "$d/a.csv" "$d/b.csv" || { bad "the restart does not end bit for bit where the run left alone ends"; }
+finish_one "stopped within 10 s, checkpoint intact, restart exact"

@@ -7,12 +7,11 @@
 # continuity residual is within 1e-6 of omega R / h (the recipes solve to -pressure_ksp_rtol 1e-10).
 # Args: tumbler-executable source-dir python3 [mpiexec flags...]
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1 src=$2 py=$3
 shift 3
 mpi=("$@")
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
-fail=0
+scratch
 for o in "$src"/options/*.opts; do
   for n in 1 2; do
     name=$(basename "$o" .opts)_np$n

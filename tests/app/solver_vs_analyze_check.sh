@@ -3,9 +3,9 @@
 # final snapshot of a short run they must give the same numbers to the last digit.
 # Args: tumbler tumbler-analyze python3
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 tumbler=$1 analyze=$2 py=$3
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 o=(-species_count 300,300 -drum_radius 0.02 -drum_length 0.008 -drum_rpm 20 -settle_time 0.05)
 "$tumbler" "${o[@]}" -t_end 0.1 -output_snapshot_interval 0.1 -monitor_interval 0.1 -output_dir "$d/run" > "$d/run.log"
 last=$(ls "$d"/run/particles_*.h5 | tail -n 1)

@@ -12,12 +12,11 @@
 #     line naming the grain, its position and velocity and the step, without PETSc's report.
 # Args: tumbler-executable
 set -euo pipefail
+source "$(dirname "$0")/../support/checks.sh"
 exe=$1
-d=$(mktemp -d)
-trap 'rm -rf "$d"' EXIT
+scratch
 o=(-species_count 300,300 -drum_radius 0.02 -drum_length 0.008 -settle_time 0.05 -checkpoint_interval 0.05 -monitor_interval 0.01
    -output_snapshot_interval 0 -progress_interval 1e9)
-fail=0
 "$exe" "${o[@]}" -t_end 0.4 -output_dir "$d/whole" -particles_final_csv "$d/whole.csv" > "$d/whole.log" 2>&1
 "$exe" "${o[@]}" -t_end 0.1 -output_dir "$d/start" > "$d/start.log" 2>&1
 # the bound: between the deepest overlap over (0.1, 0.15] s and that over (0.15, 0.4] s
@@ -36,14 +35,14 @@ set +e
 "$exe" "${o[@]}" -t_end 0.4 -output_dir "$d/start" -restart "$d/start/checkpoint.h5" -dem_max_overlap "$bound" > "$d/stop.log" 2>&1
 rc=$?
 set -e
-[ "$rc" -eq 2 ] || { echo "FAIL: the unstable run exited with status $rc, expected 2"; fail=1; }
+[ "$rc" -eq 2 ] || { bad "the unstable run exited with status $rc, expected 2"; }
 line=$(grep "unstable run" "$d/stop.log" || true)
 echo "$line"
-[ "$(grep -c "unstable run" "$d/stop.log")" -eq 1 ] || { echo "FAIL: expected one line saying 'unstable run'"; fail=1; }
+[ "$(grep -c "unstable run" "$d/stop.log")" -eq 1 ] || { bad "expected one line saying 'unstable run'"; }
 if ! echo "$line" | grep -Eq "grain [0-9]+ overlaps by [0-9.e-]+ of its diameter at t = [0-9.e-]+ s \(DEM step [0-9]+\), beyond -dem_max_overlap $bound"; then
-  echo "FAIL: the line does not name the grain, the overlap, t, the step and the bound"; fail=1
+  bad "the line does not name the grain, the overlap, t, the step and the bound"
 fi
-grep -q "PETSC ERROR" "$d/stop.log" && { echo "FAIL: PETSc's error report printed"; fail=1; }
+grep -q "PETSC ERROR" "$d/stop.log" && { bad "PETSc's error report printed"; }
 python3 - "$d/whole/timeseries.csv" "$d/start/timeseries.csv" "$line" <<'PY' || fail=1
 import csv, re, sys
 a, b = (list(csv.DictReader(open(p))) for p in sys.argv[1:3])
@@ -57,7 +56,7 @@ sys.exit(0 if ok else 1)
 PY
 "$exe" "${o[@]}" -t_end 0.4 -output_dir "$d/start" -restart "$d/start/checkpoint.h5" -particles_final_csv "$d/resumed.csv" > "$d/resume.log" 2>&1 ||
   { echo "FAIL: the checkpoint left by the stopped run does not restart:"; tail -3 "$d/resume.log"; fail=1; }
-cmp -s "$d/resumed.csv" "$d/whole.csv" || { echo "FAIL: restarted from that checkpoint, the run does not end bit for bit where the run left alone ends"; fail=1; }
+cmp -s "$d/resumed.csv" "$d/whole.csv" || { bad "restarted from that checkpoint, the run does not end bit for bit where the run left alone ends"; }
 # a grain lost: a step 1 / 0.92 of the collision time (the start-up check lifted) flings grains out
 # of the drum within a few steps; the stop names the grain, where it is, its velocity and the step
 set +e
@@ -66,10 +65,9 @@ rc=$?
 set -e
 lost=$(grep "unstable run" "$d/lost.log" || true)
 echo "$lost"
-[ "$rc" -eq 2 ] || { echo "FAIL: the run that loses a grain exited with status $rc, expected 2"; fail=1; }
-[ "$(grep -c "unstable run" "$d/lost.log")" -eq 1 ] || { echo "FAIL: expected one line saying 'unstable run' for the lost grain"; fail=1; }
+[ "$rc" -eq 2 ] || { bad "the run that loses a grain exited with status $rc, expected 2"; }
+[ "$(grep -c "unstable run" "$d/lost.log")" -eq 1 ] || { bad "expected one line saying 'unstable run' for the lost grain"; }
 echo "$lost" | grep -Eq "grain [0-9]+ \(species [01]\) is at \([^)]*\) m with velocity \([^)]*\) m/s at DEM step [0-9]+, outside the drum or not finite" ||
-  { echo "FAIL: the lost grain's line does not name the grain, its position, velocity and step"; fail=1; }
-grep -q "PETSC ERROR" "$d/lost.log" && { echo "FAIL: PETSc's error report printed for the lost grain"; fail=1; }
-[ "$fail" -eq 0 ] && echo "1 passed, 0 failed: stopped with what, where and when (an overlap past the bound, a grain lost); the checkpoint restarts exactly"
-exit "$fail"
+  { bad "the lost grain's line does not name the grain, its position, velocity and step"; }
+grep -q "PETSC ERROR" "$d/lost.log" && { bad "PETSc's error report printed for the lost grain"; }
+finish_one "stopped with what, where and when (an overlap past the bound, a grain lost); the checkpoint restarts exactly"
