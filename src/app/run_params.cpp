@@ -11,6 +11,28 @@ using options::check_range;
 using options::help;
 using options::Range;
 
+const Registry<ParticlePhase> &particle_phases()
+{
+  static const Registry<ParticlePhase> r = [] {
+    Registry<ParticlePhase> reg("particle phase");
+    reg.add("dem", "grains by the DEM (DMSwarm)", ParticlePhase::dem);
+    reg.add("none", "no grains: the fluid alone, no swarm built", ParticlePhase::none);
+    return reg;
+  }();
+  return r;
+}
+
+const Registry<FluidPhase> &fluid_phases()
+{
+  static const Registry<FluidPhase> r = [] {
+    Registry<FluidPhase> reg("fluid phase");
+    reg.add("none", "dry: no fluid objects built", FluidPhase::none);
+    reg.add("navier_stokes", "an incompressible liquid on the DMDA grid, coupled to the grains", FluidPhase::navier_stokes);
+    return reg;
+  }();
+  return r;
+}
+
 PetscErrorCode run_params_from_options(RunParams *r)
 {
   char      buf[PETSC_MAX_PATH_LEN];
@@ -36,10 +58,10 @@ PetscErrorCode run_params_from_options(RunParams *r)
   if (set) r->particles_init = buf;
   PetscCall(PetscOptionsString("-particles_final_csv", "write the final grains to this particle CSV", "", "", buf, sizeof buf, &set));
   if (set) r->particles_final_csv = buf;
-  PetscCall(PetscOptionsString("-particles", "particle phase: dem | none (fluid alone, no swarm built)", "", r->particles.c_str(), buf, sizeof buf, &set));
-  if (set) r->particles = buf;
-  PetscCall(PetscOptionsString("-fluid", "fluid phase: none (dry run, no fluid objects built) | navier_stokes", "", r->fluid.c_str(), buf, sizeof buf, &set));
-  if (set) r->fluid = buf;
+  PetscCall(PetscOptionsString("-particles", "particle phase: dem | none (fluid alone, no swarm built)", "", r->particles_name.c_str(), buf, sizeof buf, &set));
+  if (set) r->particles_name = buf;
+  PetscCall(PetscOptionsString("-fluid", "fluid phase: none (dry run, no fluid objects built) | navier_stokes", "", r->fluid_name.c_str(), buf, sizeof buf, &set));
+  if (set) r->fluid_name = buf;
   PetscCall(PetscOptionsString("-restart", "continue from this checkpoint file", "", "", buf, sizeof buf, &set));
   if (set) r->restart = buf;
   PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints (and one at the end of the run), 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
@@ -75,9 +97,12 @@ PetscErrorCode run_params_from_options(RunParams *r)
   PetscCall(check_range("-contact_count_factor", r->contact_factor, Range::closed(1.0, 2.0), "-"));
   PetscCall(options::check_int_range("-timing_warmup_steps", r->timing_warmup_steps, 0, 1000000000));
   PetscCall(check_range("-dem_max_overlap", r->max_overlap, Range::open_closed(0.0, 1.0), "-"));
-  TUMBLER_CHECK_INPUT(r->particles == "dem" || r->particles == "none", "-particles: unknown value '%s'; valid choices: dem, none", r->particles.c_str());
-  TUMBLER_CHECK_INPUT(r->fluid == "none" || r->fluid == "navier_stokes", "-fluid: unknown value '%s'; valid choices: none, navier_stokes", r->fluid.c_str());
-  if (r->particles == "none" && r->fluid == "none") r->fluid = "navier_stokes"; // the fluid alone
+  const ParticlePhase *pp;
+  const FluidPhase    *fp;
+  PetscCall(particle_phases().find("-particles", r->particles_name, &pp));
+  PetscCall(fluid_phases().find("-fluid", r->fluid_name, &fp));
+  r->particles = *pp, r->fluid = *fp;
+  if (!r->has_particles() && !r->has_fluid()) r->fluid = FluidPhase::navier_stokes, r->fluid_name = "navier_stokes"; // the fluid alone
 
   if (!r->particles_init.empty() && !r->settle_set) r->settle_time = 0.0;
   PetscFunctionReturn(0);

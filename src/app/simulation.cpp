@@ -299,7 +299,7 @@ PetscErrorCode Simulation::write_summary()
     j.field("contact_rolling_type", p_.rolling_name);
     j.field("contact_damping_calibration", p_.damping_discrete ? "discrete" : "continuous").field("contact_calibration_speed", p_.calibration_speed);
     j.field("dem_dt", p_.dt).field("dem_skin", p_.skin).field("settle_time", r_.settle_time).field("t_end", r_.t_end);
-    j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid);
+    j.field("seed", (std::int64_t)r_.seed).field("particles_init", r_.particles_init).field("restart", r_.restart).field("fluid", r_.fluid_name);
     j.field("lacey_cell", monitor_.lacey_cell()).field("lacey_layer", monitor_.lacey_layer()).field("lacey_min_count", (std::int64_t)r_.lacey.min_count);
     j.field("mpi_ranks", size).field("dem_decomposition", p_.decomposition_name).field("dem_rebalance_tolerance", p_.rebalance_tolerance);
     if (coupled_) {

@@ -24,12 +24,12 @@ static PetscErrorCode run()
   PetscCall(PetscOptionsHasHelp(nullptr, &help_only));
   // Skip what a scene doesn't need: a dry run builds no fluid objects, a fluid-only run no swarm.
   tumbler::fluid::FluidParams fp;
-  if (r.fluid != "none" || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius(), r.particles != "none"));
-  fp.enabled = r.fluid != "none";
+  if (r.has_fluid() || help_only) PetscCall(tumbler::fluid::fluid_params_from_options(&fp, 2.0 * p.max_radius(), r.has_particles()));
+  fp.enabled = r.has_fluid();
   tumbler::coupling::CouplingParams cp;
-  if ((r.fluid != "none" && r.particles != "none") || help_only) PetscCall(tumbler::coupling::coupling_params_from_options(&cp));
+  if ((r.has_fluid() && r.has_particles()) || help_only) PetscCall(tumbler::coupling::coupling_params_from_options(&cp));
   if (help_only) {
-  } else if (r.particles == "none") {
+  } else if (!r.has_particles()) {
     int rank;
     PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
     if (rank == 0) PetscCall(tumbler::io::ensure_directory(r.output_dir));

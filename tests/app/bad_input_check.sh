@@ -25,7 +25,8 @@ expect "valid choices: cdt, none" -contact_rolling_type epsd
 expect "-contact_restitution = 1.5" -contact_restitution 1.5
 expect "either -t_end or -revolutions" -t_end 1 -revolutions 2
 expect "-gravity needs 3 components" -gravity 0,-9.81
-expect "-fluid: unknown value" -fluid water
+expect "-fluid: unknown fluid phase 'water'; valid choices: none, navier_stokes" -fluid water
+expect "-particles: unknown particle phase 'sph'; valid choices: dem, none" -particles sph
 expect "same number of species" -species_density 7803,1382,2363
 expect "cannot open" -particles_init "$d/missing.csv"
 printf 'id,species,radius,x,y,z,vx,vy,vz\n' > "$d/header_only.csv"

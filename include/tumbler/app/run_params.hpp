@@ -3,11 +3,21 @@
 #pragma once
 #include "tumbler/analysis/analysis_options.hpp"
 #include "tumbler/config/drum.hpp"
+#include "tumbler/config/registry.hpp"
 
 #include <petscsys.h>
 #include <string>
 
 namespace tumbler::app {
+
+/// The phases a run builds (-particles, -fluid): a dry run builds no fluid objects, a run of
+/// the fluid alone no swarm.
+enum class ParticlePhase { dem, none };
+enum class FluidPhase { none, navier_stokes };
+
+/// Name -> phase registries of -particles and -fluid (their valid choices in an input error).
+const Registry<ParticlePhase> &particle_phases();
+const Registry<FluidPhase>    &fluid_phases();
 
 /// Defaults are the built-in scene: a small dry binary drum (R = 30 mm, W = 10 mm,
 /// 733 steel + 733 POM grains of 2 mm, 20 rpm, one revolution after 0.3 s of settling)
@@ -28,8 +38,11 @@ struct RunParams {
   double       spinup_time  = 0.0;  ///< linear ramp of the drum speed [s]
   unsigned long long seed   = 1;
   std::string  particles_init, particles_final_csv, restart;
-  std::string  particles = "dem"; ///< dem | none
-  std::string  fluid     = "none"; ///< none (dry) | ...
+  ParticlePhase particles      = ParticlePhase::dem;
+  FluidPhase    fluid          = FluidPhase::none; ///< none (dry) unless -fluid, or -particles none (the fluid alone)
+  std::string   particles_name = "dem", fluid_name = "none"; ///< as given (summary.json)
+  bool          has_fluid() const { return fluid != FluidPhase::none; }
+  bool          has_particles() const { return particles != ParticlePhase::none; }
   double       monitor_interval    = 0.05; ///< [s] simulated
   double       snapshot_interval   = 0.5;  ///< [s] simulated, 0 = none
   double       checkpoint_interval = 0.0;  ///< [s] simulated, 0 = none

@@ -1,9 +1,10 @@
 /// @file
 /// @brief Models chosen by name: one registry per model family.
 ///
-/// A family (normal contact, rolling resistance, drag law, deposition kernel, ...) keeps
-/// a Registry<Entry> whose entries are added by one registration line in the model's own
-/// file. Lookup by a wrong name is an input error that lists the valid names.
+/// A family (rolling resistance, drag law, deposition kernel, decomposition, run phase, ...)
+/// keeps a Registry<Entry>, made in one function of the family's own registry file (one line
+/// per model: drag_registry.cpp, contact_registry.cpp, ...). Lookup by a wrong name is an input
+/// error that lists the valid names.
 #pragma once
 #include <petscsys.h>
 #include <string>
