@@ -11,7 +11,7 @@ build=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc)}
 
 packages=(build-essential cmake pkg-config git petsc-dev libeigen3-dev catch2 libhdf5-openmpi-dev openmpi-bin
-          python3 python3-numpy python3-matplotlib python3-h5py)
+          python3 python3-numpy python3-matplotlib python3-h5py clang-format-14)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -60,21 +60,21 @@ void lanes_kernel(Lanes &L, int n, double dt)
 std::size_t shape_step(Bed &B, Lanes &L, double R, double dt)
 {
   const int n = B.n;
-  double *x = B.x.data(), *r = B.r.data(), *v = B.v.data(), *w = B.w.data(), *f = B.f.data(), *t = B.t.data(), *H = B.h.data();
+  double   *x = B.x.data(), *r = B.r.data(), *v = B.v.data(), *w = B.w.data(), *f = B.f.data(), *t = B.t.data(), *H = B.h.data();
   for (int i = 0; i < n; ++i) {
     f[3 * i] = 0.0, f[3 * i + 1] = 0.0, f[3 * i + 2] = -9.81 * B.m[i];
     t[3 * i] = t[3 * i + 1] = t[3 * i + 2] = 0.0;
   }
-  const int   *A = B.pairs.a.data(), *Bb = B.pairs.b.data();
-  unsigned char *held = B.pairs.held.data();
-  const size_t np = B.pairs.size();
-  size_t       touching = 0;
+  const int     *A = B.pairs.a.data(), *Bb = B.pairs.b.data();
+  unsigned char *held     = B.pairs.held.data();
+  const size_t   np       = B.pairs.size();
+  size_t         touching = 0;
   for (size_t k0 = 0; k0 < np;) {
     int m = 0;
     for (; k0 < np && m < Lanes::cap; ++k0) {
-      const int    a = A[k0], b = Bb[k0];
-      const double ex = x[3 * a] - x[3 * b], ey = x[3 * a + 1] - x[3 * b + 1], ez = x[3 * a + 2] - x[3 * b + 2];
-      const double rs = r[a] + r[b], dd = ex * ex + ey * ey + ez * ez;
+      const int           a = A[k0], b = Bb[k0];
+      const double        ex = x[3 * a] - x[3 * b], ey = x[3 * a + 1] - x[3 * b + 1], ez = x[3 * a + 2] - x[3 * b + 2];
+      const double        rs = r[a] + r[b], dd = ex * ex + ey * ey + ez * ez;
       const unsigned char touch = !(dd >= rs * rs);
       L.pair[m] = k0, L.a[m] = a, L.b[m] = b, L.dx[m] = ex, L.dy[m] = ey, L.dz[m] = ez, L.d2[m] = dd, L.ra[m] = r[a], L.rb[m] = r[b];
       m += touch;
@@ -82,7 +82,7 @@ std::size_t shape_step(Bed &B, Lanes &L, double R, double dt)
       held[k0] = touch;
     }
     for (int l = 0; l < m; ++l) {
-      const int a = L.a[l], b = L.b[l];
+      const int     a = L.a[l], b = L.b[l];
       const double *h = H + 3 * L.pair[l];
       L.vx[l] = v[3 * a] - v[3 * b], L.vy[l] = v[3 * a + 1] - v[3 * b + 1], L.vz[l] = v[3 * a + 2] - v[3 * b + 2];
       L.wax[l] = w[3 * a], L.way[l] = w[3 * a + 1], L.waz[l] = w[3 * a + 2], L.wbx[l] = w[3 * b], L.wby[l] = w[3 * b + 1], L.wbz[l] = w[3 * b + 2];
@@ -125,7 +125,7 @@ double triad_rate(size_t n)
   std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
   const int           reps = std::max<int>(1, (int)(2e8 / (double)n));
   const double        s    = best_seconds(5, reps, [&] {
-    double *pa = a.data();
+    double       *pa = a.data();
     const double *pb = b.data(), *pc = c.data();
 #pragma omp simd
     for (size_t i = 0; i < n; ++i) pa[i] = pb[i] + 0.5 * pc[i];
@@ -140,9 +140,9 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
   char      bed_path[PETSC_MAX_PATH_LEN] = "";
-  PetscInt  reps = 200;
+  PetscInt  reps                         = 200;
   PetscReal skin = 4e-4, R = 0.075, dt = 5e-5;
-  PetscBool set  = PETSC_FALSE;
+  PetscBool set = PETSC_FALSE;
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-bed", bed_path, sizeof bed_path, &set));
   PetscCheck(set, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bed BED_CSV is required (the shared bed of the paper drum benchmark)");
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-reps", &reps, nullptr));
@@ -155,8 +155,8 @@ int main(int argc, char **argv)
   Bed B;
   B.n = (int)tab.size();
   // the grains in cell order, as the solver sorts them (DemSolver::sort_local: by cell, then id)
-  const double   rmax = *std::max_element(tab.radius.begin(), tab.radius.end()), cut = 2 * rmax + skin;
-  dem::CellGrid  grid;
+  const double  rmax = *std::max_element(tab.radius.begin(), tab.radius.end()), cut = 2 * rmax + skin;
+  dem::CellGrid grid;
   grid.bin(tab.x.data(), B.n, cut);
   std::vector<int> perm(B.n);
   std::iota(perm.begin(), perm.end(), 0);
@@ -177,10 +177,10 @@ int main(int argc, char **argv)
   B.t.assign(3 * B.n, 0.0);
   dem::build_pairs(B.x.data(), B.r.data(), B.id.data(), B.n, B.n, skin, rmax, grid, &B.pairs);
   B.h.assign(3 * B.pairs.size(), 0.0);
-  Lanes           L;
-  std::size_t     touching = shape_step(B, L, R, dt);
-  const double    s_step   = best_seconds(5, (int)reps, [&] { touching = shape_step(B, L, R, dt); });
-  const double    np = (double)B.pairs.size(), nt = (double)touching, n = B.n;
+  Lanes        L;
+  std::size_t  touching = shape_step(B, L, R, dt);
+  const double s_step   = best_seconds(5, (int)reps, [&] { touching = shape_step(B, L, R, dt); });
+  const double np = (double)B.pairs.size(), nt = (double)touching, n = B.n;
   // bytes the step must move at least once (each datum once per step): per listed pair its two
   // indices and held byte; per touching pair its stretch read and written; per grain x, r, v, w
   // read, f and t written twice (reset, then the sums), mass read
@@ -188,8 +188,9 @@ int main(int argc, char **argv)
   double       sum   = 0.0;
   for (double q : B.f) sum += q;
   const double rate_cache = triad_rate((size_t)(bytes / 24.0)), rate_mem = triad_rate((size_t(256) << 20) / 24);
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT grains=%d listed_pairs=%.0f touching_pairs=%.0f shape_seconds_per_step=%.6g bytes_per_step=%.4g "
-                                          "shape_bytes_per_second=%.4g triad_cache_bytes_per_second=%.4g triad_memory_bytes_per_second=%.4g checksum=%.6g\n",
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "RESULT grains=%d listed_pairs=%.0f touching_pairs=%.0f shape_seconds_per_step=%.6g bytes_per_step=%.4g "
+                        "shape_bytes_per_second=%.4g triad_cache_bytes_per_second=%.4g triad_memory_bytes_per_second=%.4g checksum=%.6g\n",
                         B.n, np, nt, s_step, bytes, bytes / s_step, rate_cache, rate_mem, sum));
   PetscCall(PetscFinalize());
   return 0;

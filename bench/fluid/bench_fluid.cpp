@@ -48,11 +48,15 @@ int main(int argc, char **argv)
       PetscCall(get_real("-bench_t_end", &t_end));
       const int nst = (int)std::round(t_end / p.dt);
       for (int k = 0; k < nst; ++k) PetscCall(s.step(k * p.dt, drum.omega()));
-      const double wall = MPI_Wtime() - w0;
-      auto         solid = [&](double, double w, const double x[3], double u[3]) { drum.wall_velocity(w, x[0], x[1], u); u[2] = 0; };
-      double       l2, li;
+      const double wall  = MPI_Wtime() - w0;
+      auto         solid = [&](double, double w, const double x[3], double u[3]) {
+        drum.wall_velocity(w, x[0], x[1], u);
+        u[2] = 0;
+      };
+      double l2, li;
       PetscCall(s.velocity_error(solid, 0, drum.omega(), &l2, &li, nullptr));
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=spinup cell=%g dt=%g nx=%d nz=%d steps=%d err=%.6e wall=%.4f\n", p.cell, p.dt, (int)n[0], (int)n[2], nst, l2 / (drum.omega() * drum.radius), wall));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=spinup cell=%g dt=%g nx=%d nz=%d steps=%d err=%.6e wall=%.4f\n", p.cell, p.dt, (int)n[0], (int)n[2],
+                            nst, l2 / (drum.omega() * drum.radius), wall));
     } else {
       // from rest, impulsive 5 rpm: the first steps carry the largest pressure increments
       const int warm = m == "cost" ? 5 : 1, timed = m == "cost" ? 40 : 3;
@@ -72,13 +76,17 @@ int main(int argc, char **argv)
       // (run_fluid_bench.py times tumbler on the paper bed) and passed in
       double dem_step = 0;
       PetscCall(get_real("-bench_dem_step_seconds", &dem_step));
-      PetscCheck(m != "cost" || dem_step > 0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-bench_mode cost needs -bench_dem_step_seconds (the measured DEM step time) > 0");
+      PetscCheck(m != "cost" || dem_step > 0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT,
+                 "-bench_mode cost needs -bench_dem_step_seconds (the measured DEM step time) > 0");
       const double dem = 20 * (dem_step > 0 ? dem_step : 1.0); // 20 DEM sub-steps per CFD step (dt 5e-5 s vs 1e-3 s)
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=%s label=%s nx=%d ny=%d nz=%d cells=%d setup=%.4f its=%.1f t_pressure=%.5f t_momentum=%.5f t_step=%.5f dem_fraction=%.4f\n", mode, label, (int)n[0], (int)n[1], (int)n[2], (int)(n[0] * n[1] * n[2]), t_setup, its, tp, tm, tp + tm, (tp + tm) / dem));
+      PetscCall(
+          PetscPrintf(PETSC_COMM_WORLD,
+                      "RESULT mode=%s label=%s nx=%d ny=%d nz=%d cells=%d setup=%.4f its=%.1f t_pressure=%.5f t_momentum=%.5f t_step=%.5f dem_fraction=%.4f\n",
+                      mode, label, (int)n[0], (int)n[1], (int)n[2], (int)(n[0] * n[1] * n[2]), t_setup, its, tp, tm, tp + tm, (tp + tm) / dem));
     }
     PetscCall(s.destroy());
   } else if (m == "annulus") {
-    PetscInt N = 48;
+    PetscInt N   = 48;
     double   cfl = 0.4;
     PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_n", &N, nullptr));
     PetscCall(get_real("-bench_cfl", &cfl));
@@ -107,13 +115,14 @@ int main(int argc, char **argv)
     auto         exact = [&](double, double, const double x[3], double u[3]) {
       const double A = om * Ro * Ro / (Ro * Ro - Ri * Ri), B = -A * Ri * Ri, r = std::sqrt(x[0] * x[0] + x[1] * x[1]);
       const double ut = r >= Ro ? om * r : (r <= Ri ? 0.0 : A * r + B / r);
-      u[0] = -ut * x[1] / r;
-      u[1] = ut * x[0] / r;
-      u[2] = 0;
+      u[0]            = -ut * x[1] / r;
+      u[1]            = ut * x[0] / r;
+      u[2]            = 0;
     };
     double l2, li;
     PetscCall(s.velocity_error(exact, 0, om, &l2, &li, nullptr));
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=annulus n=%d cfl=%g dt=%g steps=%d err=%.6e wall=%.4f\n", (int)N, cfl, p.dt, nst, l2 / (om * Ro), wall));
+    PetscCall(
+        PetscPrintf(PETSC_COMM_WORLD, "RESULT mode=annulus n=%d cfl=%g dt=%g steps=%d err=%.6e wall=%.4f\n", (int)N, cfl, p.dt, nst, l2 / (om * Ro), wall));
     PetscCall(s.destroy());
   } else if (m == "case") {
     FluidParams p;

@@ -11,7 +11,6 @@ using options::check_range;
 using options::help;
 using options::Range;
 
-
 // Takes the block's PetscOptionsObject so that the PetscOptions* macros work inside.
 template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsObject, const char *opt, const char *text, const Registry<E> &reg, E *value)
 {
@@ -21,8 +20,7 @@ template <class E> static PetscErrorCode choose(PetscOptionItems *PetscOptionsOb
   for (std::size_t i = 0; i < names.size(); ++i) {
     const E *e = nullptr;
     PetscCall(reg.find(opt, names[i], &e));
-    if (*e == *value)
-      cur = (PetscInt)i;
+    if (*e == *value) cur = (PetscInt)i;
   }
   char      buf[64];
   PetscBool set = PETSC_FALSE;
@@ -40,12 +38,11 @@ PetscErrorCode lacey_set_from_options(LaceyParams *p)
 {
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Lacey mixing index (tracer = species 0)", "analysis");
-  PetscCall(PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->cell,
-                             &p->cell, nullptr));
-  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->min_count, &p->min_count,
-                            nullptr));
-  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "",
-                             p->layer, &p->layer, nullptr));
+  PetscCall(
+      PetscOptionsReal("-lacey_cell", help("side of the cubic (3-D) and square (visible layer) cells; 0 = 2 d", "m").c_str(), "", p->cell, &p->cell, nullptr));
+  PetscCall(PetscOptionsInt("-lacey_min_count", help("cells with fewer grains are left out", "grains").c_str(), "", p->min_count, &p->min_count, nullptr));
+  PetscCall(PetscOptionsReal("-lacey_layer", help("visible layer: grain centres within this distance of either end cap; 0 = 1 d", "m").c_str(), "", p->layer,
+                             &p->layer, nullptr));
   PetscOptionsEnd();
   PetscCall(check_range("-lacey_cell", p->cell, Range::non_negative(), "m"));
   PetscCall(check_range("-lacey_layer", p->layer, Range::non_negative(), "m"));
@@ -70,8 +67,9 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(choose(PetscOptionsObject, "-vortex_depth", "grains that enter the velocity average", depth_registry(), &p->vortex.depth));
   PetscCall(PetscOptionsReal("-vortex_layer", help("layer for -vortex_depth visible; 0 = -lacey_layer", "m").c_str(), "", p->vortex.layer, &p->vortex.layer,
                              nullptr));
-  PetscCall(PetscOptionsReal("-vortex_min_area", help("cores smaller than this are dropped; 0 = the Gamma2 neighbourhood, (2 halfwidth + 1)^2 grid cells", "m^2").c_str(), "", p->vortex.min_area,
-                             &p->vortex.min_area, nullptr));
+  PetscCall(PetscOptionsReal("-vortex_min_area",
+                             help("cores smaller than this are dropped; 0 = the Gamma2 neighbourhood, (2 halfwidth + 1)^2 grid cells", "m^2").c_str(), "",
+                             p->vortex.min_area, &p->vortex.min_area, nullptr));
   PetscCall(PetscOptionsInt("-vortex_min_samples", help("grid cells with fewer grain samples (over all snapshots) have no velocity", "grains").c_str(), "",
                             p->vortex.min_samples, &p->vortex.min_samples, nullptr));
   PetscOptionsEnd();
@@ -101,8 +99,12 @@ PetscErrorCode analysis_set_from_options(AnalysisParams *p)
   PetscCall(PetscOptionsString("-analyze_type_map",
                                "species of LAMMPS types 1,2,...: e.g. 1,0 maps type 1 to species 1 and type 2 to species 0 (default: type - 1)", "", tmap, tmap,
                                sizeof tmap, &tmap_set));
-  PetscCall(PetscOptionsString("-analysis_zones", "count the grains of each species per snapshot in these zones of the lab frame: q1..q4 (quadrants about the axis) or box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'", "", zones, zones, sizeof zones, nullptr));
-  PetscCall(PetscOptionsString("-analysis_zones_csv", "write the zone counts per snapshot to this CSV (t, then zone_species columns)", "", zones_csv, zones_csv, sizeof zones_csv, nullptr));
+  PetscCall(PetscOptionsString("-analysis_zones",
+                               "count the grains of each species per snapshot in these zones of the lab frame: q1..q4 (quadrants about the axis) or "
+                               "box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'",
+                               "", zones, zones, sizeof zones, nullptr));
+  PetscCall(PetscOptionsString("-analysis_zones_csv", "write the zone counts per snapshot to this CSV (t, then zone_species columns)", "", zones_csv, zones_csv,
+                               sizeof zones_csv, nullptr));
   PetscCall(PetscOptionsString("-o", "write the JSON report to this file instead of stdout", "", out, out, sizeof out, nullptr));
   PetscCall(PetscOptionsString("-analyze_png_dir", "write CSV/JSON for tools/analysis_plots.py (section, velocity field, fit) into this folder", "", png, png,
                                sizeof png, nullptr));

@@ -15,8 +15,7 @@ static const double kNaN = std::numeric_limits<double>::quiet_NaN();
 double mean_diameter(const io::ParticleTable &t)
 {
   double s = 0;
-  for (double r : t.radius)
-    s += 2 * r;
+  for (double r : t.radius) s += 2 * r;
   return t.size() ? s / (double)t.size() : kNaN;
 }
 
@@ -26,39 +25,32 @@ double reference_diameter(const io::ParticleTable &t)
   std::vector<long long> n;
   for (std::size_t p = 0; p < t.size(); ++p) {
     const std::size_t s = (std::size_t)std::max(0, t.species[p]);
-    if (s >= sum.size())
-      sum.resize(s + 1, 0.0), n.resize(s + 1, 0);
+    if (s >= sum.size()) sum.resize(s + 1, 0.0), n.resize(s + 1, 0);
     sum[s] += 2 * t.radius[p];
     ++n[s];
   }
   double d = kNaN;
   for (std::size_t s = 0; s < sum.size(); ++s)
-    if (n[s] > 0 && (std::isnan(d) || sum[s] / n[s] > d))
-      d = sum[s] / n[s];
+    if (n[s] > 0 && (std::isnan(d) || sum[s] / n[s] > d)) d = sum[s] / n[s];
   return d;
 }
 
 void resolve_defaults(double d, AnalysisParams *p)
 {
-  if (p->lacey.cell <= 0)
-    p->lacey.cell = 2 * d;
-  if (p->lacey.layer <= 0)
-    p->lacey.layer = d;
-  if (p->vortex.grid <= 0)
-    p->vortex.grid = d;
-  if (p->vortex.layer <= 0)
-    p->vortex.layer = p->lacey.layer;
+  if (p->lacey.cell <= 0) p->lacey.cell = 2 * d;
+  if (p->lacey.layer <= 0) p->lacey.layer = d;
+  if (p->vortex.grid <= 0) p->vortex.grid = d;
+  if (p->vortex.layer <= 0) p->vortex.layer = p->lacey.layer;
   // The default floor is the Gamma2 neighbourhood's own area, (2k+1)^2 grid cells: Gamma2 at a point
   // averages over that neighbourhood, so a core smaller than it is below the criterion's
   // resolution (a few grains turning together, not a circulation of the bed). With the defaults
   // (2 d grid, k = 2) that is 25 cells, about 32 grain areas; it was 4 cells (5 grain areas), which
   // let cores of a few grains through at paper scale.
   if (p->vortex.min_area <= 0) {
-    const double side   = (double)(2 * p->vortex.halfwidth + 1) * p->vortex.grid;
-    p->vortex.min_area  = side * side * (1 - 1e-12);
+    const double side  = (double)(2 * p->vortex.halfwidth + 1) * p->vortex.grid;
+    p->vortex.min_area = side * side * (1 - 1e-12);
   }
-  if (p->grain_diameter <= 0)
-    p->grain_diameter = d;
+  if (p->grain_diameter <= 0) p->grain_diameter = d;
 }
 
 namespace {
@@ -71,10 +63,8 @@ std::vector<double> species_volumes(const io::ParticleTable &t)
   std::vector<char>   seen;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const std::size_t s = (std::size_t)std::max(0, t.species[i]);
-    if (s >= v.size())
-      v.resize(s + 1, 0.0), seen.resize(s + 1, 0);
-    if (!seen[s])
-      v[s] = M_PI * 4.0 / 3.0 * t.radius[i] * t.radius[i] * t.radius[i], seen[s] = 1;
+    if (s >= v.size()) v.resize(s + 1, 0.0), seen.resize(s + 1, 0);
+    if (!seen[s]) v[s] = M_PI * 4.0 / 3.0 * t.radius[i] * t.radius[i] * t.radius[i], seen[s] = 1;
   }
   for (std::size_t s = 0; s < v.size(); ++s)
     if (!seen[s])
@@ -90,25 +80,21 @@ std::vector<double> species_volumes(const io::ParticleTable &t)
 void lacey_of(const io::ParticleTable &t, const std::vector<char> &tracer, const AnalysisParams &p, LaceyResult *l3, LaceyResult *lf, LaceyResult *lb,
               LaceyResult *lv)
 {
-  const DrumGeometry &dr    = p.drum;
-  const double        lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
+  const DrumGeometry       &dr    = p.drum;
+  const double              lo[3] = {dr.cx - dr.radius, dr.cy - dr.radius, 0.0}, hi[3] = {dr.cx + dr.radius, dr.cy + dr.radius, dr.length};
   const std::vector<double> volume = species_volumes(t);
-  LaceyBins           b3(lo, hi, p.lacey.cell, false, volume), front(lo, hi, p.lacey.cell, true, volume), back(lo, hi, p.lacey.cell, true, volume);
-  const double        layer = p.lacey.layer;
+  LaceyBins                 b3(lo, hi, p.lacey.cell, false, volume), front(lo, hi, p.lacey.cell, true, volume), back(lo, hi, p.lacey.cell, true, volume);
+  const double              layer = p.lacey.layer;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double *x  = &t.x[3 * i];
     const int     sp = t.species[i];
     b3.add(x, tracer[i], sp);
-    if (x[2] <= layer)
-      front.add(x, tracer[i], sp);
-    if (x[2] >= dr.length - layer)
-      back.add(x, tracer[i], sp);
+    if (x[2] <= layer) front.add(x, tracer[i], sp);
+    if (x[2] >= dr.length - layer) back.add(x, tracer[i], sp);
   }
   *l3 = b3.compute(p.lacey.min_count);
-  if (lf)
-    *lf = front.compute(p.lacey.min_count);
-  if (lb)
-    *lb = back.compute(p.lacey.min_count);
+  if (lf) *lf = front.compute(p.lacey.min_count);
+  if (lb) *lb = back.compute(p.lacey.min_count);
   *lv = lacey_pooled({&front, &back}, p.lacey.min_count);
 }
 
@@ -117,13 +103,12 @@ void lacey_of(const io::ParticleTable &t, const std::vector<char> &tracer, const
 void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, SnapshotMeasures *m)
 {
   std::vector<char> tracer(t.size());
-  double            c[2] = {0, 0};
-  std::size_t       nt   = 0;
+  double            c[2]  = {0, 0};
+  std::size_t       nt    = 0;
   const int         heavy = (int)p.heavy_species;
   for (std::size_t i = 0; i < t.size(); ++i) {
     tracer[i] = t.species[i] == 0;
-    if (t.species[i] == heavy)
-      c[0] += t.x[3 * i], c[1] += t.x[3 * i + 1], ++nt;
+    if (t.species[i] == heavy) c[0] += t.x[3 * i], c[1] += t.x[3 * i + 1], ++nt;
   }
   lacey_of(t, tracer, p, &m->lacey_3d, &m->lacey_front, &m->lacey_back, &m->lacey_visible);
   m->grains   = (long long)t.size();
@@ -133,19 +118,16 @@ void measure_snapshot(const io::ParticleTable &t, const AnalysisParams &p, Snaps
   if (nt > 0 && nt < t.size()) {
     c[0] /= nt, c[1] /= nt;
     std::vector<std::size_t> order(t.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-      order[i] = i;
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto r2 = [&](std::size_t i) { return (t.x[3 * i] - c[0]) * (t.x[3 * i] - c[0]) + (t.x[3 * i + 1] - c[1]) * (t.x[3 * i + 1] - c[1]); };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r2(a) < r2(b); });
     std::vector<char> core(t.size(), heavy != 0);
-    for (std::size_t k = 0; k < nt; ++k)
-      core[order[k]] = heavy == 0;
+    for (std::size_t k = 0; k < nt; ++k) core[order[k]] = heavy == 0;
     LaceyResult s3, sv;
     lacey_of(t, core, p, &s3, nullptr, nullptr, &sv);
     m->segregated_3d      = s3.M;
     m->segregated_visible = sv.M;
-  } else
-    m->segregated_3d = m->segregated_visible = kNaN;
+  } else m->segregated_3d = m->segregated_visible = kNaN;
 }
 
 FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParams &p)
@@ -158,17 +140,13 @@ FieldResult analyse_field(const VectorField2D &f, int field, const AnalysisParam
   return r;
 }
 
-bool AnalysisReport::counted(int f) const
-{
-  return f >= 0 || (f == -2 && nspecies == 0);
-}
+bool AnalysisReport::counted(int f) const { return f >= 0 || (f == -2 && nspecies == 0); }
 
 int AnalysisReport::n_vortices() const
 {
   int n = 0;
   for (const FieldResult &f : fields)
-    if (counted(f.field))
-      n += (int)f.vortices.size();
+    if (counted(f.field)) n += (int)f.vortices.size();
   return n;
 }
 
@@ -237,8 +215,7 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   r->ranks = size;
-  if (files.empty())
-    PetscFunctionReturn(0);
+  if (files.empty()) PetscFunctionReturn(0);
   // Every rank lists the snapshots (cheap: dumps are scanned for frame headers only).
   PetscCall(list_snapshots(files, &r->snapshots));
   const std::size_t n = r->snapshots.size();
@@ -283,8 +260,7 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
     Snapshot *s = &first;
     if (k != 0) {
       ierr = load(r->snapshots[k], p, r->nspecies, &other);
-      if (ierr)
-        break;
+      if (ierr) break;
       s = &other;
     }
     SnapshotMeasures m;
@@ -292,8 +268,7 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
     m.time     = s->time;
     m.step     = s->step;
     m.averaged = !(s->time < p.average_from); // NaN time: averaged
-    if (m.averaged)
-      avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
+    if (m.averaged) avg.add_table(s->particles, p.drum, p.vortex.frame, p.vortex.depth, p.vortex.layer);
     pack(m, &rows[k * kRow]);
     count_in_zones(s->particles, p.drum, p.zones, r->nspecies, zones.data() + k * nzs);
   }
@@ -302,31 +277,26 @@ PetscErrorCode analyze_particle_files(MPI_Comm comm, const std::vector<std::stri
   PetscCheck(!gerr, comm, PETSC_ERR_USER_INPUT, "a snapshot could not be analysed (see the message above)");
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, rows.data(), (int)rows.size(), MPI_DOUBLE, MPI_SUM, comm));
   PetscCall(avg.allreduce(comm));
-  if (!zones.empty())
-    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, zones.data(), (int)zones.size(), MPI_DOUBLE, MPI_SUM, comm)); // integer counts: exact
+  if (!zones.empty()) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, zones.data(), (int)zones.size(), MPI_DOUBLE, MPI_SUM, comm)); // integer counts: exact
 
   r->series.resize(n);
   double sums[7] = {0, 0, 0, 0, 0, 0, 0};
   int    cnt[7]  = {0, 0, 0, 0, 0, 0, 0};
   r->averaged    = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    r->series[k]              = unpack(&rows[k * kRow]);
+    r->series[k] = unpack(&rows[k * kRow]);
     r->series[k].zone_counts.assign(zones.begin() + (std::ptrdiff_t)(k * nzs), zones.begin() + (std::ptrdiff_t)((k + 1) * nzs));
     const SnapshotMeasures &m = r->series[k];
-    if (!m.averaged)
-      continue;
+    if (!m.averaged) continue;
     ++r->averaged;
     const double v[7] = {m.lacey_3d.M, m.lacey_visible.M, m.contacts.z_hh, m.contacts.z_ll, m.contacts.z_hl, m.segregated_3d, m.segregated_visible};
     for (int j = 0; j < 7; ++j)
-      if (std::isfinite(v[j]))
-        sums[j] += v[j], ++cnt[j];
+      if (std::isfinite(v[j])) sums[j] += v[j], ++cnt[j];
   }
   double *out[7] = {&r->lacey_3d, &r->lacey_visible, &r->z_hh, &r->z_ll, &r->z_hl, &r->segregated_3d, &r->segregated_visible};
-  for (int j = 0; j < 7; ++j)
-    *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
+  for (int j = 0; j < 7; ++j) *out[j] = cnt[j] ? sums[j] / cnt[j] : kNaN;
 
-  for (int f = 0; f <= r->nspecies; ++f)
-    r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
+  for (int f = 0; f <= r->nspecies; ++f) r->fields.push_back(analyse_field(avg.mean(f, p.vortex.min_samples), f == r->nspecies ? -1 : f, p));
   if (r->nspecies == 2) { // the paper's names: V1 heavy, V2 light, V3 light near the top centre of the bed
     r->heavy_field = (int)p.heavy_species;
     r->light_field = 1 - (int)p.heavy_species;
@@ -345,8 +315,7 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
                       path.c_str(), t.names.size());
   TUMBLER_CHECK_INPUT(t.rows.size() >= 4, "%s: %zu points; a 2-D grid needs at least 2 x 2", path.c_str(), t.rows.size());
   std::vector<double> xs, ys;
-  for (const auto &row : t.rows)
-    xs.push_back(row[cx]), ys.push_back(row[cy]);
+  for (const auto &row : t.rows) xs.push_back(row[cx]), ys.push_back(row[cy]);
   auto axis = [&](std::vector<double> v, const char *name, double *o, double *h, int *nn) -> PetscErrorCode {
     PetscFunctionBeginUser;
     std::sort(v.begin(), v.end());
@@ -354,13 +323,13 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
     v.erase(std::unique(v.begin(), v.end(), [&](double a, double b) { return std::fabs(a - b) <= 1e-9 * (span + 1e-300); }), v.end());
     TUMBLER_CHECK_INPUT(v.size() >= 2, "%s: all points share one %s; a 2-D grid needs two or more", path.c_str(), name);
     double hmin = 1e300;
-    for (std::size_t i = 1; i < v.size(); ++i)
-      hmin = std::min(hmin, v[i] - v[i - 1]);
+    for (std::size_t i = 1; i < v.size(); ++i) hmin = std::min(hmin, v[i] - v[i - 1]);
     const double steps = span / hmin;
     // a stray value (a digit lost or added) spans a grid far larger than the points: refused before
     // any cell is made (the points fill at least 1/16 of their grid: a drum section's bed fills ~1/3)
-    TUMBLER_CHECK_INPUT(steps + 1 <= 16.0 * t.rows.size(), "%s: the %s values span %g m in steps of %g m: %.3g grid lines for %zu points (a value off the grid?)",
-                        path.c_str(), name, span, hmin, steps + 1, t.rows.size());
+    TUMBLER_CHECK_INPUT(steps + 1 <= 16.0 * t.rows.size(),
+                        "%s: the %s values span %g m in steps of %g m: %.3g grid lines for %zu points (a value off the grid?)", path.c_str(), name, span, hmin,
+                        steps + 1, t.rows.size());
     TUMBLER_CHECK_INPUT(std::fabs(steps - std::round(steps)) < 1e-6 * std::max(1.0, steps),
                         "%s: the %s values are not on a regular grid (smallest spacing %g m does not divide the span %g m)", path.c_str(), name, hmin, span);
     *o  = v.front();
@@ -374,8 +343,9 @@ PetscErrorCode read_velocity_field_csv(const std::string &path, VectorField2D *f
   PetscCall(axis(ys, "y", &oy, &hy, &ny));
   TUMBLER_CHECK_INPUT(std::fabs(hx - hy) <= 1e-6 * hx, "%s: grid spacings differ (x: %g m, y: %g m); the Gamma criteria need square cells", path.c_str(), hx,
                       hy);
-  TUMBLER_CHECK_INPUT((double)nx * ny <= 16.0 * t.rows.size(), "%s: the points span a grid of %d x %d cells, more than 16 per point (%zu points): a value off the grid?",
-                      path.c_str(), nx, ny, t.rows.size());
+  TUMBLER_CHECK_INPUT((double)nx * ny <= 16.0 * t.rows.size(),
+                      "%s: the points span a grid of %d x %d cells, more than 16 per point (%zu points): a value off the grid?", path.c_str(), nx, ny,
+                      t.rows.size());
   Grid2D g;
   g.h = hx, g.nx = nx, g.ny = ny, g.x0 = ox - 0.5 * hx, g.y0 = oy - 0.5 * hx;
   f->resize(g);
@@ -403,8 +373,7 @@ PetscErrorCode read_run_table(const std::string &path, const AnalysisParams &p, 
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto &row = t.rows[k];
     double      re;
-    if (cRe >= 0)
-      re = row[cRe];
+    if (cRe >= 0) re = row[cRe];
     else {
       const double om = cOm >= 0 ? row[cOm] : row[cRpm] * 2 * M_PI / 60;
       re              = p.fit.fluid_density * om * p.drum.radius * d / p.fit.fluid_viscosity;

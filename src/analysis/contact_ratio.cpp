@@ -23,11 +23,9 @@ ContactRatios contact_ratios(const io::ParticleTable &t, int heavy_species, doub
 {
   ContactCounts     counts;
   const std::size_t n = t.size();
-  if (n < 2)
-    return ratios_from_counts(counts);
+  if (n < 2) return ratios_from_counts(counts);
   double lo[3], hi[3], rmax = 0.0;
-  for (int d = 0; d < 3; ++d)
-    lo[d] = hi[d] = t.x[d];
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = t.x[d];
   for (std::size_t p = 0; p < n; ++p) {
     rmax = std::max(rmax, t.radius[p]);
     for (int d = 0; d < 3; ++d) {
@@ -45,8 +43,7 @@ ContactRatios contact_ratios(const io::ParticleTable &t, int heavy_species, doub
       nc[d] = std::max(1, (int)std::floor((hi[d] - lo[d]) / cell) + 1);
       cells *= nc[d];
     }
-    if (cells <= 8LL * (long long)n + 64)
-      break;
+    if (cells <= 8LL * (long long)n + 64) break;
     cell *= 1.5;
   }
   const long long        ncell = (long long)nc[0] * nc[1] * nc[2];
@@ -67,23 +64,18 @@ ContactRatios contact_ratios(const io::ParticleTable &t, int heavy_species, doub
     const double *xp = &t.x[3 * p];
     for (int dz = -1; dz <= 1; ++dz) {
       const int k = cid[3 * p + 2] + dz;
-      if (k < 0 || k >= nc[2])
-        continue;
+      if (k < 0 || k >= nc[2]) continue;
       for (int dy = -1; dy <= 1; ++dy) {
         const int j = cid[3 * p + 1] + dy;
-        if (j < 0 || j >= nc[1])
-          continue;
+        if (j < 0 || j >= nc[1]) continue;
         for (int dx = -1; dx <= 1; ++dx) {
           const int i = cid[3 * p + 0] + dx;
-          if (i < 0 || i >= nc[0])
-            continue;
+          if (i < 0 || i >= nc[0]) continue;
           for (long long q = head[((long long)k * nc[1] + j) * nc[0] + i]; q >= 0; q = next[q]) {
-            if ((std::size_t)q <= p)
-              continue; // each pair once
+            if ((std::size_t)q <= p) continue; // each pair once
             const double *xq = &t.x[3 * q];
             const double  ex = xq[0] - xp[0], ey = xq[1] - xp[1], ez = xq[2] - xp[2];
-            if (is_contact(ex * ex + ey * ey + ez * ez, t.radius[p], t.radius[q], factor))
-              count_contact(t.species[p], t.species[q], heavy_species, counts);
+            if (is_contact(ex * ex + ey * ey + ez * ez, t.radius[p], t.radius[q], factor)) count_contact(t.species[p], t.species[q], heavy_species, counts);
           }
         }
       }

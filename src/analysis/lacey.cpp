@@ -10,8 +10,7 @@ namespace tumbler::analysis {
 LaceyBins::LaceyBins(const double lo[3], const double hi[3], double cell, bool two_d, std::vector<double> species_volume)
 {
   bool differ = false;
-  for (double v : species_volume)
-    differ = differ || v != species_volume[0];
+  for (double v : species_volume) differ = differ || v != species_volume[0];
   if (differ) {
     ns_     = (int)species_volume.size();
     volume_ = std::move(species_volume);
@@ -45,8 +44,7 @@ PetscErrorCode LaceyBins::allreduce(MPI_Comm comm)
   PetscFunctionBeginUser;
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  if (size == 1)
-    PetscFunctionReturn(0);
+  if (size == 1) PetscFunctionReturn(0);
   // Counts are integers: the sum is exact and independent of the rank count.
   const long long n     = (long long)total_.size();
   const long long chunk = 1 << 28; // MPI counts are int
@@ -145,9 +143,9 @@ LaceyResult lacey_by_volume(const std::vector<const LaceyBins *> &bins, long lon
       }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   LaceyResult  r;
-  r.cells  = cells;
-  r.n_mean = cells > 0 ? (double)grains / (double)cells : nan;
-  r.phi_m  = vol > 0 ? vol_t / vol : nan;
+  r.cells   = cells;
+  r.n_mean  = cells > 0 ? (double)grains / (double)cells : nan;
+  r.phi_m   = vol > 0 ? vol_t / vol : nan;
   double sq = 0;
   for (const LaceyBins *b : bins)
     for (long long c = 0; c < b->cell_count(); ++c)
@@ -157,12 +155,12 @@ LaceyResult lacey_by_volume(const std::vector<const LaceyBins *> &bins, long lon
         const double e = vt / v - r.phi_m;
         sq += v * e * e;
       }
-  r.valid      = cells >= 2 && tracers > 0 && tracers < grains && grains > cells;
-  r.sigma2     = vol > 0 ? sq / vol : nan;
-  r.sigma0_2   = r.phi_m * (1.0 - r.phi_m);
+  r.valid          = cells >= 2 && tracers > 0 && tracers < grains && grains > cells;
+  r.sigma2         = vol > 0 ? sq / vol : nan;
+  r.sigma0_2       = r.phi_m * (1.0 - r.phi_m);
   const double v_t = tracers > 0 ? vol_t / (double)tracers : 0.0, v_o = grains > tracers ? (vol - vol_t) / (double)(grains - tracers) : 0.0;
-  r.sigmar_2   = cells > 0 ? r.sigma0_2 * (r.phi_m * v_o + (1.0 - r.phi_m) * v_t) / (vol / (double)cells) : nan;
-  r.M          = r.valid ? (r.sigma0_2 - r.sigma2) / (r.sigma0_2 - r.sigmar_2) : nan;
+  r.sigmar_2 = cells > 0 ? r.sigma0_2 * (r.phi_m * v_o + (1.0 - r.phi_m) * v_t) / (vol / (double)cells) : nan;
+  r.M        = r.valid ? (r.sigma0_2 - r.sigma2) / (r.sigma0_2 - r.sigmar_2) : nan;
   return r;
 }
 } // namespace
@@ -170,22 +168,18 @@ LaceyResult lacey_by_volume(const std::vector<const LaceyBins *> &bins, long lon
 LaceyResult lacey_pooled(const std::vector<const LaceyBins *> &bins, long long min_count)
 {
   min_count = std::max(1LL, min_count);
-  if (!bins.empty() && bins[0]->by_volume())
-    return lacey_by_volume(bins, min_count);
+  if (!bins.empty() && bins[0]->by_volume()) return lacey_by_volume(bins, min_count);
   Sums s;
-  for (const LaceyBins *b : bins)
-    accumulate(b->total().data(), b->tracer().data(), b->cell_count(), min_count, &s);
+  for (const LaceyBins *b : bins) accumulate(b->total().data(), b->tracer().data(), b->cell_count(), min_count, &s);
   const double phi_m = s.grains > 0 ? (double)s.tracers / (double)s.grains : 0.0;
   double       sq    = 0.0;
-  for (const LaceyBins *b : bins)
-    sq += squares(b->total().data(), b->tracer().data(), b->cell_count(), min_count, phi_m);
+  for (const LaceyBins *b : bins) sq += squares(b->total().data(), b->tracer().data(), b->cell_count(), min_count, phi_m);
   return finish(s, sq);
 }
 
 LaceyResult LaceyBins::compute(long long min_count) const
 {
-  if (by_volume())
-    return lacey_by_volume({this}, std::max(1LL, min_count));
+  if (by_volume()) return lacey_by_volume({this}, std::max(1LL, min_count));
   return lacey_from_counts(total_.data(), tracer_.data(), cell_count(), min_count);
 }
 

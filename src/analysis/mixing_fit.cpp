@@ -7,10 +7,7 @@
 
 namespace tumbler::analysis {
 
-double mixing_law(double D, double b, double c)
-{
-  return (1.0 - c) * std::exp(b * (D - 1.0)) + c;
-}
+double mixing_law(double D, double b, double c) { return (1.0 - c) * std::exp(b * (D - 1.0)) + c; }
 
 namespace {
 
@@ -31,8 +28,7 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
     bool            improved = false;
     for (int tries = 0; tries < 30; ++tries) {
       Eigen::MatrixXd Al = A;
-      for (int k = 0; k < np; ++k)
-        Al(k, k) += lambda * std::max(A(k, k), 1e-300);
+      for (int k = 0; k < np; ++k) Al(k, k) += lambda * std::max(A(k, k), 1e-300);
       Eigen::VectorXd step = Al.ldlt().solve(g);
       if (!step.allFinite()) {
         lambda *= 10;
@@ -52,8 +48,7 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
       }
       lambda *= 10;
     }
-    if (!improved)
-      break;
+    if (!improved) break;
   }
   return it;
 }
@@ -63,16 +58,13 @@ template <class F> int levenberg_marquardt(F f, Eigen::VectorXd &p, int max_iter
 bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorXd *se, Eigen::VectorXd *unit = nullptr)
 {
   const int p = (int)J.cols();
-  if (n <= p)
-    return false;
+  if (n <= p) return false;
   Eigen::MatrixXd                   A = J.transpose() * J;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-  if (lu.rank() < p)
-    return false;
+  if (lu.rank() < p) return false;
   const Eigen::VectorXd diag = lu.inverse().diagonal().cwiseMax(0.0);
   *se                        = (diag * (ssr / (n - p))).cwiseSqrt();
-  if (unit)
-    *unit = diag;
+  if (unit) *unit = diag;
   return true;
 }
 
@@ -80,13 +72,10 @@ bool standard_errors(const Eigen::MatrixXd &J, double ssr, int n, Eigen::VectorX
 bool root_weights(const std::vector<double> &w, int n, Eigen::VectorXd *sw)
 {
   *sw = Eigen::VectorXd::Ones(n);
-  if (w.empty())
-    return true;
-  if ((int)w.size() < n)
-    return false;
+  if (w.empty()) return true;
+  if ((int)w.size() < n) return false;
   for (int i = 0; i < n; ++i) {
-    if (!(w[i] > 0) || !std::isfinite(w[i]))
-      return false;
+    if (!(w[i] > 0) || !std::isfinite(w[i])) return false;
     (*sw)[i] = std::sqrt(w[i]);
   }
   return true;
@@ -99,8 +88,7 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
   ExpFit    out;
   const int n = (int)std::min(D.size(), M.size());
   out.n       = n;
-  if (n < 3)
-    return out;
+  if (n < 3) return out;
   // Profile scan over b: for fixed b the model is e + c (1 - e) with e = exp(b (D - 1)), linear in c.
   double best = std::numeric_limits<double>::infinity(), b0 = -0.1, c0 = 0.0;
   for (int k = 0; k <= 400; ++k) {
@@ -111,16 +99,14 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
       sxx += (1 - e) * (1 - e);
       sxy += (1 - e) * (M[i] - e);
     }
-    if (sxx <= 0)
-      continue;
+    if (sxx <= 0) continue;
     const double c = sxy / sxx;
     double       s = 0;
     for (int i = 0; i < n; ++i) {
       const double e = M[i] - mixing_law(D[i], b, c);
       s += e * e;
     }
-    if (s < best)
-      best = s, b0 = b, c0 = c;
+    if (s < best) best = s, b0 = b, c0 = c;
   }
   auto model = [&](const Eigen::VectorXd &p, Eigen::VectorXd &r, Eigen::MatrixXd &J) {
     r.resize(n);
@@ -143,8 +129,7 @@ ExpFit fit_mixing_law(const std::vector<double> &D, const std::vector<double> &M
   out.ssr   = r.squaredNorm();
   out.rms   = std::sqrt(out.ssr / n);
   out.valid = standard_errors(J, out.ssr, n, &se, &unit) && p.allFinite();
-  if (out.valid)
-    out.se_b = se[0], out.se_c = se[1], out.unit_var_b = unit[0], out.unit_var_c = unit[1];
+  if (out.valid) out.se_b = se[0], out.se_c = se[1], out.unit_var_b = unit[0], out.unit_var_c = unit[1];
   return out;
 }
 
@@ -154,20 +139,17 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y, con
   const int n = (int)std::min(x.size(), y.size());
   out.n       = n;
   Eigen::VectorXd sw;
-  if (n < 3 || !root_weights(w, n, &sw))
-    return out;
+  if (n < 3 || !root_weights(w, n, &sw)) return out;
   out.weighted = !w.empty();
   Eigen::MatrixXd A(n, 2);
   Eigen::VectorXd b(n);
-  for (int i = 0; i < n; ++i)
-    A(i, 0) = sw[i], A(i, 1) = sw[i] * x[i], b[i] = sw[i] * y[i];
-  Eigen::VectorXd p = A.colPivHouseholderQr().solve(b);
-  Eigen::VectorXd se;
+  for (int i = 0; i < n; ++i) A(i, 0) = sw[i], A(i, 1) = sw[i] * x[i], b[i] = sw[i] * y[i];
+  Eigen::VectorXd       p = A.colPivHouseholderQr().solve(b);
+  Eigen::VectorXd       se;
   const Eigen::VectorXd r = b - A * p;
   out.valid               = standard_errors(A, r.squaredNorm(), n, &se);
   out.a0 = p[0], out.a1 = p[1], out.rms = std::sqrt(r.cwiseQuotient(sw).squaredNorm() / n);
-  if (out.valid)
-    out.se_a0 = se[0], out.se_a1 = se[1];
+  if (out.valid) out.se_a0 = se[0], out.se_a1 = se[1];
   return out;
 }
 
@@ -177,19 +159,16 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
   const int   n = (int)std::min(x.size(), y.size());
   out.n         = n;
   Eigen::VectorXd sw;
-  if (n < 5 || !root_weights(w, n, &sw))
-    return out;
+  if (n < 5 || !root_weights(w, n, &sw)) return out;
   out.weighted = !w.empty();
   std::vector<double> xs(x.begin(), x.begin() + n);
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   const int nd = (int)xs.size();
-  if (nd < 4)
-    return out;
+  if (nd < 4) return out;
   // break strictly between the 2nd and the (nd-1)th distinct x: two distinct points per side
   const double lo = xs[1], hi = xs[nd - 2];
-  if (!(hi > lo))
-    return out;
+  if (!(hi > lo)) return out;
   auto design = [&](double xb, Eigen::MatrixXd &A) {
     A.resize(n, 3);
     for (int i = 0; i < n; ++i) {
@@ -198,8 +177,7 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     }
   };
   Eigen::VectorXd yv(n);
-  for (int i = 0; i < n; ++i)
-    yv[i] = sw[i] * y[i];
+  for (int i = 0; i < n; ++i) yv[i] = sw[i] * y[i];
   double          best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd p(4);
   for (int k = 0; k <= 400; ++k) {
@@ -208,8 +186,7 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
     design(xb, A);
     Eigen::VectorXd q   = A.colPivHouseholderQr().solve(yv);
     const double    ssr = (yv - A * q).squaredNorm();
-    if (ssr < best)
-      best = ssr, p << xb, q[0], q[1], q[2];
+    if (ssr < best) best = ssr, p << xb, q[0], q[1], q[2];
   }
   auto model = [&](const Eigen::VectorXd &q, Eigen::VectorXd &r, Eigen::MatrixXd &J) {
     r.resize(n);
@@ -234,8 +211,7 @@ BilinearFit fit_bilinear(const std::vector<double> &x, const std::vector<double>
   out.xb = p[0], out.yb = p[1], out.s1 = p[2], out.s2 = p[3];
   out.rms   = std::sqrt(r.cwiseQuotient(sw).squaredNorm() / n);
   out.valid = standard_errors(J, r.squaredNorm(), n, &se) && p.allFinite();
-  if (out.valid)
-    out.se_xb = se[0], out.se_yb = se[1], out.se_s1 = se[2], out.se_s2 = se[3];
+  if (out.valid) out.se_xb = se[0], out.se_yb = se[1], out.se_s1 = se[2], out.se_s2 = se[3];
   return out;
 }
 
@@ -258,8 +234,7 @@ SweepFit fit_sweep(const std::vector<RunPoint> &runs)
   double ssr = 0;
   int    dof = 0;
   for (const auto &g : out.groups)
-    if (g.fit.valid)
-      ssr += g.fit.ssr, dof += g.fit.n - 2;
+    if (g.fit.valid) ssr += g.fit.ssr, dof += g.fit.n - 2;
   out.s_pooled = dof > 0 ? std::sqrt(ssr / dof) : 0.0;
   std::vector<double> lx, cs, bs, wc, wb;
   bool                weigh = true;
@@ -274,8 +249,7 @@ SweepFit fit_sweep(const std::vector<RunPoint> &runs)
       wb.push_back(1.0 / (g.se_b_pooled * g.se_b_pooled));
       weigh = weigh && std::isfinite(wc.back()) && std::isfinite(wb.back());
     }
-  if (!weigh)
-    wc.clear(), wb.clear();
+  if (!weigh) wc.clear(), wb.clear();
   out.c_vs_log_re = fit_line(lx, cs, wc);
   out.b_vs_log_re = fit_bilinear(lx, bs, wb);
   return out;

@@ -13,10 +13,8 @@ namespace tumbler::analysis {
 static std::string trimmed(const std::string &s)
 {
   std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace((unsigned char)s[a]))
-    ++a;
-  while (b > a && std::isspace((unsigned char)s[b - 1]))
-    --b;
+  while (a < b && std::isspace((unsigned char)s[a])) ++a;
+  while (b > a && std::isspace((unsigned char)s[b - 1])) --b;
   return s.substr(a, b - a);
 }
 
@@ -25,10 +23,8 @@ static std::vector<std::string> fields(const std::string &line)
   std::vector<std::string> out;
   std::stringstream        ss(line);
   std::string              f;
-  while (std::getline(ss, f, ','))
-    out.push_back(trimmed(f));
-  if (!line.empty() && line.back() == ',')
-    out.push_back("");
+  while (std::getline(ss, f, ',')) out.push_back(trimmed(f));
+  if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
 
@@ -36,8 +32,7 @@ int NumericTable::column(std::initializer_list<const char *> candidates) const
 {
   for (const char *c : candidates)
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == c)
-        return (int)i;
+      if (names[i] == c) return (int)i;
   return -1;
 }
 
@@ -54,13 +49,11 @@ PetscErrorCode parse_numeric_csv(const std::string &path, const std::string &tex
   while (std::getline(in, line)) {
     ++no;
     const std::string s = trimmed(line);
-    if (s.empty() || s[0] == '#')
-      continue;
+    if (s.empty() || s[0] == '#') continue;
     std::vector<std::string> f = fields(s);
     if (t->names.empty()) {
       for (std::string &n : f) {
-        for (char &ch : n)
-          ch = (char)std::tolower((unsigned char)ch);
+        for (char &ch : n) ch = (char)std::tolower((unsigned char)ch);
         TUMBLER_CHECK_INPUT(!n.empty(), "%s:%ld: empty column name in the header", path.c_str(), no);
       }
       t->names = f;

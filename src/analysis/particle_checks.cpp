@@ -8,8 +8,7 @@ namespace tumbler::analysis {
 
 std::string RowLabels::operator()(const io::ParticleTable &t, std::size_t p) const
 {
-  if (p < lines.size())
-    return path + ":" + std::to_string(lines[p]) + note;
+  if (p < lines.size()) return path + ":" + std::to_string(lines[p]) + note;
   return path + note + ": grain id " + std::to_string((long long)t.id[p]) + " (row " + std::to_string(p) + ")";
 }
 
@@ -24,8 +23,7 @@ PetscErrorCode check_particles(const io::ParticleTable &t, const DrumGeometry &d
   for (std::size_t p = 0; p < t.size(); ++p) {
     const double *x = &t.x[3 * p], *v = &t.v[3 * p];
     bool          finite = std::isfinite(t.radius[p]);
-    for (int d = 0; d < 3; ++d)
-      finite = finite && std::isfinite(x[d]) && std::isfinite(v[d]);
+    for (int d = 0; d < 3; ++d) finite = finite && std::isfinite(x[d]) && std::isfinite(v[d]);
     CHECK_ROW(finite, "%s: a position, velocity or radius is not finite", label(t, p).c_str());
     CHECK_ROW(t.radius[p] > 0, "%s: radius %g m is not positive", label(t, p).c_str(), t.radius[p]);
     const double r = std::hypot(x[0] - drum.cx, x[1] - drum.cy);
@@ -34,8 +32,7 @@ PetscErrorCode check_particles(const io::ParticleTable &t, const DrumGeometry &d
     CHECK_ROW(x[2] >= -slack && x[2] <= drum.length + slack,
               "%s: grain centre z = %g m lies outside the drum: the end caps are at z = 0 and -drum_length = %g m", label(t, p).c_str(), x[2], drum.length);
     CHECK_ROW(t.species[p] >= 0, "%s: species %d is negative", label(t, p).c_str(), t.species[p]);
-    if ((std::size_t)t.species[p] >= per.size())
-      per.resize(t.species[p] + 1, 0);
+    if ((std::size_t)t.species[p] >= per.size()) per.resize(t.species[p] + 1, 0);
     ++per[t.species[p]];
   }
   for (std::size_t s = 0; s < per.size(); ++s)
@@ -57,10 +54,8 @@ PetscErrorCode csv_data_lines(const std::string &path, std::vector<long> *lines)
   while (std::getline(f, line)) {
     ++no;
     std::size_t a = 0;
-    while (a < line.size() && std::isspace((unsigned char)line[a]))
-      ++a;
-    if (a == line.size() || line[a] == '#')
-      continue;
+    while (a < line.size() && std::isspace((unsigned char)line[a])) ++a;
+    if (a == line.size() || line[a] == '#') continue;
     if (header) {
       header = false;
       continue;
@@ -81,11 +76,9 @@ PetscErrorCode dump_data_lines(const std::string &path, PetscInt frame, std::siz
   PetscInt    k  = -1;
   while (std::getline(f, line)) {
     ++no;
-    if (line.compare(0, 14, "ITEM: TIMESTEP") == 0)
-      ++k;
+    if (line.compare(0, 14, "ITEM: TIMESTEP") == 0) ++k;
     else if (k == frame && line.compare(0, 11, "ITEM: ATOMS") == 0) {
-      for (std::size_t p = 0; p < n; ++p)
-        lines->push_back(no + 1 + (long)p);
+      for (std::size_t p = 0; p < n; ++p) lines->push_back(no + 1 + (long)p);
       break;
     }
   }

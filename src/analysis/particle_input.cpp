@@ -14,12 +14,9 @@ namespace tumbler::analysis {
 const char *kind_name(FileKind k)
 {
   switch (k) {
-  case FileKind::hdf5:
-    return "hdf5";
-  case FileKind::lammps_dump:
-    return "lammps_dump";
-  default:
-    return "csv";
+  case FileKind::hdf5: return "hdf5";
+  case FileKind::lammps_dump: return "lammps_dump";
+  default: return "csv";
   }
 }
 
@@ -38,8 +35,7 @@ PetscErrorCode detect_kind(const std::string &path, FileKind *kind)
     PetscFunctionReturn(0);
   }
   std::streamsize a = 0;
-  while (a < n && std::isspace((unsigned char)buf[a]))
-    ++a;
+  while (a < n && std::isspace((unsigned char)buf[a])) ++a;
   PetscCheck(!(n - a >= 1 && buf[a] == '<'), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
              "%s: an XML file (an XDMF index?); give the HDF5 snapshots it lists instead, e.g. DIR/particles_*.h5", path.c_str());
   *kind = (n - a >= 5 && std::strncmp(buf + a, "ITEM:", 5) == 0) ? FileKind::lammps_dump : FileKind::csv;
@@ -62,8 +58,7 @@ PetscErrorCode list_snapshots(const std::vector<std::string> &files, std::vector
         r.frame = k;
         out->push_back(r);
       }
-    } else
-      out->push_back(r);
+    } else out->push_back(r);
   }
   PetscFunctionReturn(0);
 }
@@ -78,8 +73,7 @@ PetscErrorCode read_snapshot(const SnapshotRef &ref, const std::vector<int> &typ
   case FileKind::csv:
     PetscCall(io::read_particle_csv(ref.path, &out->particles));
     PetscCall(csv_data_lines(ref.path, &out->lines));
-    if (out->lines.size() != out->particles.size())
-      out->lines.clear(); // do not mislabel
+    if (out->lines.size() != out->particles.size()) out->lines.clear(); // do not mislabel
     break;
   case FileKind::lammps_dump: {
     io::DumpFrame fr;
@@ -87,8 +81,7 @@ PetscErrorCode read_snapshot(const SnapshotRef &ref, const std::vector<int> &typ
     out->particles = std::move(fr.particles);
     out->step      = fr.timestep;
     PetscCall(dump_data_lines(ref.path, ref.frame, out->particles.size(), &out->lines));
-    if (fr.has_time)
-      out->time = fr.time;
+    if (fr.has_time) out->time = fr.time;
   } break;
   case FileKind::hdf5: {
     PetscInt step = -1;

@@ -19,10 +19,8 @@ static void lacey_json(JsonWriter &j, const char *key, const LaceyResult &l)
 
 static void field_name(JsonWriter &j, int field)
 {
-  if (field >= 0)
-    j.value(field);
-  else
-    j.value(field == -1 ? "all" : "given");
+  if (field >= 0) j.value(field);
+  else j.value(field == -1 ? "all" : "given");
 }
 
 static void vortex_json(JsonWriter &j, const Vortex &v, const std::string &name = "")
@@ -57,8 +55,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.key("inputs").begin_object();
   j.key("files").begin_array();
   for (const SnapshotRef &s : r.snapshots)
-    if (s.frame == 0)
-      j.value(s.path);
+    if (s.frame == 0) j.value(s.path);
   j.end_array();
   j.field("snapshots", (std::int64_t)r.snapshots.size()).field("snapshots_averaged", r.averaged).field("ranks", (int)r.ranks);
   j.key("drum")
@@ -82,8 +79,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
     std::vector<std::int64_t> m(p.type_to_species.begin(), p.type_to_species.end());
     j.key("type_map").value(m);
   }
-  if (!p.velocity_field.empty())
-    j.field("velocity_field", p.velocity_field);
+  if (!p.velocity_field.empty()) j.field("velocity_field", p.velocity_field);
   if (!p.fit.table.empty())
     j.field("fit_table", p.fit.table).field("fit_fluid_density", p.fit.fluid_density).field("fit_fluid_viscosity", p.fit.fluid_viscosity);
   j.end_object();
@@ -95,11 +91,9 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.key("vortices").begin_array();
   for (int fi = 0; fi < (int)r.fields.size(); ++fi) {
     const FieldResult &f = r.fields[(size_t)fi];
-    if (!r.counted(f.field))
-      continue;
+    if (!r.counted(f.field)) continue;
     const int named = fi == r.heavy_field ? 0 : (fi == r.light_field ? 1 : -1);
-    for (int i = 0; i < (int)f.vortices.size(); ++i)
-      vortex_json(j, f.vortices[(size_t)i], named >= 0 ? r.names.name_of(named, i) : "");
+    for (int i = 0; i < (int)f.vortices.size(); ++i) vortex_json(j, f.vortices[(size_t)i], named >= 0 ? r.names.name_of(named, i) : "");
   }
   j.end_array();
   // the paper's names with their areas (null where the bed has no such core)
@@ -118,16 +112,14 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
   j.key("vortices_other_fields").begin_array();
   for (const FieldResult &f : r.fields)
     if (!r.counted(f.field))
-      for (const Vortex &v : f.vortices)
-        vortex_json(j, v);
+      for (const Vortex &v : f.vortices) vortex_json(j, v);
   j.end_array();
 
   j.key("series").begin_array();
   for (std::size_t k = 0; k < r.series.size(); ++k) {
     const SnapshotMeasures &m = r.series[k];
     j.begin_object().field("file", r.snapshots[k].path);
-    if (r.snapshots[k].kind == FileKind::lammps_dump)
-      j.field("frame", (std::int64_t)r.snapshots[k].frame).field("step", (std::int64_t)m.step);
+    if (r.snapshots[k].kind == FileKind::lammps_dump) j.field("frame", (std::int64_t)r.snapshots[k].frame).field("step", (std::int64_t)m.step);
     j.field("time", m.time).field("grains", (std::int64_t)m.grains).field("averaged", m.averaged);
     j.field("lacey_3d", m.lacey_3d.M)
         .field("lacey_visible", m.lacey_visible.M)
@@ -139,8 +131,7 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
       j.key("zone_counts").begin_object();
       for (std::size_t z = 0; z < r.params.zones.size(); ++z) {
         std::vector<std::int64_t> c;
-        for (int sp = 0; sp < r.nspecies; ++sp)
-          c.push_back((std::int64_t)m.zone_counts[z * r.nspecies + sp]);
+        for (int sp = 0; sp < r.nspecies; ++sp) c.push_back((std::int64_t)m.zone_counts[z * r.nspecies + sp]);
         j.field(r.params.zones[z].name, c);
       }
       j.end_object();
@@ -160,7 +151,8 @@ PetscErrorCode report_json(const AnalysisReport &r, std::string *text)
 
   if (r.has_fit) {
     j.key("fit").begin_object();
-    j.field("model", "M = (1 - c) exp(b (D - 1)) + c; c = c0 + c1 log10(Re_g); b: two lines in log10(Re_g) meeting at log10_re_break; both lines weighted by 1/se^2 of each rate's c or b, se from the rate's design and the residual variance pooled over the rates");
+    j.field("model", "M = (1 - c) exp(b (D - 1)) + c; c = c0 + c1 log10(Re_g); b: two lines in log10(Re_g) meeting at log10_re_break; both lines weighted by "
+                     "1/se^2 of each rate's c or b, se from the rate's design and the residual variance pooled over the rates");
     j.key("groups").begin_array();
     for (const auto &g : r.fit.groups) {
       j.begin_object().field("Re_g", g.Re_g).field("se_b_pooled", g.se_b_pooled).field("se_c_pooled", g.se_c_pooled).key("fit");
@@ -204,15 +196,13 @@ PetscErrorCode write_zone_table(const AnalysisReport &r, const std::string &path
   PetscFunctionBeginUser;
   std::string out = "snapshot,time";
   for (const Zone &z : r.params.zones)
-    for (int sp = 0; sp < r.nspecies; ++sp)
-      out += "," + z.label + "_s" + std::to_string(sp);
+    for (int sp = 0; sp < r.nspecies; ++sp) out += "," + z.label + "_s" + std::to_string(sp);
   out += "\n";
   char buf[64];
   for (std::size_t k = 0; k < r.series.size(); ++k) {
     std::snprintf(buf, sizeof buf, "%zu,%.10g", k, r.series[k].time);
     out += buf;
-    for (double c : r.series[k].zone_counts)
-      out += "," + std::to_string((long long)c);
+    for (double c : r.series[k].zone_counts) out += "," + std::to_string((long long)c);
     out += "\n";
   }
   PetscCall(io::write_text_atomically(path, out));
@@ -229,8 +219,7 @@ PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable 
   if (last) {
     std::string s = "x,y,z,species,radius\n";
     for (std::size_t p = 0; p < last->size(); ++p) {
-      for (int d = 0; d < 3; ++d)
-        io::append_double(&s, last->x[3 * p + d]), s += ',';
+      for (int d = 0; d < 3; ++d) io::append_double(&s, last->x[3 * p + d]), s += ',';
       s += std::to_string(last->species[p]) + ',';
       io::append_double(&s, last->radius[p]);
       s += '\n';
@@ -243,8 +232,7 @@ PetscErrorCode write_plot_data(const AnalysisReport &r, const io::ParticleTable 
     for (int jj = 0; jj < g.ny; ++jj)
       for (int i = 0; i < g.nx; ++i) {
         const long long c = (long long)jj * g.nx + i;
-        if (!f.velocity.valid[c])
-          continue;
+        if (!f.velocity.valid[c]) continue;
         io::append_double(&s, g.xc(i)), s += ',';
         io::append_double(&s, g.yc(jj)), s += ',';
         io::append_double(&s, f.velocity.u[c]), s += ',';

@@ -5,8 +5,7 @@ namespace tumbler::analysis {
 std::string VortexNames::name_of(int f, int i) const
 {
   for (int n = 0; n < 3; ++n)
-    if (field[n] == f && index[n] == i)
-      return "V" + std::to_string(n + 1);
+    if (field[n] == f && index[n] == i) return "V" + std::to_string(n + 1);
   return "";
 }
 
@@ -16,8 +15,7 @@ VortexNames name_vortices(const std::vector<Vortex> &heavy, const std::vector<Vo
   auto        largest = [](const std::vector<Vortex> &v, int skip) {
     int best = -1;
     for (int i = 0; i < (int)v.size(); ++i)
-      if (i != skip && (best < 0 || v[i].area > v[best].area))
-        best = i;
+      if (i != skip && (best < 0 || v[i].area > v[best].area)) best = i;
     return best;
   };
   if (!heavy.empty()) {

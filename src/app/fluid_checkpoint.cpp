@@ -39,8 +39,10 @@ PetscErrorCode from_natural_slice(DM da, const std::vector<double> &slice, const
   PetscCall(VecGetBlockSize(nat, &bs));
   PetscInt total = (PetscInt)slice.size();
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPIU_INT, MPI_SUM, comm));
-  TUMBLER_CHECK_INPUT(total == N, "-restart: the checkpoint's fluid field %s has %" PetscInt_FMT " values, this run's grid %" PetscInt_FMT ": the fluid grid (-fluid_cell, -drum_*) differs", name,
-                      total, N);
+  TUMBLER_CHECK_INPUT(total == N,
+                      "-restart: the checkpoint's fluid field %s has %" PetscInt_FMT " values, this run's grid %" PetscInt_FMT
+                      ": the fluid grid (-fluid_cell, -drum_*) differs",
+                      name, total, N);
   PetscCall(VecCreateMPIWithArray(comm, 1, (PetscInt)slice.size(), N, slice.data(), &even));
   PetscCall(VecGetOwnershipRange(nat, &lo, &hi));
   IS is;
@@ -82,7 +84,8 @@ PetscErrorCode write_fluid_state(const fluid::FluidSolver &f, io::CheckpointWrit
 PetscErrorCode read_fluid_state(fluid::FluidSolver *f, const io::CheckpointReader &r)
 {
   PetscFunctionBeginUser;
-  TUMBLER_CHECK_INPUT(r.has_array("fluid_velocity_faces"), "-restart: the checkpoint holds no fluid state (it was written by a dry run); this run has -fluid navier_stokes");
+  TUMBLER_CHECK_INPUT(r.has_array("fluid_velocity_faces"),
+                      "-restart: the checkpoint holds no fluid state (it was written by a dry run); this run has -fluid navier_stokes");
   double dt;
   PetscCall(r.read_attribute("fluid_dt", &dt));
   TUMBLER_CHECK_INPUT(dt == f->params().dt, "-restart: the checkpoint was written with -fluid_dt %g s, this run has %g s", dt, f->params().dt);

@@ -8,7 +8,7 @@ namespace tumbler::app {
 PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
 {
   PetscFunctionBeginUser;
-  r_     = r;
+  r_        = r;
   heavy_    = 0;
   nspecies_ = (int)p.species.size();
   for (size_t s = 0; s < p.species.size(); ++s)
@@ -17,10 +17,10 @@ PetscErrorCode Monitor::setup(const RunParams &r, const dem::DemParams &p)
   cell_          = r.lacey.cell > 0 ? r.lacey.cell : 2.0 * d;
   layer_         = r.lacey.layer > 0 ? r.lacey.layer : d;
   // the neighbour list must hold every pair the contact criterion counts
-  TUMBLER_CHECK_INPUT(p.skin >= (r.contact_factor - 1.0) * d, "-dem_skin = %g m must be at least (-contact_count_factor - 1) d = %g m for the contact ratios", p.skin,
-                      (r.contact_factor - 1.0) * d);
-  const double lo[3] = {r.drum.cx - r.drum.radius, r.drum.cy - r.drum.radius, 0.0};
-  const double hi[3] = {r.drum.cx + r.drum.radius, r.drum.cy + r.drum.radius, r.drum.length};
+  TUMBLER_CHECK_INPUT(p.skin >= (r.contact_factor - 1.0) * d, "-dem_skin = %g m must be at least (-contact_count_factor - 1) d = %g m for the contact ratios",
+                      p.skin, (r.contact_factor - 1.0) * d);
+  const double        lo[3] = {r.drum.cx - r.drum.radius, r.drum.cy - r.drum.radius, 0.0};
+  const double        hi[3] = {r.drum.cx + r.drum.radius, r.drum.cy + r.drum.radius, r.drum.length};
   std::vector<double> volume; // per species: the Lacey index weighs by volume when sizes differ
   for (const auto &sp : p.species) volume.push_back(M_PI / 6.0 * sp.diameter * sp.diameter * sp.diameter);
   bins_.clear();
@@ -54,7 +54,8 @@ PetscErrorCode Monitor::measure(const dem::DemSolver &dem, MonitorRow *row)
     const int a = P.a[k], b = P.b[k];
     if (a >= n) continue; // a cross-rank pair is counted by the rank owning its smaller id
     const double dx = s.x[3 * a] - s.x[3 * b], dy = s.x[3 * a + 1] - s.x[3 * b + 1], dz = s.x[3 * a + 2] - s.x[3 * b + 2];
-    if (analysis::is_contact(dx * dx + dy * dy + dz * dz, s.radius[a], s.radius[b], r_.contact_factor)) analysis::count_contact((int)s.species[a], (int)s.species[b], heavy_, cc);
+    if (analysis::is_contact(dx * dx + dy * dy + dz * dz, s.radius[a], s.radius[b], r_.contact_factor))
+      analysis::count_contact((int)s.species[a], (int)s.species[b], heavy_, cc);
   }
   PetscCall(dem::swarm_restore_view(dem.swarm(), &s));
   MPI_Comm comm;

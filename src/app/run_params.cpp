@@ -35,21 +35,24 @@ const Registry<FluidPhase> &fluid_phases()
 
 PetscErrorCode run_params_from_options(RunParams *r)
 {
-  char      buf[PETSC_MAX_PATH_LEN];
-  PetscBool set, t_set = PETSC_FALSE, rev_set = PETSC_FALSE;
-  std::string g = options::format_list(std::vector<double>{r->gravity[0], r->gravity[1], r->gravity[2]});
-  PetscInt  seed = (PetscInt)r->seed;
+  char        buf[PETSC_MAX_PATH_LEN];
+  PetscBool   set, t_set = PETSC_FALSE, rev_set = PETSC_FALSE;
+  std::string g    = options::format_list(std::vector<double>{r->gravity[0], r->gravity[1], r->gravity[2]});
+  PetscInt    seed = (PetscInt)r->seed;
   PetscFunctionBeginUser;
   PetscCall(drum_set_from_options(&r->drum));
   PetscCall(analysis::lacey_set_from_options(&r->lacey));
   char zones[4096] = "";
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Run: scene, phases and outputs", "tumbler");
-  PetscCall(PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
+  PetscCall(
+      PetscOptionsReal("-drum_spinup_time", help("linear ramp of the drum speed after settling", "s").c_str(), "", r->spinup_time, &r->spinup_time, nullptr));
   PetscCall(PetscOptionsString("-gravity", help("gravity gx,gy,gz", "m/s2").c_str(), "", g.c_str(), buf, sizeof buf, &set));
   if (set) g = buf;
   PetscCall(PetscOptionsReal("-t_end", help("simulated time after settling", "s").c_str(), "", r->t_end, &r->t_end, &t_set));
-  PetscCall(PetscOptionsReal("-revolutions", help("drum revolutions after settling (instead of -t_end)", "-").c_str(), "", r->revolutions, &r->revolutions, &rev_set));
-  PetscCall(PetscOptionsReal("-settle_time", help("settling under gravity with the drum at rest (default 0 with -particles_init)", "s").c_str(), "", r->settle_time, &r->settle_time, &set));
+  PetscCall(PetscOptionsReal("-revolutions", help("drum revolutions after settling (instead of -t_end)", "-").c_str(), "", r->revolutions, &r->revolutions,
+                             &rev_set));
+  PetscCall(PetscOptionsReal("-settle_time", help("settling under gravity with the drum at rest (default 0 with -particles_init)", "s").c_str(), "",
+                             r->settle_time, &r->settle_time, &set));
   r->settle_set = set;
   PetscCall(PetscOptionsInt("-seed", "seed of the random insertion [-]", "", seed, &seed, nullptr));
   PetscCall(PetscOptionsString("-output_dir", "folder for all outputs (created)", "", r->output_dir.c_str(), buf, sizeof buf, &set));
@@ -60,18 +63,29 @@ PetscErrorCode run_params_from_options(RunParams *r)
   if (set) r->particles_final_csv = buf;
   PetscCall(PetscOptionsString("-particles", "particle phase: dem | none (fluid alone, no swarm built)", "", r->particles_name.c_str(), buf, sizeof buf, &set));
   if (set) r->particles_name = buf;
-  PetscCall(PetscOptionsString("-fluid", "fluid phase: none (dry run, no fluid objects built) | navier_stokes", "", r->fluid_name.c_str(), buf, sizeof buf, &set));
+  PetscCall(
+      PetscOptionsString("-fluid", "fluid phase: none (dry run, no fluid objects built) | navier_stokes", "", r->fluid_name.c_str(), buf, sizeof buf, &set));
   if (set) r->fluid_name = buf;
   PetscCall(PetscOptionsString("-restart", "continue from this checkpoint file", "", "", buf, sizeof buf, &set));
   if (set) r->restart = buf;
-  PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints (and one at the end of the run), 0 none", "s").c_str(), "", r->checkpoint_interval, &r->checkpoint_interval, nullptr));
-  PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval, nullptr));
-  PetscCall(PetscOptionsString("-monitor_zones", "add the grains of each species in these zones of the lab frame to the time series: q1..q4 (quadrants about the axis) or box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'", "", zones, zones, sizeof zones, nullptr));
-  PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval, &r->snapshot_interval, nullptr));
-  PetscCall(PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));
-  PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor, &r->contact_factor, nullptr));
-  PetscCall(PetscOptionsReal("-dem_max_overlap", help("stop when an overlap exceeds this fraction of the smaller diameter", "-").c_str(), "", r->max_overlap, &r->max_overlap, nullptr));
-  PetscCall(PetscOptionsInt("-timing_warmup_steps", "DEM steps left out of the particle-steps/s figure in summary.json [-]", "", r->timing_warmup_steps, &r->timing_warmup_steps, nullptr));
+  PetscCall(PetscOptionsReal("-checkpoint_interval", help("simulated time between checkpoints (and one at the end of the run), 0 none", "s").c_str(), "",
+                             r->checkpoint_interval, &r->checkpoint_interval, nullptr));
+  PetscCall(PetscOptionsReal("-monitor_interval", help("simulated time between time-series rows", "s").c_str(), "", r->monitor_interval, &r->monitor_interval,
+                             nullptr));
+  PetscCall(PetscOptionsString("-monitor_zones",
+                               "add the grains of each species in these zones of the lab frame to the time series: q1..q4 (quadrants about the axis) or "
+                               "box:x0,x1,y0,y1[,z0,z1] [m], separated by ';'",
+                               "", zones, zones, sizeof zones, nullptr));
+  PetscCall(PetscOptionsReal("-output_snapshot_interval", help("simulated time between HDF5 snapshots, 0 none", "s").c_str(), "", r->snapshot_interval,
+                             &r->snapshot_interval, nullptr));
+  PetscCall(
+      PetscOptionsReal("-progress_interval", help("wall time between progress lines", "s").c_str(), "", r->progress_interval, &r->progress_interval, nullptr));
+  PetscCall(PetscOptionsReal("-contact_count_factor", help("contact criterion for z ratios: l <= factor (r_i + r_j)", "-").c_str(), "", r->contact_factor,
+                             &r->contact_factor, nullptr));
+  PetscCall(PetscOptionsReal("-dem_max_overlap", help("stop when an overlap exceeds this fraction of the smaller diameter", "-").c_str(), "", r->max_overlap,
+                             &r->max_overlap, nullptr));
+  PetscCall(PetscOptionsInt("-timing_warmup_steps", "DEM steps left out of the particle-steps/s figure in summary.json [-]", "", r->timing_warmup_steps,
+                            &r->timing_warmup_steps, nullptr));
   PetscOptionsEnd();
 
   PetscCall(analysis::parse_zones("-monitor_zones", zones, &r->zones));

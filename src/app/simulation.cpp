@@ -1,7 +1,7 @@
 #include "tumbler/app/simulation.hpp"
-#include "tumbler/config/options.hpp"
 #include "tumbler/app/fluid_checkpoint.hpp"
 #include "tumbler/config/error.hpp"
+#include "tumbler/config/options.hpp"
 #include "tumbler/io/atomic_file.hpp"
 #include "tumbler/io/checkpoint.hpp"
 #include "tumbler/io/json_writer.hpp"
@@ -51,9 +51,9 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   if (rank_ == 0) PetscCall(io::ensure_directory(r_.output_dir));
   PetscCallMPI(MPI_Barrier(comm));
 
-  n_settle_      = (PetscInt64)std::llround(r_.settle_time / p_.dt);
-  n_total_       = n_settle_ + (PetscInt64)std::llround(r_.t_end / p_.dt);
-  monitor_every_ = std::max<PetscInt64>(1, std::llround(r_.monitor_interval / p_.dt));
+  n_settle_         = (PetscInt64)std::llround(r_.settle_time / p_.dt);
+  n_total_          = n_settle_ + (PetscInt64)std::llround(r_.t_end / p_.dt);
+  monitor_every_    = std::max<PetscInt64>(1, std::llround(r_.monitor_interval / p_.dt));
   snapshot_every_   = r_.snapshot_interval > 0 ? std::max<PetscInt64>(1, std::llround(r_.snapshot_interval / p_.dt)) : 0;
   checkpoint_every_ = r_.checkpoint_interval > 0 ? std::max<PetscInt64>(1, std::llround(r_.checkpoint_interval / p_.dt)) : 0;
 
@@ -63,8 +63,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
     resume = true;
   } else if (!r_.particles_init.empty()) {
     io::ParticleTable t;
-    long long         outside = -1;
-    PetscErrorCode    read_err = 0;
+    long long         outside        = -1;
+    PetscErrorCode    read_err       = 0;
     char              read_msg[1024] = "";
     if (rank_ == 0) {
       // rank 0 reads the file alone: a file it cannot read is told to every rank, so that all
@@ -92,7 +92,8 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
       SETERRQ(comm, read_err, "%s", read_msg);
     }
     PetscCallMPI(MPI_Bcast(&outside, 1, MPI_LONG_LONG, 0, comm));
-    TUMBLER_CHECK_INPUT(outside < 0, "-particles_init %s: grain in data row %lld has its centre outside the drum (-drum_radius %g m, -drum_length %g m, -drum_center %g,%g)",
+    TUMBLER_CHECK_INPUT(outside < 0,
+                        "-particles_init %s: grain in data row %lld has its centre outside the drum (-drum_radius %g m, -drum_length %g m, -drum_center %g,%g)",
                         r_.particles_init.c_str(), outside + 1, r_.drum.radius, r_.drum.length, r_.drum.cx, r_.drum.cy);
     PetscCall(dem_.add(t));
   } else {
@@ -109,10 +110,11 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   // what this run's own step made: not checked again)
   if (!resume && !r_.particles_init.empty()) PetscCall(dem_.check_start_overlaps("-particles_init " + r_.particles_init));
   coupling_.set_accumulate(true);
-  std::vector<std::string> cols{"t", "revolutions", "lacey_3d", "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio", "omega", "step",
-                                "neighbor_rebuilds", "wall_seconds"};
+  std::vector<std::string> cols{"t",     "revolutions", "lacey_3d",          "lacey_visible", "z_hh", "z_ll", "z_hl", "kinetic_energy", "max_overlap_ratio",
+                                "omega", "step",        "neighbor_rebuilds", "wall_seconds"};
   if (coupled_)
-    for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual", "solid_volume_error", "grain_reynolds_p99", "max_grain_reynolds_x", "max_grain_reynolds_y", "max_grain_reynolds_z"})
+    for (const char *c : {"fluid_kinetic_energy", "pressure_iterations", "eps_min", "clamped_cells", "max_grain_reynolds", "continuity_residual",
+                          "solid_volume_error", "grain_reynolds_p99", "max_grain_reynolds_x", "max_grain_reynolds_y", "max_grain_reynolds_z"})
       cols.push_back(c);
   for (const auto &z : r_.zones) // -monitor_zones: grains of each species per zone
     for (size_t sp = 0; sp < p_.species.size(); ++sp) cols.push_back("zone_" + z.label + "_s" + std::to_string(sp));
@@ -120,26 +122,35 @@ PetscErrorCode Simulation::setup(MPI_Comm comm, const RunParams &r, const dem::D
   if (snapshot_every_) PetscCall(snapshots_.open(comm, r_.output_dir, "particles", resume, time_of(step_)));
   {
     const auto &d = dem_.derived();
-    PetscCall(PetscPrintf(comm, "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
+    PetscCall(PetscPrintf(comm,
+                          "tumbler: %lld grains, DEM step %g s = 1/%.1f of the Hertz collision time %.3g s (%.2f of the Rayleigh time); "
                           "e = %g returns %.3f at this step for the stiffest pair (%s) at %.3g m/s (%s) and %.3f at the wall speed; contact kernel %s\n",
                           (long long)dem_.global_count(), p_.dt, d.steps_per_collision, d.collision_time, p_.dt / d.rayleigh_time, d.restitution,
-                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.impact_speed_from, d.restitution_at_wall_speed, dem::contact_block_isa().c_str()));
+                          d.restitution_at_impact_speed, d.pair_name(d.stiffest).c_str(), d.impact_speed, d.impact_speed_from, d.restitution_at_wall_speed,
+                          dem::contact_block_isa().c_str()));
   }
   if (coupled_) {
     const auto &c = coupling_.derived();
     PetscInt    n[3];
     fluid_.grid_size(n);
-    PetscCall(PetscPrintf(comm, "tumbler: fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", CFD step %g s = %" PetscInt_FMT " DEM sub-steps, drag %s, void fraction %s, "
-                          "interpolation %s; cell = %.3g grain volumes, particle CFL %.3g, DEM step / packed-bed relaxation time %.3g, CFD step / packed-bed relaxation time %.3g, acceleration number %.3g; D = %.4g, Re_g = %.4g\n",
-                          n[0], n[1], n[2], fp_.dt, c.n_sub, cp_.drag_name.c_str(), cp_.voidfrac_name.c_str(), cp_.interpolation_name.c_str(), c.cell_volume_ratio, c.particle_cfl,
-                          c.dt_over_relaxation, c.cfd_dt_over_relaxation, c.acceleration_number, c.D, c.Re_g));
+    PetscCall(PetscPrintf(comm,
+                          "tumbler: fluid grid %" PetscInt_FMT "x%" PetscInt_FMT "x%" PetscInt_FMT ", CFD step %g s = %" PetscInt_FMT
+                          " DEM sub-steps, drag %s, void fraction %s, "
+                          "interpolation %s; cell = %.3g grain volumes, particle CFL %.3g, DEM step / packed-bed relaxation time %.3g, CFD step / packed-bed "
+                          "relaxation time %.3g, acceleration number %.3g; D = %.4g, Re_g = %.4g\n",
+                          n[0], n[1], n[2], fp_.dt, c.n_sub, cp_.drag_name.c_str(), cp_.voidfrac_name.c_str(), cp_.interpolation_name.c_str(),
+                          c.cell_volume_ratio, c.particle_cfl, c.dt_over_relaxation, c.cfd_dt_over_relaxation, c.acceleration_number, c.D, c.Re_g));
     for (size_t k = 0; k < c.terminal_velocity.size(); ++k)
-      PetscCall(PetscPrintf(comm, "tumbler: species %zu: terminal velocity %.4g m/s, Stokes relaxation time %.4g s (Stokes number %.3g), packed-bed relaxation time %.3g s, Archimedes %.4g\n",
+      PetscCall(PetscPrintf(comm,
+                            "tumbler: species %zu: terminal velocity %.4g m/s, Stokes relaxation time %.4g s (Stokes number %.3g), packed-bed relaxation time "
+                            "%.3g s, Archimedes %.4g\n",
                             k, c.terminal_velocity[k], c.relaxation_stokes[k], c.stokes_number[k], c.relaxation_dense[k], c.archimedes[k]));
     if (fp_.deps_dt && !coupling::continuous(cp_.voidfrac) && cp_.smooth_length == 0.0)
-      PetscCall(PetscPrintf(comm, "tumbler: warning: -voidfrac_type %s moves a grain's volume between cells at once and d(eps)/dt is on (-fluid_deps_dt): the fluid is driven "
-                            "where grains cross cell faces, more so with a smaller CFD step (docs/known-problems.md); use -voidfrac_type trilinear or -voidfrac_smooth_length\n",
-                            cp_.voidfrac_name.c_str()));
+      PetscCall(PetscPrintf(
+          comm,
+          "tumbler: warning: -voidfrac_type %s moves a grain's volume between cells at once and d(eps)/dt is on (-fluid_deps_dt): the fluid is driven "
+          "where grains cross cell faces, more so with a smaller CFD step (docs/known-problems.md); use -voidfrac_type trilinear or -voidfrac_smooth_length\n",
+          cp_.voidfrac_name.c_str()));
   }
   times_.setup = now() - t0;
   PetscFunctionReturn(0);
@@ -173,20 +184,32 @@ PetscErrorCode Simulation::monitor_row()
   PetscCall(dem_.check_state(step_));
   PetscCall(monitor_.measure(dem_, &last_));
   TUMBLER_CHECK_INPUT(last_.max_overlap_ratio <= r_.max_overlap,
-                      "unstable run: grain %lld overlaps by %.3g of its diameter at t = %g s (DEM step %lld), beyond -dem_max_overlap %g; lower -dem_dt or raise -contact_young",
+                      "unstable run: grain %lld overlaps by %.3g of its diameter at t = %g s (DEM step %lld), beyond -dem_max_overlap %g; lower -dem_dt or "
+                      "raise -contact_young",
                       (long long)last_.max_overlap_grain, last_.max_overlap_ratio, time_of(step_), (long long)step_, r_.max_overlap);
-  const double t = time_of(step_);
-  const double rev = t > 0 ? t * std::fabs(r_.drum.rpm) / 60.0 : 0.0; // ramp-free count; exact for no spin-up
-  std::vector<double> row{t, rev, last_.lacey_3d, last_.lacey_visible, last_.z.z_hh, last_.z.z_ll, last_.z.z_hl, last_.kinetic_energy, last_.max_overlap_ratio,
-                          omega_at(t), (double)step_, (double)dem_.rebuilds(), now() - wall0_};
+  const double        t   = time_of(step_);
+  const double        rev = t > 0 ? t * std::fabs(r_.drum.rpm) / 60.0 : 0.0; // ramp-free count; exact for no spin-up
+  std::vector<double> row{t,
+                          rev,
+                          last_.lacey_3d,
+                          last_.lacey_visible,
+                          last_.z.z_hh,
+                          last_.z.z_ll,
+                          last_.z.z_hl,
+                          last_.kinetic_energy,
+                          last_.max_overlap_ratio,
+                          omega_at(t),
+                          (double)step_,
+                          (double)dem_.rebuilds(),
+                          now() - wall0_};
   if (coupled_) {
     coupling::CouplingStats cs;
     double                  ke;
     PetscCall(coupling_.take_stats(&cs));
     PetscCall(fluid_.kinetic_energy(&ke));
     const auto &fs = fluid_.stats();
-    for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, cs.solid_volume_error, cs.reynolds_p99, cs.max_reynolds_at[0],
-                     cs.max_reynolds_at[1], cs.max_reynolds_at[2]})
+    for (double v : {ke, (double)fs.pressure_its, cs.eps_min, (double)cs.clamped_cells, cs.max_reynolds, fs.div_max, cs.solid_volume_error, cs.reynolds_p99,
+                     cs.max_reynolds_at[0], cs.max_reynolds_at[1], cs.max_reynolds_at[2]})
       row.push_back(v);
   }
   for (long long c : last_.zone_counts) row.push_back((double)c);
@@ -199,8 +222,8 @@ PetscErrorCode Simulation::run()
 {
   PetscFunctionBeginUser;
   // The progress line is decided by each rank's own clock: it must not call anything collective.
-  double next_progress = now() + r_.progress_interval;
-  const PetscInt64 grains = dem_.global_count();
+  double           next_progress = now() + r_.progress_interval;
+  const PetscInt64 grains        = dem_.global_count();
   if (step_ == 0) {
     PetscCall(monitor_row());
     if (snapshot_every_) PetscCall(write_snapshot());
@@ -208,9 +231,9 @@ PetscErrorCode Simulation::run()
     // a restarted run: the progress line shows the restarted state's M until the first row
     PetscCall(monitor_.measure(dem_, &last_));
   }
-  const double   run_t0 = now();
-  const PetscInt64 step0 = step_;
-  step0_                 = step_;
+  const double     run_t0 = now();
+  const PetscInt64 step0  = step_;
+  step0_                  = step_;
   while (step_ < n_total_) {
     if (coupled_ && step_ % n_sub_ == 0) PetscCall(cfd_step());
     const double t0 = now();
@@ -250,16 +273,17 @@ PetscErrorCode Simulation::write_summary()
   PetscFunctionBeginUser;
   int size;
   PetscCallMPI(MPI_Comm_size(comm_, &size));
-  const PetscInt64 N = dem_.global_count();
+  const PetscInt64 N       = dem_.global_count();
   double           dem_max = times_.dem;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dem_max, 1, MPI_DOUBLE, MPI_MAX, comm_));
   const auto                    &L = dem_.log;
   const std::vector<std::string> phase_names{"dem_neighbour_search", "dem_contacts", "dem_migration", "dem_ghosts", "dem_integration", "monitors", "output"};
-  std::vector<double>            phase_max{L.neighbor.seconds(), L.contacts.seconds(), L.migrate.seconds(), L.ghosts.seconds(), L.integrate.seconds(),
-                                log_monitor_.seconds(),  log_output_.seconds()};
+  std::vector<double>            phase_max{L.neighbor.seconds(),  L.contacts.seconds(),   L.migrate.seconds(),  L.ghosts.seconds(),
+                                L.integrate.seconds(), log_monitor_.seconds(), log_output_.seconds()};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, phase_max.data(), (int)phase_max.size(), MPI_DOUBLE, MPI_MAX, comm_));
   // how the grains ended split over the ranks: fewest and most grains, ghosts, neighbours
-  PetscInt64 split_max[4] = {-(PetscInt64)dem_.local_count(), (PetscInt64)dem_.local_count(), (PetscInt64)dem_.ghost_count(), (PetscInt64)dem_.ghost_neighbours().size()};
+  PetscInt64 split_max[4] = {-(PetscInt64)dem_.local_count(), (PetscInt64)dem_.local_count(), (PetscInt64)dem_.ghost_count(),
+                             (PetscInt64)dem_.ghost_neighbours().size()};
   PetscInt64 ghosts_total = (PetscInt64)dem_.ghost_count();
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, split_max, 4, MPIU_INT64, MPI_MAX, comm_));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ghosts_total, 1, MPIU_INT64, MPI_SUM, comm_));
@@ -270,7 +294,7 @@ PetscErrorCode Simulation::write_summary()
     j.key("inputs").begin_object();
     j.field("drum_radius", r_.drum.radius).field("drum_length", r_.drum.length).field("drum_rpm", r_.drum.rpm);
     j.field("gravity", std::vector<double>{r_.gravity[0], r_.gravity[1], r_.gravity[2]});
-    std::vector<double> rho, dia;
+    std::vector<double>       rho, dia;
     std::vector<std::int64_t> cnt;
     for (auto &s : p_.species) {
       rho.push_back(s.density);
@@ -307,7 +331,9 @@ PetscErrorCode Simulation::write_summary()
       j.field("fluid_deps_dt", fp_.deps_dt ? "true" : "false").field("drag_type", cp_.drag_name).field("voidfrac_type", cp_.voidfrac_name);
       j.field("voidfrac_smooth_length", cp_.smooth_length).field("voidfrac_min", cp_.eps_min).field("coupling_interpolation", cp_.interpolation_name);
       j.field("coupling_drag_implicit", cp_.drag_implicit ? "true" : "false").field("coupling_viscous_force", cp_.viscous_force ? "true" : "false");
-      j.field("coupling_added_mass", cp_.added_mass ? "on" : "off").field("coupling_added_mass_coefficient", cp_.added_mass_coefficient).field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
+      j.field("coupling_added_mass", cp_.added_mass ? "on" : "off")
+          .field("coupling_added_mass_coefficient", cp_.added_mass_coefficient)
+          .field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
       j.field("fluid_pressure_pc_lag", (std::int64_t)fp_.pressure_pc_lag);
     }
     j.end_object();
@@ -316,7 +342,10 @@ PetscErrorCode Simulation::write_summary()
     double rho_h = p_.species[monitor_.heavy_species()].density, rho_l = rho_h;
     for (auto &s : p_.species) rho_l = std::min(rho_l, s.density);
     j.field("density_ratio_D", rho_h / rho_l);
-    j.field("impact_speed", d.impact_speed).field("impact_speed_from", d.impact_speed_from).field("collision_time", d.collision_time).field("steps_per_collision", d.steps_per_collision);
+    j.field("impact_speed", d.impact_speed)
+        .field("impact_speed_from", d.impact_speed_from)
+        .field("collision_time", d.collision_time)
+        .field("steps_per_collision", d.steps_per_collision);
     j.field("rayleigh_time", d.rayleigh_time).field("dt_over_rayleigh", p_.dt / d.rayleigh_time).field("damping_alpha", d.alpha);
     j.field("restitution_at_dt_impact_speed", d.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", d.restitution_at_wall_speed);
     j.field("stiffest_pair", d.pair_name(d.stiffest));
@@ -325,7 +354,11 @@ PetscErrorCode Simulation::write_summary()
       const auto &e = d.pairs[k];
       j.begin_object();
       j.field("pair", d.pair_name(k)).field("species_a", (std::int64_t)e.a).field("species_b", e.b < 0 ? std::string("wall") : std::to_string(e.b));
-      j.field("e_star", e.law.e_star).field("g_star", e.law.g_star).field("restitution", e.law.e).field("friction", e.law.mu_s).field("rolling_friction", e.law.mu_r);
+      j.field("e_star", e.law.e_star)
+          .field("g_star", e.law.g_star)
+          .field("restitution", e.law.e)
+          .field("friction", e.law.mu_s)
+          .field("rolling_friction", e.law.mu_r);
       j.field("damping_alpha", e.law.alpha).field("reduced_mass", e.m_star).field("hertz_radius", e.r_star).field("collision_time", e.collision_time);
       j.field("restitution_at_dt_impact_speed", e.restitution_at_impact_speed).field("restitution_at_dt_wall_speed", e.restitution_at_wall_speed);
       j.end_object();
@@ -339,7 +372,9 @@ PetscErrorCode Simulation::write_summary()
       j.field("cell_volume_over_grain_volume", c.cell_volume_ratio).field("particle_cfl", c.particle_cfl);
       j.field("dem_dt_over_packed_relaxation_time", c.dt_over_relaxation).field("cfd_dt_over_packed_relaxation_time", c.cfd_dt_over_relaxation);
       j.field("acceleration_number", c.acceleration_number);
-      j.field("terminal_velocity", c.terminal_velocity).field("relaxation_time_stokes", c.relaxation_stokes).field("relaxation_time_packed", c.relaxation_dense);
+      j.field("terminal_velocity", c.terminal_velocity)
+          .field("relaxation_time_stokes", c.relaxation_stokes)
+          .field("relaxation_time_packed", c.relaxation_dense);
       j.field("stokes_number", c.stokes_number).field("archimedes_number", c.archimedes);
       j.end_object();
     }
@@ -350,7 +385,9 @@ PetscErrorCode Simulation::write_summary()
     j.field("max_overlap_ratio", last_.max_overlap_ratio).field("neighbor_rebuilds", (std::int64_t)dem_.rebuilds());
     j.key("decomposition").begin_object();
     j.field("grains_min_rank", (std::int64_t)-split_max[0]).field("grains_max_rank", (std::int64_t)split_max[1]);
-    j.field("ghosts_total", (std::int64_t)ghosts_total).field("ghosts_max_rank", (std::int64_t)split_max[2]).field("neighbours_max_rank", (std::int64_t)split_max[3]);
+    j.field("ghosts_total", (std::int64_t)ghosts_total)
+        .field("ghosts_max_rank", (std::int64_t)split_max[2])
+        .field("neighbours_max_rank", (std::int64_t)split_max[3]);
     j.field("cuts", dem_.decomposition().text());
     j.end_object();
     j.end_object();
@@ -439,9 +476,11 @@ PetscErrorCode Simulation::read_checkpoint(const std::string &path)
   TUMBLER_CHECK_INPUT(dt == p_.dt, "-restart: the checkpoint was written with -dem_dt %g s, this run has %g s", dt, p_.dt);
   PetscCall(dem_.read_state(rd));
   if (coupled_) PetscCall(read_fluid_state(&fluid_, rd));
-  else TUMBLER_CHECK_INPUT(!rd.has_array("fluid_velocity_faces"), "-restart: the checkpoint holds a fluid state (written by a submerged run); this run is dry (-fluid none)");
+  else
+    TUMBLER_CHECK_INPUT(!rd.has_array("fluid_velocity_faces"),
+                        "-restart: the checkpoint holds a fluid state (written by a submerged run); this run is dry (-fluid none)");
   PetscCall(rd.close());
-  step_     = step;
+  step_ = step;
   // the settling phase of the original run fixes t = 0; the end time is counted from it
   n_total_  = n_settle + (n_total_ - n_settle_);
   n_settle_ = n_settle;

@@ -1,8 +1,8 @@
 // tumbler: coupled CFD-DEM of granular mixtures in a rotating drum, from the PETSc command line.
 // With no options it runs a small dry binary drum (see README.md) into ./tumbler-output.
+#include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/app/run_params.hpp"
 #include "tumbler/app/simulation.hpp"
-#include "tumbler/app/run_fluid_only.hpp"
 #include "tumbler/config/error.hpp"
 #include "tumbler/coupling/coupling_params.hpp"
 #include "tumbler/dem/dem_params.hpp"

@@ -61,17 +61,14 @@ static PetscErrorCode analyze(const std::vector<std::string> &files)
 
   PetscCall(PetscLogStagePush(stage));
   PetscCall(analyze_particle_files(PETSC_COMM_WORLD, files, &r));
-  if (files.empty() && r.params.grain_diameter > 0)
-    resolve_defaults(r.params.grain_diameter, &r.params), r.grain_diameter = r.params.grain_diameter;
-  if (files.empty() && r.params.grain_diameter <= 0)
-    r.grain_diameter = r.params.grain_diameter = std::nan("");
+  if (files.empty() && r.params.grain_diameter > 0) resolve_defaults(r.params.grain_diameter, &r.params), r.grain_diameter = r.params.grain_diameter;
+  if (files.empty() && r.params.grain_diameter <= 0) r.grain_diameter = r.params.grain_diameter = std::nan("");
 
   if (!r.params.velocity_field.empty()) {
     VectorField2D f;
     PetscCall(read_velocity_field_csv(r.params.velocity_field, &f));
     AnalysisParams q = r.params;
-    if (!min_area_given)
-      q.vortex.min_area = 4 * f.grid.h * f.grid.h * (1 - 1e-12);
+    if (!min_area_given) q.vortex.min_area = 4 * f.grid.h * f.grid.h * (1 - 1e-12);
     r.fields.push_back(analyse_field(f, -2, q));
   }
   if (!r.params.fit.table.empty()) {
@@ -90,16 +87,12 @@ static PetscErrorCode analyze(const std::vector<std::string> &files)
   if (rank == 0) {
     std::string json;
     PetscCall(report_json(r, &json));
-    if (r.params.output.empty())
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", json.c_str()));
-    else
-      PetscCall(io::write_text_atomically(r.params.output, json + "\n"));
-    if (!r.params.zones_csv.empty())
-      PetscCall(write_zone_table(r, r.params.zones_csv));
+    if (r.params.output.empty()) PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", json.c_str()));
+    else PetscCall(io::write_text_atomically(r.params.output, json + "\n"));
+    if (!r.params.zones_csv.empty()) PetscCall(write_zone_table(r, r.params.zones_csv));
     if (!r.params.png_dir.empty()) {
       Snapshot last;
-      if (!r.snapshots.empty())
-        PetscCall(read_snapshot(r.snapshots.back(), r.params.type_to_species, &last));
+      if (!r.snapshots.empty()) PetscCall(read_snapshot(r.snapshots.back(), r.params.type_to_species, &last));
       PetscCall(write_plot_data(r, r.snapshots.empty() ? nullptr : &last.particles, r.params.png_dir));
       PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "plot data in %s: run  python3 tools/analysis_plots.py %s\n", r.params.png_dir.c_str(),
                              r.params.png_dir.c_str()));
@@ -123,12 +116,11 @@ int main(int argc, char **argv)
       pargv.push_back(argv[i]);
       if (i + 1 < argc && (argv[i + 1][0] != '-' || looks_numeric(argv[i + 1])) && !(flags.count(argv[i]) && !flag_value(argv[i + 1])))
         pargv.push_back(argv[++i]);
-    } else
-      files.push_back(argv[i]);
+    } else files.push_back(argv[i]);
   }
   int pargc = (int)pargv.size();
   pargv.push_back(nullptr);
-  char **pa = pargv.data();
+  char         **pa   = pargv.data();
   PetscErrorCode ierr = PetscInitialize(&pargc, &pa, nullptr, help);
   if (ierr) return (int)ierr;
   ierr = tumbler::install_error_handler("tumbler-analyze");

@@ -17,7 +17,8 @@ PetscErrorCode drum_set_from_options(DrumGeometry *drum)
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Drum geometry (axis along z, end caps at z = 0 and W)", "drum");
   PetscCall(PetscOptionsReal("-drum_radius", options::help("inner radius R", "m").c_str(), "", drum->radius, &drum->radius, nullptr));
   PetscCall(PetscOptionsReal("-drum_length", options::help("axial length W", "m").c_str(), "", drum->length, &drum->length, nullptr));
-  PetscCall(PetscOptionsReal("-drum_rpm", options::help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", drum->rpm, &drum->rpm, nullptr));
+  PetscCall(
+      PetscOptionsReal("-drum_rpm", options::help("rotation rate, counter-clockwise seen from +z", "rev/min").c_str(), "", drum->rpm, &drum->rpm, nullptr));
   PetscCall(PetscOptionsString("-drum_center", options::help("centre x,y of the circular section", "m").c_str(), "", centre, centre, sizeof centre, &set));
   PetscOptionsEnd();
   PetscCall(options::check_range("-drum_radius", drum->radius, options::Range::positive(), "m"));

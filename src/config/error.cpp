@@ -11,7 +11,7 @@ namespace {
 
 const char *program_name = "tumbler";
 // the first input error's message, for a rank other than 0 that may have to say it itself
-char     first_message[1024] = "";
+char first_message[1024] = "";
 // a communicator of the error path alone: the wait in finish() can never be matched by, or
 // mismatch, a collective call of the program's own on PETSC_COMM_WORLD
 MPI_Comm error_comm = MPI_COMM_NULL;
@@ -30,7 +30,9 @@ PetscErrorCode handler(MPI_Comm comm, int line, const char *fun, const char *fil
   if (rank == 0) {
     const char *program = program_name;
     if (write) std::fprintf(stderr, "%s: output error: %s\n", program, mess ? mess : "(no message)");
-    else std::fprintf(stderr, "%s: input error: %s\n%s: run with -help for every option, its unit, default and range\n", program, mess ? mess : "(no message)", program);
+    else
+      std::fprintf(stderr, "%s: input error: %s\n%s: run with -help for every option, its unit, default and range\n", program, mess ? mess : "(no message)",
+                   program);
     std::fflush(stderr);
   }
   return n;

@@ -39,7 +39,8 @@ PetscErrorCode check_range(const char *option, double value, const Range &range,
 PetscErrorCode check_int_range(const char *option, PetscInt value, PetscInt lo, PetscInt hi)
 {
   PetscFunctionBeginUser;
-  TUMBLER_CHECK_INPUT(value >= lo && value <= hi, "%s = %" PetscInt_FMT " is out of range: allowed [%" PetscInt_FMT ", %" PetscInt_FMT "]", option, value, lo, hi);
+  TUMBLER_CHECK_INPUT(value >= lo && value <= hi, "%s = %" PetscInt_FMT " is out of range: allowed [%" PetscInt_FMT ", %" PetscInt_FMT "]", option, value, lo,
+                      hi);
   PetscFunctionReturn(0);
 }
 
@@ -54,7 +55,8 @@ template <class T, class Conv> static PetscErrorCode parse_list(const char *opti
     errno     = 0;
     T v       = conv(item.c_str(), &end);
     while (end && *end == ' ') ++end;
-    TUMBLER_CHECK_INPUT(!item.empty() && end && *end == '\0' && errno == 0, "%s: cannot read '%s' in the list '%s' as a number", option, item.c_str(), text.c_str());
+    TUMBLER_CHECK_INPUT(!item.empty() && end && *end == '\0' && errno == 0, "%s: cannot read '%s' in the list '%s' as a number", option, item.c_str(),
+                        text.c_str());
     out->push_back(v);
   }
   TUMBLER_CHECK_INPUT(!out->empty(), "%s: empty list", option);
@@ -87,17 +89,38 @@ std::string format_list(const std::vector<PetscInt> &v)
 
 std::string help(const char *text, const char *unit) { return std::string(text) + " [" + unit + "]"; }
 
-
 PetscErrorCode refuse_unused_options()
 {
   PetscFunctionBeginUser;
   // read by PETSc itself at PetscFinalize or lazily, never by the run's set-up
-  static const char *const petsc_own[] = {"options_left", "options_view", "options_monitor", "options_monitor_cancel", "log_view", "log_view_memory",
-                                          "log_view_gpu_time", "log_all", "log_trace", "log_exclude", "malloc_debug", "malloc_dump", "malloc_view",
-                                          "malloc_test", "memory_view", "objects_dump", "on_error_abort", "on_error_attach_debugger", "fp_trap",
-                                          "info", "history", "no_signal_handler", "check_pointer_intensity", "checkstack", "get_total_flops", "help"};
-  PetscInt n;
-  char   **names, **values;
+  static const char *const petsc_own[] = {"options_left",
+                                          "options_view",
+                                          "options_monitor",
+                                          "options_monitor_cancel",
+                                          "log_view",
+                                          "log_view_memory",
+                                          "log_view_gpu_time",
+                                          "log_all",
+                                          "log_trace",
+                                          "log_exclude",
+                                          "malloc_debug",
+                                          "malloc_dump",
+                                          "malloc_view",
+                                          "malloc_test",
+                                          "memory_view",
+                                          "objects_dump",
+                                          "on_error_abort",
+                                          "on_error_attach_debugger",
+                                          "fp_trap",
+                                          "info",
+                                          "history",
+                                          "no_signal_handler",
+                                          "check_pointer_intensity",
+                                          "checkstack",
+                                          "get_total_flops",
+                                          "help"};
+  PetscInt                 n;
+  char                   **names, **values;
   PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
   std::string list;
   int         count = 0;

@@ -73,7 +73,7 @@ template <class Rolling, bool Made> void contact_block(ContactBlock &blk, double
   chosen()->kernels->f[rolling_index<Rolling>()][Made](blk, dt);
 }
 
-#define TUMBLER_X(name, type, text)                             \
+#define TUMBLER_X(name, type, text)                                 \
   template void contact_block<type, false>(ContactBlock &, double); \
   template void contact_block<type, true>(ContactBlock &, double);
 TUMBLER_ROLLING_MODELS(TUMBLER_X)

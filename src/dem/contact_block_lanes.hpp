@@ -30,10 +30,10 @@ template <class Rolling, bool Made> static void block_lanes(ContactBlock &blk, d
       const double ia = 0.4 * ma * ra * ra, ib = 0.4 * mb * rb * rb;
       c.r_star = ra * rb / (ra + rb), c.i_star = ia * ib / (ia + ib);
       const double m_star = ma * mb / (ma + mb);
-      c.kn  = 4.0 / 3.0 * blk.e_star[l] * std::sqrt(c.r_star);
-      c.cn  = alpha * std::sqrt(m_star * c.kn);
-      c.kt1 = 8.0 * blk.g_star[l] * std::sqrt(c.r_star);
-      c.ct  = alpha * std::sqrt(m_star * c.kt1);
+      c.kn                = 4.0 / 3.0 * blk.e_star[l] * std::sqrt(c.r_star);
+      c.cn                = alpha * std::sqrt(m_star * c.kn);
+      c.kt1               = 8.0 * blk.g_star[l] * std::sqrt(c.r_star);
+      c.ct                = alpha * std::sqrt(m_star * c.kt1);
     } else {
       c.kn = blk.kn[l], c.cn = blk.cn[l], c.kt1 = blk.kt1[l], c.ct = blk.ct[l], c.r_star = blk.r_star[l], c.i_star = blk.i_star[l];
     }
@@ -64,9 +64,11 @@ struct BlockKernels {
   void (*f[rolling_model_count()][2])(ContactBlock &, double);
 };
 #define TUMBLER_BLOCK_ROW(name, type, text) {block_lanes<type, false>, block_lanes<type, true>},
-#define TUMBLER_BLOCK_KERNELS                        \
-  {                                                   \
-    { TUMBLER_ROLLING_MODELS(TUMBLER_BLOCK_ROW) }     \
+#define TUMBLER_BLOCK_KERNELS                   \
+  {                                             \
+    {                                           \
+      TUMBLER_ROLLING_MODELS(TUMBLER_BLOCK_ROW) \
+    }                                           \
   }
 
 } // namespace tumbler::dem

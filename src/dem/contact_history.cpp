@@ -146,10 +146,10 @@ PetscErrorCode ContactHistory::send_migrating(MPI_Comm comm, const PetscInt *des
     if (rcount[r] == 0) continue;
     const char  *p = rbuf.data() + rdisp[r];
     std::int64_t sizes[2];
-    p                = get(p, sizes, 2);
-    Incoming &in     = incoming_[r];
+    p                            = get(p, sizes, 2);
+    Incoming                 &in = incoming_[r];
     std::vector<std::int32_t> head(2 * sizes[0]);
-    p = get(p, head.data(), head.size());
+    p               = get(p, head.data(), head.size());
     const size_t at = partner_.size();
     in.index.resize(sizes[0]);
     in.start.resize(sizes[0]);
@@ -181,10 +181,12 @@ PetscErrorCode ContactHistory::receive_migrated(const std::int64_t *ticket, Pets
       st[i] = start_[idx];
       ct[i] = count_[idx];
     } else {
-      PetscCheck(src >= 0 && src < (int)incoming_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "contact history: a grain arrived from rank %d, which sent no history", src);
+      PetscCheck(src >= 0 && src < (int)incoming_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "contact history: a grain arrived from rank %d, which sent no history", src);
       const Incoming &in = incoming_[src];
       const auto      at = std::lower_bound(in.index.begin(), in.index.end(), idx);
-      PetscCheck(at != in.index.end() && *at == idx, PETSC_COMM_SELF, PETSC_ERR_PLIB, "contact history: grain %d of rank %d arrived without its history", (int)idx, src);
+      PetscCheck(at != in.index.end() && *at == idx, PETSC_COMM_SELF, PETSC_ERR_PLIB, "contact history: grain %d of rank %d arrived without its history",
+                 (int)idx, src);
       const size_t g = (size_t)(at - in.index.begin());
       st[i]          = in.start[g];
       ct[i]          = in.count[g];
@@ -196,10 +198,7 @@ PetscErrorCode ContactHistory::receive_migrated(const std::int64_t *ticket, Pets
   PetscFunctionReturn(0);
 }
 
-std::vector<std::int32_t> ContactHistory::counts() const
-{
-  return std::vector<std::int32_t>(count_.begin(), count_.end());
-}
+std::vector<std::int32_t> ContactHistory::counts() const { return std::vector<std::int32_t>(count_.begin(), count_.end()); }
 
 std::vector<std::int64_t> ContactHistory::partners() const
 {

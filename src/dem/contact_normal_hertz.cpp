@@ -22,8 +22,8 @@ double hertz_restitution_of_alpha(double alpha)
     const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
     const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
     const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
-    const double xn  = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double vn  = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    const double xn = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double vn = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
     if (step > 0 && xn <= 0.0) return -vn;
     if (vn <= 0.0 && acc(xn, vn) == 0.0) return -vn; // force vanished: leaves at constant speed
     x = xn;
@@ -39,26 +39,24 @@ double hertz_alpha_of_restitution(double e)
   double lo = 0.0, hi = 0.5;
   while (hertz_restitution_of_alpha(hi) > e) hi *= 2.0;
   for (int it = 0; it < 60 && hi - lo > 1e-10; ++it) {
-    const double mid = 0.5 * (lo + hi);
+    const double mid                                = 0.5 * (lo + hi);
     (hertz_restitution_of_alpha(mid) > e ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
 
-
-
 double hertz_restitution_discrete(double alpha, double k, double m_star, double v, double dt)
 {
-  const int phases = 8;
-  double    sum    = 0;
-  const double eta = alpha * std::sqrt(m_star * k);
+  const int    phases = 8;
+  double       sum    = 0;
+  const double eta    = alpha * std::sqrt(m_star * k);
   for (int ph = 0; ph < phases; ++ph) {
     // delta = overlap, u = d(delta)/dt (> 0 approaching). As in the solver, the last force
     // evaluation before the impact found no contact; the drift of the next step brings the
     // overlap to (ph + 0.5)/phases of v dt.
     double delta = ((ph + 0.5) / phases - 1.0) * v * dt, u = v;
-    auto   acc   = [&](double d, double ud) { return d > 0 ? -HertzNormal::force(d, -ud, k, eta) / m_star : 0.0; };
-    double a     = 0.0;
+    auto   acc = [&](double d, double ud) { return d > 0 ? -HertzNormal::force(d, -ud, k, eta) / m_star : 0.0; };
+    double a   = 0.0;
     for (int n = 0; n < 1000000 && (n == 0 || delta > 0); ++n) {
       const double uh = u + 0.5 * dt * a;
       delta += dt * uh;
@@ -81,7 +79,7 @@ double hertz_alpha_discrete(double e, double k, double m_star, double v, double 
     if (hi > 1e3) return -1.0;
   }
   for (int it = 0; it < 60 && hi - lo > 1e-10 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
+    const double mid                                                  = 0.5 * (lo + hi);
     (hertz_restitution_discrete(mid, k, m_star, v, dt) > e ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);

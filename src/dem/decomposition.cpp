@@ -10,14 +10,15 @@ namespace tumbler::dem {
 
 namespace {
 constexpr int    kMaxBins = 512, kMinBins = 64;
-constexpr double kInf  = std::numeric_limits<double>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 } // namespace
 
 const Registry<DecompositionType> &decomposition_types()
 {
   static const Registry<DecompositionType> r = [] {
     Registry<DecompositionType> reg("decomposition");
-    reg.add("rcb", "recursive coordinate bisection: each cut across the longest extent of its grains, balanced by grain weight (decomposition.hpp)", DecompositionType::rcb);
+    reg.add("rcb", "recursive coordinate bisection: each cut across the longest extent of its grains, balanced by grain weight (decomposition.hpp)",
+            DecompositionType::rcb);
     reg.add("slab", "every cut along x: P slabs balanced by grain weight (decomposition.hpp)", DecompositionType::slab);
     return reg;
   }();
@@ -115,15 +116,15 @@ PetscErrorCode Decomposition::build(MPI_Comm comm, DecompositionType type, Petsc
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist.data(), (int)hist.size(), MPIU_INT64, MPI_SUM, comm));
     // 3. the cuts: the running weight crosses the share of the lower ranks
     for (size_t g = 0; g < G; ++g) {
-      Node            &nd  = nodes_[level[g]];
-      const PetscInt64 *h  = hist.data() + g * bins;
+      Node             &nd  = nodes_[level[g]];
+      const PetscInt64 *h   = hist.data() + g * bins;
       PetscInt64        tot = 0;
       for (int b = 0; b < bins; ++b) tot += h[b];
-      nd.axis = axis[g];
+      nd.axis     = axis[g];
       const int k = level[g];
       if (tot == 0) {
         const double a = std::max(blo[3 * k + nd.axis], -1e300), c = std::min(bhi[3 * k + nd.axis], 1e300);
-        nd.cut         = 0.5 * (a + c);
+        nd.cut = 0.5 * (a + c);
       } else {
         const double target = (double)tot * (nd.n / 2) / nd.n;
         double       cum    = 0;
@@ -227,10 +228,10 @@ bool Decomposition::parse(const std::string &s, int size)
   const char *p = s.c_str();
   for (Node &nd : nodes_) {
     if (nd.n < 2) continue;
-    char  *end;
-    long   a = std::strtol(p, &end, 10);
+    char *end;
+    long  a = std::strtol(p, &end, 10);
     if (end == p || *end != ':' || a < 0 || a > 2) return false;
-    p             = end + 1;
+    p              = end + 1;
     const double c = std::strtod(p, &end);
     if (end == p || !std::isfinite(c)) return false;
     p       = end;

@@ -53,18 +53,19 @@ PetscErrorCode DemSolver::read_history(const io::CheckpointReader &r, std::vecto
   PetscFunctionBeginUser;
   if (r.has_attribute("dem_history_slots")) {
     // written before the store had entries: K slots per grain, the first count of them used
-    std::int64_t        K = 0;
+    std::int64_t              K = 0;
     std::vector<std::int64_t> p;
-    std::vector<double> s;
+    std::vector<double>       s;
     PetscCall(r.read_attribute("dem_history_slots", &K));
     PetscCall(r.read_array("dem_history_partner", &p));
     PetscCall(r.read_array("dem_history_stretch", &s));
-    TUMBLER_CHECK_INPUT(K > 0 && p.size() == count.size() * (size_t)K && s.size() == 3 * p.size(), "-restart: the checkpoint's history slots (%lld per grain) do not match its grains",
-                        (long long)K);
+    TUMBLER_CHECK_INPUT(K > 0 && p.size() == count.size() * (size_t)K && s.size() == 3 * p.size(),
+                        "-restart: the checkpoint's history slots (%lld per grain) do not match its grains", (long long)K);
     partner->clear();
     stretch->clear();
     for (size_t i = 0; i < count.size(); ++i) {
-      TUMBLER_CHECK_INPUT(count[i] >= 0 && count[i] <= K, "-restart: the checkpoint's grain row %zu uses %d of %lld history slots: the file is damaged", i, count[i], (long long)K);
+      TUMBLER_CHECK_INPUT(count[i] >= 0 && count[i] <= K, "-restart: the checkpoint's grain row %zu uses %d of %lld history slots: the file is damaged", i,
+                          count[i], (long long)K);
       partner->insert(partner->end(), p.begin() + K * i, p.begin() + K * i + count[i]);
       stretch->insert(stretch->end(), s.begin() + 3 * K * i, s.begin() + 3 * (K * i + count[i]));
     }
@@ -114,11 +115,13 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   if (r.has_attribute("dem_scene")) { // checkpoints before it have none
     std::string scene;
     PetscCall(r.read_attribute("dem_scene", &scene));
-    TUMBLER_CHECK_INPUT(scene == scene_text(), "-restart: the checkpoint was written for another drum or other species (%s); this run has %s", scene.c_str(), scene_text().c_str());
+    TUMBLER_CHECK_INPUT(scene == scene_text(), "-restart: the checkpoint was written for another drum or other species (%s); this run has %s", scene.c_str(),
+                        scene_text().c_str());
   }
   const PetscInt n = (PetscInt)id.size();
   for (auto sp : species)
-    TUMBLER_CHECK_INPUT(sp >= 0 && sp < (int)p_.species.size(), "-restart: the checkpoint has grains of species %d but only %zu species are defined", sp, p_.species.size());
+    TUMBLER_CHECK_INPUT(sp >= 0 && sp < (int)p_.species.size(), "-restart: the checkpoint has grains of species %d but only %zu species are defined", sp,
+                        p_.species.size());
   // the boxes, to continue on them exactly (same rank count; checkpoints before the boxes
   // held x-slab cells: the first rebuild cuts the boxes anew)
   if (r.same_layout() && r.has_attribute("dem_decomposition")) {
@@ -159,16 +162,17 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
       same = same && used;
     }
     if (r.has_attribute("dem_extra_fields_setting")) PetscCall(r.read_attribute("dem_extra_fields_setting", &setting));
-    TUMBLER_CHECK_INPUT(same,
-                        "-restart: the checkpoint was written with %s (per-grain fields: %s); this run has %s (per-grain fields: %s): restart with the options of the run that "
-                        "wrote it",
-                        setting.c_str(), theirs.empty() ? "none" : theirs.c_str(), p_.extra_fields_setting.c_str(), mine.empty() ? "none" : mine.c_str());
+    TUMBLER_CHECK_INPUT(
+        same,
+        "-restart: the checkpoint was written with %s (per-grain fields: %s); this run has %s (per-grain fields: %s): restart with the options of the run that "
+        "wrote it",
+        setting.c_str(), theirs.empty() ? "none" : theirs.c_str(), p_.extra_fields_setting.c_str(), mine.empty() ? "none" : mine.c_str());
   }
   for (const auto &ef : p_.extra_fields) {
     std::vector<double> data;
     PetscCall(r.read_array("dem_extra_" + ef.first, &data));
-    TUMBLER_CHECK_INPUT(data.size() == (size_t)n * ef.second, "-restart: the checkpoint's per-grain field %s has %zu values, expected %lld", ef.first.c_str(), data.size(),
-                        (long long)n * ef.second);
+    TUMBLER_CHECK_INPUT(data.size() == (size_t)n * ef.second, "-restart: the checkpoint's per-grain field %s has %zu values, expected %lld", ef.first.c_str(),
+                        data.size(), (long long)n * ef.second);
     double *e;
     PetscCall(DMSwarmGetField(sw_, ef.first.c_str(), nullptr, nullptr, (void **)&e));
     copy(e, data.data(), ef.second * sizeof(double));
@@ -178,7 +182,8 @@ PetscErrorCode DemSolver::read_state(const io::CheckpointReader &r)
   rebuilds_ = rebuilds;
   pairs_    = PairList{};
   TUMBLER_CHECK_INPUT(count.size() == (size_t)n && history_.assign(count, std::move(partner), std::move(stretch)),
-                      "-restart: the checkpoint's contact history does not match its grains (%zu counts for %lld grains): the file is damaged", count.size(), (long long)n);
+                      "-restart: the checkpoint's contact history does not match its grains (%zu counts for %lld grains): the file is damaged", count.size(),
+                      (long long)n);
   history_packed_ = true;
   request_rebuild();
   PetscFunctionReturn(0);

@@ -2,16 +2,16 @@
 #include "tumbler/config/options.hpp"
 #include "tumbler/dem/contact_block.hpp"
 #include "tumbler/dem/contact_registry.hpp"
-#include "tumbler/dem/dem_params.hpp"
 #include "tumbler/dem/decomposition.hpp"
+#include "tumbler/dem/dem_params.hpp"
 
 #include <cmath>
 #include <string>
 
 namespace tumbler::dem {
 
-using options::Range;
 using options::check_range;
+using options::Range;
 
 namespace {
 const Range poisson_range{-1.0, 0.5, true, true};
@@ -84,31 +84,46 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(read_list("-species_density", "grain density per species, comma separated", "kg/m3", &rho_s));
   PetscCall(read_list("-species_diameter", "grain diameter per species", "m", &diam_s));
   PetscCall(read_list("-species_count", "grains per species", "-", &count_s));
-  PetscCall(PetscOptionsReal("-contact_young", options::help("Young's modulus E of every species (and of the walls, unless -wall_young)", "Pa").c_str(), "", p->material.young, &p->material.young, nullptr));
-  PetscCall(PetscOptionsReal("-contact_poisson", options::help("Poisson's ratio of every species (and of the walls, unless -wall_poisson)", "-").c_str(), "", p->material.poisson, &p->material.poisson, nullptr));
+  PetscCall(PetscOptionsReal("-contact_young", options::help("Young's modulus E of every species (and of the walls, unless -wall_young)", "Pa").c_str(), "",
+                             p->material.young, &p->material.young, nullptr));
+  PetscCall(PetscOptionsReal("-contact_poisson", options::help("Poisson's ratio of every species (and of the walls, unless -wall_poisson)", "-").c_str(), "",
+                             p->material.poisson, &p->material.poisson, nullptr));
   PetscCall(read_list("-species_young", "Young's modulus per species (default: -contact_young)", "Pa", &young_s));
   PetscCall(read_list("-species_poisson", "Poisson's ratio per species (default: -contact_poisson)", "-", &poisson_s));
   PetscCall(read_list("-contact_restitution", "coefficient of restitution e (normal and tangential): one value, or one per pair 00,01,..,11,..", "-", &rest_s));
   PetscCall(read_list("-contact_friction", "sliding friction mu_s: one value, or one per pair", "-", &fric_s));
   PetscCall(read_list("-contact_rolling_friction", "rolling friction mu_r: one value, or one per pair", "-", &roll_s));
-  PetscCall(PetscOptionsReal("-wall_young", options::help("Young's modulus of the drum (default: each grain's own)", "Pa").c_str(), "", 0.0, &wall_e, &wall_e_set));
-  PetscCall(PetscOptionsReal("-wall_poisson", options::help("Poisson's ratio of the drum (default: each grain's own)", "-").c_str(), "", 0.0, &wall_nu, &wall_nu_set));
-  PetscCall(read_list("-wall_restitution", "restitution against the wall: one value, or one per species (default: the species' pair with itself)", "-", &wrest_s));
+  PetscCall(
+      PetscOptionsReal("-wall_young", options::help("Young's modulus of the drum (default: each grain's own)", "Pa").c_str(), "", 0.0, &wall_e, &wall_e_set));
+  PetscCall(PetscOptionsReal("-wall_poisson", options::help("Poisson's ratio of the drum (default: each grain's own)", "-").c_str(), "", 0.0, &wall_nu,
+                             &wall_nu_set));
+  PetscCall(
+      read_list("-wall_restitution", "restitution against the wall: one value, or one per species (default: the species' pair with itself)", "-", &wrest_s));
   PetscCall(read_list("-wall_friction", "sliding friction against the wall: one value, or one per species", "-", &wfric_s));
   PetscCall(read_list("-wall_rolling_friction", "rolling friction against the wall: one value, or one per species", "-", &wroll_s));
-  PetscCall(PetscOptionsString("-contact_rolling_type", ("rolling resistance model: " + rolling_models().names()).c_str(), "", rolling.c_str(), buf, sizeof buf, &set));
+  PetscCall(PetscOptionsString("-contact_rolling_type", ("rolling resistance model: " + rolling_models().names()).c_str(), "", rolling.c_str(), buf, sizeof buf,
+                               &set));
   if (set) rolling = buf;
-  PetscCall(PetscOptionsString("-contact_damping_calibration", "alpha(e) of the resolved impact (continuous) or of this run's step at -contact_calibration_speed (discrete)", "", calib.c_str(), buf, sizeof buf, &set));
+  PetscCall(PetscOptionsString("-contact_damping_calibration",
+                               "alpha(e) of the resolved impact (continuous) or of this run's step at -contact_calibration_speed (discrete)", "", calib.c_str(),
+                               buf, sizeof buf, &set));
   if (set) calib = buf;
-  PetscCall(PetscOptionsReal("-contact_calibration_speed", options::help("impact speed of the discrete calibration, 0 = the wall speed", "m/s").c_str(), "", p->calibration_speed, &p->calibration_speed, nullptr));
+  PetscCall(PetscOptionsReal("-contact_calibration_speed", options::help("impact speed of the discrete calibration, 0 = the wall speed", "m/s").c_str(), "",
+                             p->calibration_speed, &p->calibration_speed, nullptr));
   PetscCall(PetscOptionsReal("-dem_dt", options::help("DEM time step", "s").c_str(), "", p->dt, &p->dt, nullptr));
   PetscCall(PetscOptionsReal("-dem_skin", options::help("Verlet skin of the neighbour list", "m").c_str(), "", p->skin, &p->skin, nullptr));
-  PetscCall(PetscOptionsReal("-dem_min_steps_per_collision", options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "", p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
-  PetscCall(PetscOptionsString("-dem_decomposition", ("how the grains are split over the ranks: " + decomposition_types().names()).c_str(), "", decomposition.c_str(), buf, sizeof buf, &set));
+  PetscCall(PetscOptionsReal("-dem_min_steps_per_collision",
+                             options::help("fewest DEM steps per Hertz collision of the stiffest pair at the largest expected impact speed", "-").c_str(), "",
+                             p->min_steps_per_collision, &p->min_steps_per_collision, nullptr));
+  PetscCall(PetscOptionsString("-dem_decomposition", ("how the grains are split over the ranks: " + decomposition_types().names()).c_str(), "",
+                               decomposition.c_str(), buf, sizeof buf, &set));
   if (set) decomposition = buf;
-  PetscCall(PetscOptionsReal("-dem_rebalance_tolerance", "cut the ranks' boxes anew when the largest rank's work (grains plus their contacts) is this times the mean [-]", "", p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
+  PetscCall(PetscOptionsReal("-dem_rebalance_tolerance",
+                             "cut the ranks' boxes anew when the largest rank's work (grains plus their contacts) is this times the mean [-]", "",
+                             p->rebalance_tolerance, &p->rebalance_tolerance, nullptr));
   PetscCall(PetscOptionsInt("-dem_sort_every", "sort the grains by cell every this many neighbour rebuilds [-]", "", p->sort_every, &p->sort_every, nullptr));
-  PetscCall(PetscOptionsString("-dem_simd", ("instruction set of the grain contact kernel (all give the same bits): " + isas).c_str(), "", simd.c_str(), buf, sizeof buf, &set));
+  PetscCall(PetscOptionsString("-dem_simd", ("instruction set of the grain contact kernel (all give the same bits): " + isas).c_str(), "", simd.c_str(), buf,
+                               sizeof buf, &set));
   if (set) simd = buf;
   PetscOptionsEnd();
 
@@ -116,7 +131,8 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   PetscCall(options::parse_real_list("-species_diameter", diam_s, &diam));
   PetscCall(options::parse_int_list("-species_count", count_s, &count));
   TUMBLER_CHECK_INPUT(rho.size() == diam.size() && rho.size() == count.size(),
-                      "-species_density, -species_diameter and -species_count must list the same number of species (got %zu, %zu, %zu)", rho.size(), diam.size(), count.size());
+                      "-species_density, -species_diameter and -species_count must list the same number of species (got %zu, %zu, %zu)", rho.size(),
+                      diam.size(), count.size());
   p->species.clear();
   for (size_t s = 0; s < rho.size(); ++s) {
     TUMBLER_CHECK_INPUT(rho[s] > 0 && std::isfinite(rho[s]), "-species_density: species %zu has density %g kg/m3; allowed (0, inf)", s, rho[s]);
@@ -126,9 +142,9 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   }
   PetscCall(check_range("-contact_young", p->material.young, Range::positive(), "Pa"));
   PetscCall(check_range("-contact_poisson", p->material.poisson, poisson_range, "-"));
-  const int n = (int)p->species.size(), npairs = n * (n + 1) / 2;
+  const int          n = (int)p->species.size(), npairs = n * (n + 1) / 2;
   MaterialOverrides &o = p->overrides;
-  o = MaterialOverrides{};
+  o                    = MaterialOverrides{};
   PetscCall(material_list("-species_young", young_s, {n}, Range::positive(), "Pa", n, false, &o.young));
   PetscCall(material_list("-species_poisson", poisson_s, {n}, poisson_range, "-", n, false, &o.poisson));
   // one value sets the base material (the whole run); n(n+1)/2 values one per pair
@@ -162,7 +178,8 @@ PetscErrorCode dem_params_from_options(DemParams *p)
   for (const std::string &i : contact_block_isas()) simd_known = simd_known || simd == i;
   TUMBLER_CHECK_INPUT(simd_known, "-dem_simd: '%s' is not available in this build on this processor; valid choices: %s", simd.c_str(), isas.c_str());
   p->simd = simd;
-  TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete", calib.c_str());
+  TUMBLER_CHECK_INPUT(calib == "continuous" || calib == "discrete", "-contact_damping_calibration: unknown value '%s'; valid choices: continuous, discrete",
+                      calib.c_str());
   p->damping_discrete = calib == "discrete";
   PetscCall(check_range("-contact_calibration_speed", p->calibration_speed, Range::non_negative(), "m/s"));
   const RollingModel *rm;

@@ -43,7 +43,8 @@ PetscErrorCode DemSolver::setup(MPI_Comm comm, const DemParams &p, const DrumGeo
   PetscCall(DMSwarmSetType(sw_, DMSWARM_PIC));
   // The swarm's cell DM is nominal: a DMDA of one cell per rank spanning the drum's box. The
   // grains are not located in it (migration is by the rank field, set from the boxes).
-  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, size_, 1, 1, size_, 1, 1, 1, 1, nullptr, nullptr, nullptr, &da_));
+  PetscCall(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, size_, 1, 1, size_, 1, 1, 1, 1, nullptr, nullptr,
+                         nullptr, &da_));
   PetscCall(DMSetUp(da_));
   PetscCall(DMDASetUniformCoordinates(da_, drum.cx - drum.radius, drum.cx + drum.radius, drum.cy - drum.radius, drum.cy + drum.radius, 0.0, drum.length));
   PetscCall(DMSwarmSetCellDM(sw_, da_));
@@ -82,10 +83,10 @@ PetscErrorCode DemSolver::add(const io::ParticleTable &t)
     const PetscInt i = n0 + (PetscInt)k;
     PetscCheck(t.species[k] >= 0 && t.species[k] < (int)p_.species.size(), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT,
                "grain %lld has species %d but only %zu species are defined (-species_density)", (long long)t.id[k], t.species[k], p_.species.size());
-    s.id[i]            = t.id[k];
-    s.species[i]       = t.species[k];
-    s.radius[i]        = t.radius[k];
-    s.mass[i]          = grain_mass(p_.species[t.species[k]].density, t.radius[k]);
+    s.id[i]      = t.id[k];
+    s.species[i] = t.species[k];
+    s.radius[i]  = t.radius[k];
+    s.mass[i]    = grain_mass(p_.species[t.species[k]].density, t.radius[k]);
     for (int d = 0; d < 3; ++d) {
       s.x[3 * i + d]     = t.x[3 * k + d];
       s.v[3 * i + d]     = t.v[3 * k + d];
@@ -169,9 +170,9 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
 {
   const ContactLaw *laws = table_.grain.data(), *wall_laws = table_.wall.data();
   const PairConst  *pcs = pair_consts_.data(), *wcs = wall_consts_.data();
-  const int         ns  = table_.n;
-  const PetscInt n = n_local_;
-  const double  *g = p_.gravity;
+  const int         ns = table_.n;
+  const PetscInt    n  = n_local_;
+  const double     *g  = p_.gravity;
   for (PetscInt i = 0; i < n; ++i) {
     const double m = s.mass[i];
     s.f[3 * i]     = m * g[0];
@@ -182,13 +183,13 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
   // Grain pairs: the touching ones are gathered into a block, evaluated together
   // (contact_block.hpp: several per vector instruction), then added to the grains in the
   // pairs' order, so the sums are those of a pair-by-pair loop.
-  const int    *A = pairs_.a.data(), *B = pairs_.b.data();
-  double       *H = pairs_.stretch.data();
+  const int     *A = pairs_.a.data(), *B = pairs_.b.data();
+  double        *H    = pairs_.stretch.data();
   unsigned char *held = pairs_.held.data();
-  const size_t  np = pairs_.size();
-  ContactBlock &blk = block_;
-  blk.n             = 0;
-  const auto flush  = [&] {
+  const size_t   np   = pairs_.size();
+  ContactBlock  &blk  = block_;
+  blk.n               = 0;
+  const auto flush    = [&] {
     contact_block<Rolling, !Mono>(blk, p_.dt);
     for (int l = 0; l < blk.n; ++l) {
       const int a = blk.a[l], b = blk.b[l];
@@ -212,10 +213,10 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
   for (size_t k0 = 0; k0 < np;) {
     int m = 0;
     for (; k0 < np && m < ContactBlock::capacity; ++k0) {
-      const int    a = A[k0], b = B[k0];
-      const Vec3   dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
-      const double ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
-      const double d2 = dot(dx, dx);
+      const int           a = A[k0], b = B[k0];
+      const Vec3          dx = load3(s.x + 3 * a) - load3(s.x + 3 * b);
+      const double        ra = s.radius[a], rb = s.radius[b], rs = ra + rb;
+      const double        d2       = dot(dx, dx);
       const unsigned char touching = !(d2 >= rs * rs);
       blk.pair[m] = k0, blk.a[m] = a, blk.b[m] = b;
       blk.dx[m] = dx.x, blk.dy[m] = dx.y, blk.dz[m] = dx.z, blk.d2[m] = d2, blk.ra[m] = ra, blk.rb[m] = rb;
@@ -251,8 +252,8 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
       const Vec3   w  = load3(s.w + 3 * i);
       double       uw[3];
       drum_.wall_velocity(omega, wt.point.x, wt.point.y, uw);
-      const Vec3   vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
-      PairConst    made;
+      const Vec3 vrel = load3(s.v + 3 * i) - cross(la * w, wt.n) - load3(uw);
+      PairConst  made;
       if (!Mono) made = wall_pair_const(wall_laws[s.species[i]], wt.r_star, r, s.mass[i]);
       const ContactResult c = contact<Rolling>(Mono ? wcs[k * ns + s.species[i]] : made, wt.delta, wt.n, vrel, w - w_wall, h);
       add3(s.f + 3 * i, c.force);
@@ -264,10 +265,8 @@ template <class Rolling, bool Mono> void DemSolver::forces(SwarmView &s, double 
 void DemSolver::compute_forces(SwarmView &s, double omega)
 {
   switch (p_.rolling) { // the contact loop compiled for each model of the list (contact_rolling.hpp)
-#define TUMBLER_X(name, type, text)                                      \
-  case RollingModel::name:                                               \
-    mono_sized_ ? forces<type, true>(s, omega) : forces<type, false>(s, omega); \
-    break;
+#define TUMBLER_X(name, type, text) \
+  case RollingModel::name: mono_sized_ ? forces<type, true>(s, omega) : forces<type, false>(s, omega); break;
     TUMBLER_ROLLING_MODELS(TUMBLER_X)
 #undef TUMBLER_X
   }
@@ -294,10 +293,10 @@ PetscErrorCode DemSolver::step(double omega)
   omega_now_ = omega;
   ++steps_;
   const double   dt = p_.dt, hdt = 0.5 * dt;
-  const PetscInt n  = n_local_;
+  const PetscInt n = n_local_;
   PetscCall(log.integrate.begin());
   PetscCall(swarm_get_view(sw_, &s));
-  double       moved2 = 0.0;
+  double moved2 = 0.0;
   for (PetscInt i = 0; i < n; ++i) {
     const double im = hdt / s.mass[i], ii = hdt / (0.4 * s.mass[i] * s.radius[i] * s.radius[i]);
     for (int d = 0; d < 3; ++d) {
@@ -368,8 +367,9 @@ PetscErrorCode DemSolver::rebalance()
   total = sums[0];
   if (decomp_.built() && (double)worst <= p_.rebalance_tolerance * (double)total / size_) PetscFunctionReturn(0);
   if (!decomp_.built() && sums[1] < size_) // handled (a rank without grains steps with the others), but worth saying
-    PetscCall(PetscPrintf(comm_, "tumbler: note: %" PetscInt64_FMT " grains on %d ranks: %" PetscInt64_FMT " of the ranks hold no grain and only wait for the others\n", sums[1],
-                          size_, (PetscInt64)size_ - sums[1]));
+    PetscCall(PetscPrintf(
+        comm_, "tumbler: note: %" PetscInt64_FMT " grains on %d ranks: %" PetscInt64_FMT " of the ranks hold no grain and only wait for the others\n", sums[1],
+        size_, (PetscInt64)size_ - sums[1]));
   PetscCall(swarm_get_view(sw_, &s));
   PetscCall(decomp_.build(comm_, p_.decomposition, n_local_, s.x, work.data()));
   PetscCall(swarm_restore_view(sw_, &s));
@@ -429,7 +429,7 @@ PetscErrorCode DemSolver::rebuild()
   // monitor rows check the drum itself, check_state())
   PetscCall(check_state(steps_, 10.0));
   PetscCall(log.migrate.begin());
-  PetscCall(pack_history()); // reads the ghosts' ids: before they are dropped
+  PetscCall(pack_history());                            // reads the ghosts' ids: before they are dropped
   PetscCall(DMSwarmSetLocalSizes(sw_, n_local_, 1024)); // drop the ghosts
   if (size_ > 1) {
     PetscCall(rebalance());
@@ -570,11 +570,12 @@ PetscErrorCode DemSolver::check_start_overlaps(const std::string &source) const
     const double v = std::sqrt(16.0 * e.law.e_star * std::sqrt(e.r_star) * std::pow(d, 2.5) / (15.0 * e.m_star));
     if (v <= derived_.impact_speed) continue;
     const double tc = hertz_collision_time(e.m_star, e.r_star, e.law.e_star, v);
-    TUMBLER_CHECK_INPUT(tc / p_.dt >= p_.min_steps_per_collision,
-                        "%s: the grains overlap by up to %.3g m (%s), as deep as an impact at %.3g m/s reaches, faster than the %.3g m/s the step check plans for "
-                        "(the bed was settled with softer contacts?): there the collision time is %.4g s, so -dem_dt must lie in (0, %.4g] s (%g steps per collision, "
-                        "-dem_min_steps_per_collision); lower -dem_dt, or relax the bed at this modulus first (a short run with a smaller -dem_dt and -particles_final_csv)",
-                        source.c_str(), d, derived_.pair_name(k).c_str(), v, derived_.impact_speed, tc, tc / p_.min_steps_per_collision, p_.min_steps_per_collision);
+    TUMBLER_CHECK_INPUT(
+        tc / p_.dt >= p_.min_steps_per_collision,
+        "%s: the grains overlap by up to %.3g m (%s), as deep as an impact at %.3g m/s reaches, faster than the %.3g m/s the step check plans for "
+        "(the bed was settled with softer contacts?): there the collision time is %.4g s, so -dem_dt must lie in (0, %.4g] s (%g steps per collision, "
+        "-dem_min_steps_per_collision); lower -dem_dt, or relax the bed at this modulus first (a short run with a smaller -dem_dt and -particles_final_csv)",
+        source.c_str(), d, derived_.pair_name(k).c_str(), v, derived_.impact_speed, tc, tc / p_.min_steps_per_collision, p_.min_steps_per_collision);
   }
   PetscFunctionReturn(0);
 }
@@ -587,15 +588,19 @@ PetscErrorCode DemSolver::check_state(PetscInt64 step, double reach) const
   PetscInt bad = -1;
   for (PetscInt i = 0; i < n_local_ && bad < 0; ++i) {
     const double dx = s.x[3 * i] - drum_.cx, dy = s.x[3 * i + 1] - drum_.cy, z = s.x[3 * i + 2];
-    bool ok = std::isfinite(dx) && std::isfinite(dy) && std::isfinite(z) && std::isfinite(s.v[3 * i]) && std::isfinite(s.v[3 * i + 1]) && std::isfinite(s.v[3 * i + 2]);
+    bool         ok = std::isfinite(dx) && std::isfinite(dy) && std::isfinite(z) && std::isfinite(s.v[3 * i]) && std::isfinite(s.v[3 * i + 1]) &&
+              std::isfinite(s.v[3 * i + 2]);
     const double R = reach * drum_.radius, pad = (reach - 1.0) * drum_.length + s.radius[i];
     ok = ok && dx * dx + dy * dy <= R * R && z >= -pad && z <= drum_.length + pad;
     if (!ok) bad = i;
   }
   char msg[512] = "";
   if (bad >= 0)
-    std::snprintf(msg, sizeof msg, "unstable run: grain %lld (species %d) is at (%g, %g, %g) m with velocity (%g, %g, %g) m/s at DEM step %lld, outside the drum or not finite; lower -dem_dt or -contact_young",
-                  (long long)s.id[bad], (int)s.species[bad], s.x[3 * bad], s.x[3 * bad + 1], s.x[3 * bad + 2], s.v[3 * bad], s.v[3 * bad + 1], s.v[3 * bad + 2], (long long)step);
+    std::snprintf(msg, sizeof msg,
+                  "unstable run: grain %lld (species %d) is at (%g, %g, %g) m with velocity (%g, %g, %g) m/s at DEM step %lld, outside the drum or not finite; "
+                  "lower -dem_dt or -contact_young",
+                  (long long)s.id[bad], (int)s.species[bad], s.x[3 * bad], s.x[3 * bad + 1], s.x[3 * bad + 2], s.v[3 * bad], s.v[3 * bad + 1], s.v[3 * bad + 2],
+                  (long long)step);
   PetscCall(swarm_restore_view(sw_, &s));
   // the first rank holding a bad grain says it, on every rank at once (one brief line, status 2,
   // like the overlap guard)

@@ -5,14 +5,15 @@
 namespace tumbler::dem {
 
 PetscErrorCode GhostExchange::exchange(MPI_Comm comm, const Decomposition &dec, double cut, PetscInt n_local, const std::int64_t *id, const PetscInt *species,
-                                       const double *radius, const double *mass, const double *x, const double *v, const double *w, std::vector<GhostRecord> *recv)
+                                       const double *radius, const double *mass, const double *x, const double *v, const double *w,
+                                       std::vector<GhostRecord> *recv)
 {
   int rank;
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  nbr_             = dec.neighbours(rank, cut);
-  const size_t  nn = nbr_.size();
-  const double  c2 = cut * cut;
+  nbr_            = dec.neighbours(rank, cut);
+  const size_t nn = nbr_.size();
+  const double c2 = cut * cut;
   send_.assign(nn, {});
   recv_n_.assign(nn, 0);
   double lo[3], hi[3];

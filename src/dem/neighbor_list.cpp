@@ -46,7 +46,7 @@ void build_pairs(const double *x, const double *r, const std::int64_t *id, int n
   grid.bin(x, n_total, 2.0 * max_radius + skin);
   out->a.clear();
   out->b.clear();
-  const int nx = grid.ncell[0], ny = grid.ncell[1], nz = grid.ncell[2];
+  const int  nx = grid.ncell[0], ny = grid.ncell[1], nz = grid.ncell[2];
   const int *start = grid.start.data(), *items = grid.items.data();
   // the grains' positions and radii in cell order: a grain's candidates are then a few
   // contiguous runs of this copy (the cells of a row of the stencil follow each other)
@@ -61,13 +61,13 @@ void build_pairs(const double *x, const double *r, const std::int64_t *id, int n
   // forward neighbours in the order of a cell-by-cell scan, so the pairs are listed in the
   // same order as a scan cell by cell would list them.
   static const int rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const auto scan = [&](int p, int q0, int q1) {
-    const int    i = items[p];
+  const auto       scan       = [&](int p, int q0, int q1) {
+    const int    i     = items[p];
     const bool   ghost = i >= n_local;
     const double xi = xr[4 * p], yi = xr[4 * p + 1], zi = xr[4 * p + 2], ri = xr[4 * p + 3];
     for (int q = q0; q < q1; ++q) {
       const double dx = xi - xr[4 * q], dy = yi - xr[4 * q + 1], dz = zi - xr[4 * q + 2];
-      const double c  = ri + xr[4 * q + 3] + skin;
+      const double c = ri + xr[4 * q + 3] + skin;
       if (dx * dx + dy * dy + dz * dz >= c * c) continue;
       const int j = items[q];
       if (ghost && j >= n_local) continue; // two ghosts: no rank owns the pair here
@@ -85,7 +85,7 @@ void build_pairs(const double *x, const double *r, const std::int64_t *id, int n
         for (const auto &w : rows) {
           const int ey = cy + w[0], ez = cz + w[1];
           if (ey < 0 || ey >= ny || ez >= nz) continue;
-          const int e = (ez * ny + ey) * nx;
+          const int e  = (ez * ny + ey) * nx;
           run[nrun][0] = start[e + std::max(cx - 1, 0)];
           run[nrun][1] = start[e + std::min(cx + 1, nx - 1) + 1];
           ++nrun;

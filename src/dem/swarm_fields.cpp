@@ -19,14 +19,8 @@ PetscErrorCode swarm_register_fields(DM sw)
   PetscFunctionReturn(0);
 }
 
-template <class T> static PetscErrorCode get(DM sw, const char *name, T **p)
-{
-  return DMSwarmGetField(sw, name, nullptr, nullptr, (void **)p);
-}
-template <class T> static PetscErrorCode put(DM sw, const char *name, T **p)
-{
-  return DMSwarmRestoreField(sw, name, nullptr, nullptr, (void **)p);
-}
+template <class T> static PetscErrorCode get(DM sw, const char *name, T **p) { return DMSwarmGetField(sw, name, nullptr, nullptr, (void **)p); }
+template <class T> static PetscErrorCode put(DM sw, const char *name, T **p) { return DMSwarmRestoreField(sw, name, nullptr, nullptr, (void **)p); }
 
 PetscErrorCode swarm_get_view(DM sw, SwarmView *v)
 {

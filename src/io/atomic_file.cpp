@@ -47,10 +47,11 @@ PetscErrorCode check_room(MPI_Comm comm, const std::string &path, std::uint64_t 
   }
   PetscCallMPI(MPI_Bcast(info, 2, MPI_DOUBLE, 0, comm));
   const double mb = 1.0 / (1024.0 * 1024.0);
-  PetscCheck(info[0] < 0 || (double)need <= info[0], comm, PETSC_ERR_FILE_WRITE, "no room for '%s': it needs about %.1f MB and its folder has %.1f MB free; nothing of it was written",
-             path.c_str(), need * mb, info[0] * mb);
+  PetscCheck(info[0] < 0 || (double)need <= info[0], comm, PETSC_ERR_FILE_WRITE,
+             "no room for '%s': it needs about %.1f MB and its folder has %.1f MB free; nothing of it was written", path.c_str(), need * mb, info[0] * mb);
   PetscCheck(info[1] < 0 || (double)need <= info[1], comm, PETSC_ERR_FILE_WRITE,
-             "'%s' would need about %.1f MB, more than the file-size limit of %.1f MB (ulimit -f); nothing of it was written", path.c_str(), need * mb, info[1] * mb);
+             "'%s' would need about %.1f MB, more than the file-size limit of %.1f MB (ulimit -f); nothing of it was written", path.c_str(), need * mb,
+             info[1] * mb);
   PetscFunctionReturn(0);
 }
 
@@ -66,10 +67,7 @@ PetscErrorCode ensure_directory(const std::string &dir)
   PetscFunctionReturn(0);
 }
 
-AtomicFile::~AtomicFile()
-{
-  abandon();
-}
+AtomicFile::~AtomicFile() { abandon(); }
 
 void AtomicFile::abandon()
 {
@@ -98,13 +96,11 @@ PetscErrorCode AtomicFile::commit(bool durable)
   PetscCheck(fp_, PETSC_COMM_SELF, PETSC_ERR_ORDER, "AtomicFile::commit() without a successful open()");
   // A write error (disk full) may surface only at flush or close: check both.
   bool ok = std::ferror(fp_) == 0 && std::fflush(fp_) == 0;
-  if (durable)
-    ok = ok && fsync(fileno(fp_)) == 0;
+  if (durable) ok = ok && fsync(fileno(fp_)) == 0;
   const int err = errno;
   ok            = (std::fclose(fp_) == 0) && ok;
   fp_           = nullptr;
-  if (!ok)
-    std::remove(tmp_.c_str());
+  if (!ok) std::remove(tmp_.c_str());
   PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write '%s': %s", path_.c_str(), std::strerror(err ? err : errno));
   PetscCall(finish_temporary(tmp_, path_));
   PetscFunctionReturn(0);

@@ -16,20 +16,19 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is kept in an int64"
 
 namespace {
 
-constexpr std::int64_t format_version = 3;     ///< 2: with checksums; 3: and a whole-file hash in the user block
-constexpr std::int64_t oldest_format  = 1;     ///< still read, unverified
+constexpr std::int64_t format_version = 3; ///< 2: with checksums; 3: and a whole-file hash in the user block
+constexpr std::int64_t oldest_format  = 1; ///< still read, unverified
 
 // The first 512 bytes of a checkpoint (an HDF5 user block, which HDF5 skips) hold the length and
 // the hash of the rest of the file: checked before HDF5 reads a byte of it, so that a damaged file
 // never reaches the library (HDF5 1.10 reads past its buffers on some damaged object headers).
-constexpr std::size_t user_block = 512;
+constexpr std::size_t user_block   = 512;
 constexpr char        file_magic[] = "TUMBLER-CHECKPOINT\n";
 
 // Hash of the bytes of @p f from offset user_block to the end; their count in *n.
 bool hash_tail(std::FILE *f, std::uint64_t *h, std::uint64_t *n)
 {
-  if (std::fseek(f, (long)user_block, SEEK_SET) != 0)
-    return false;
+  if (std::fseek(f, (long)user_block, SEEK_SET) != 0) return false;
   std::vector<char> buf(1 << 20);
   std::uint64_t     acc = detail::mix64(0x636b7074), total = 0;
   std::size_t       got;
@@ -46,10 +45,9 @@ bool hash_tail(std::FILE *f, std::uint64_t *h, std::uint64_t *n)
 PetscErrorCode seal(const std::string &tmp)
 {
   std::FILE *f = std::fopen(tmp.c_str(), "r+b");
-  if (!f)
-    return PETSC_ERR_FILE_WRITE;
+  if (!f) return PETSC_ERR_FILE_WRITE;
   std::uint64_t h = 0, n = 0;
-  bool          ok = hash_tail(f, &h, &n);
+  bool          ok               = hash_tail(f, &h, &n);
   char          head[user_block] = {0};
   std::snprintf(head, sizeof head, "%sbytes %" PRIu64 "\nhash %016" PRIx64 "\n", file_magic, n, h);
   ok = ok && std::fseek(f, 0, SEEK_SET) == 0 && std::fwrite(head, 1, sizeof head, f) == sizeof head;
@@ -62,13 +60,11 @@ PetscErrorCode seal(const std::string &tmp)
 bool unsealed_or_intact(const std::string &path, std::string *why)
 {
   std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (!f)
-    return true; // open_file reports it
+  if (!f) return true; // open_file reports it
   char       head[user_block] = {0};
   const auto got              = std::fread(head, 1, sizeof head, f);
   bool       ok               = true;
-  if (got >= 8 && std::memcmp(head, "\x89HDF\r\n\x1a\n", 8) == 0)
-    ok = true; // written before the user block
+  if (got >= 8 && std::memcmp(head, "\x89HDF\r\n\x1a\n", 8) == 0) ok = true; // written before the user block
   else if (got == sizeof head && std::memcmp(head, file_magic, sizeof file_magic - 1) == 0) {
     std::uint64_t n = 0, h = 0, n2 = 0, h2 = 0;
     if (std::sscanf(head + sizeof file_magic - 1, "bytes %" SCNu64 "\nhash %" SCNx64, &n, &h) != 2) {
@@ -105,15 +101,11 @@ std::string scalar_line(const std::string &name, std::int64_t i)
 }
 std::string scalar_line(const std::string &name, std::string v)
 {
-  while (!v.empty() && v.back() == '\0')
-    v.pop_back();
+  while (!v.empty() && v.back() == '\0') v.pop_back();
   return name + ":s:" + v + "\n";
 }
 
-const char *kind_name(int k)
-{
-  return k == 0 ? "float64" : k == 1 ? "int64" : "int32";
-}
+const char *kind_name(int k) { return k == 0 ? "float64" : k == 1 ? "int64" : "int32"; }
 
 } // namespace
 
@@ -125,11 +117,9 @@ PetscErrorCode CheckpointWriter::check_name(const std::string &name, bool array)
   PetscCheck(!name.empty() && name.find('/') == std::string::npos && name != "." && name.find('\n') == std::string::npos, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
              "invalid checkpoint %s name '%s' (empty, or holds '/' or a newline)", array ? "array" : "attribute", name.c_str());
   if (array)
-    for (const auto &a : arrays_)
-      PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint array '%s' added twice", name.c_str());
+    for (const auto &a : arrays_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint array '%s' added twice", name.c_str());
   else
-    for (const auto &a : attributes_)
-      PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint attribute '%s' added twice", name.c_str());
+    for (const auto &a : attributes_) PetscCheck(a.name != name, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "checkpoint attribute '%s' added twice", name.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -142,8 +132,7 @@ PetscErrorCode CheckpointWriter::add(const std::string &name, Kind kind, const v
   const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(components) * elem;
   PetscCheck(n == 0 || data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "checkpoint array '%s': null data for %" PetscInt_FMT " rows", name.c_str(), rows);
   Array a{name, kind, rows, components, std::vector<std::uint8_t>(n)};
-  if (n)
-    std::memcpy(a.bytes.data(), data, n);
+  if (n) std::memcpy(a.bytes.data(), data, n);
   arrays_.push_back(std::move(a));
   PetscFunctionReturn(0);
 }
@@ -216,12 +205,9 @@ std::string CheckpointWriter::describe() const
   for (const auto &a : attributes_) {
     std::uint64_t bits;
     std::memcpy(&bits, &a.d, sizeof bits);
-    if (a.kind == Kind::f64)
-      std::snprintf(buf, sizeof buf, "f:%016" PRIx64, bits);
-    else if (a.kind == Kind::i64)
-      std::snprintf(buf, sizeof buf, "i:%" PRId64, a.i);
-    else
-      std::snprintf(buf, sizeof buf, "s:%zu:", a.s.size());
+    if (a.kind == Kind::f64) std::snprintf(buf, sizeof buf, "f:%016" PRIx64, bits);
+    else if (a.kind == Kind::i64) std::snprintf(buf, sizeof buf, "i:%" PRId64, a.i);
+    else std::snprintf(buf, sizeof buf, "s:%zu:", a.s.size());
     d += "attribute " + a.name + ":" + buf + (a.kind == Kind::str ? a.s : "") + "\n";
   }
   return d;
@@ -232,8 +218,7 @@ std::string CheckpointWriter::describe() const
 std::string CheckpointWriter::attribute_text() const
 {
   std::vector<const Attribute *> sorted;
-  for (const auto &a : attributes_)
-    sorted.push_back(&a);
+  for (const auto &a : attributes_) sorted.push_back(&a);
   std::sort(sorted.begin(), sorted.end(), [](const Attribute *a, const Attribute *b) { return a->name < b->name; });
   std::string t;
   for (const Attribute *a : sorted)
@@ -273,10 +258,8 @@ PetscErrorCode agree(MPI_Comm comm, const std::string &text, bool *same)
   std::string root(n, '\0');
   int         rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0)
-    root = text;
-  if (n)
-    PetscCallMPI(MPI_Bcast(&root[0], static_cast<int>(n), MPI_CHAR, 0, comm));
+  if (rank == 0) root = text;
+  if (n) PetscCallMPI(MPI_Bcast(&root[0], static_cast<int>(n), MPI_CHAR, 0, comm));
   int ok = root == text;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_LAND, comm));
   *same = ok;
@@ -332,10 +315,7 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   PetscCall(PetscPushErrorHandler(hold, &h));
   errno                   = 0;
   PetscErrorCode body_err = 0;
-  H5E_BEGIN_TRY
-  {
-    body_err = write_file(comm, tmp, rank, size);
-  }
+  H5E_BEGIN_TRY { body_err = write_file(comm, tmp, rank, size); }
   H5E_END_TRY;
   const int saved_errno = errno;
   PetscCall(PetscPopErrorHandler());
@@ -350,8 +330,7 @@ PetscErrorCode CheckpointWriter::write(MPI_Comm comm, const std::string &path) c
   PetscErrorCode status = 0;
   if (rank == 0) {
     status = sealed_ ? seal(tmp) : 0;
-    if (status == 0)
-      status = finish_temporary(tmp, path);
+    if (status == 0) status = finish_temporary(tmp, path);
   }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "finishing the checkpoint '%s' failed on rank 0", path.c_str());
@@ -366,8 +345,7 @@ PetscErrorCode CheckpointWriter::write_file(MPI_Comm comm, const std::string &tm
     PetscCall(detail::file_access(comm, true, &fapl));
     H5Id fcpl(H5Pcreate(H5P_FILE_CREATE));
     TUMBLER_H5CALL(fcpl.get(), "H5Pcreate(H5P_FILE_CREATE) failed");
-    if (sealed_)
-      TUMBLER_H5CALL(H5Pset_userblock(fcpl, user_block), "H5Pset_userblock failed");
+    if (sealed_) TUMBLER_H5CALL(H5Pset_userblock(fcpl, user_block), "H5Pset_userblock failed");
     H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl));
     TUMBLER_H5CALL(file.get(), "cannot create the checkpoint '%s'", tmp.c_str());
     PetscCall(detail::write_attr(file, "tumbler_checkpoint", sealed_ ? format_version : std::int64_t(2)));
@@ -399,12 +377,9 @@ PetscErrorCode CheckpointWriter::write_file(MPI_Comm comm, const std::string &tm
       PetscCall(detail::write_attr(rdset, "checksum", as_stored(detail::row_checksum(counts.data(), counts.size(), 1, 0))));
     }
     for (const auto &a : attributes_) {
-      if (a.kind == Kind::f64)
-        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.d));
-      else if (a.kind == Kind::i64)
-        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.i));
-      else
-        PetscCall(detail::write_attr(attrs, a.name.c_str(), a.s));
+      if (a.kind == Kind::f64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.d));
+      else if (a.kind == Kind::i64) PetscCall(detail::write_attr(attrs, a.name.c_str(), a.i));
+      else PetscCall(detail::write_attr(attrs, a.name.c_str(), a.s));
     }
     arrays.reset();
     rows.reset();
@@ -429,18 +404,13 @@ template <class F> PetscErrorCode guarded(const std::string &path, F &&body)
   PetscErrorCode rc = 0;
   PetscFunctionBeginUser;
   PetscCall(PetscPushErrorHandler(hold, &h));
-  H5E_BEGIN_TRY
-  {
-    rc = body();
-  }
+  H5E_BEGIN_TRY { rc = body(); }
   H5E_END_TRY;
   PetscCall(PetscPopErrorHandler());
-  if (rc == 0)
-    PetscFunctionReturn(0);
+  if (rc == 0) PetscFunctionReturn(0);
   if (h.code == PETSC_ERR_LIB || (h.code == 0 && rc == PETSC_ERR_LIB))
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged (%s); restart from an earlier checkpoint", path.c_str(), h.message.c_str());
-  if (h.message.find(path) == std::string::npos)
-    h.message = "checkpoint '" + path + "': " + h.message;
+  if (h.message.find(path) == std::string::npos) h.message = "checkpoint '" + path + "': " + h.message;
   SETERRQ(PETSC_COMM_SELF, h.code ? h.code : rc, "%s", h.message.c_str());
 }
 
@@ -448,8 +418,7 @@ template <class F> PetscErrorCode guarded(const std::string &path, F &&body)
 
 CheckpointReader::~CheckpointReader()
 {
-  if (file_ >= 0)
-    H5Fclose(static_cast<hid_t>(file_));
+  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
 }
 
 namespace {
@@ -515,8 +484,7 @@ PetscErrorCode CheckpointReader::open_unguarded(MPI_Comm comm, const std::string
     // the whole file's hash, before HDF5 reads any of it (rank 0 reads, every rank hears)
     std::string why;
     int         ok = 1;
-    if (rank_ == 0)
-      ok = unsealed_or_intact(path, &why);
+    if (rank_ == 0) ok = unsealed_or_intact(path, &why);
     PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
     PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint '%s' is damaged: %s; restart from an earlier checkpoint", path.c_str(),
                rank_ == 0 ? why.c_str() : "see rank 0");
@@ -543,8 +511,7 @@ PetscErrorCode CheckpointReader::open_unguarded(MPI_Comm comm, const std::string
                "checkpoint '%s' is damaged: its scalar attributes (time, step, ...) fail their checksum (stored %016" PRIx64 ", read %016" PRIx64
                "); restart from an earlier checkpoint",
                path.c_str(), static_cast<std::uint64_t>(stored), got);
-  } else
-    PetscCall(PetscPrintf(comm, "tumbler: checkpoint '%s' is format %" PRId64 " (written before checksums): read unverified\n", path.c_str(), version));
+  } else PetscCall(PetscPrintf(comm, "tumbler: checkpoint '%s' is format %" PRId64 " (written before checksums): read unverified\n", path.c_str(), version));
   PetscCall(detail::read_attr(file, "writer_ranks", &writers));
   PetscCheck(writers > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s': writer_ranks = %" PRId64, path.c_str(), writers);
   writer_ranks_ = static_cast<PetscInt>(writers);
@@ -566,8 +533,7 @@ PetscErrorCode CheckpointReader::close()
 std::vector<std::string> CheckpointReader::array_names() const
 {
   std::vector<std::string> names;
-  if (file_ < 0)
-    return names;
+  if (file_ < 0) return names;
   H5E_BEGIN_TRY
   {
     H5Id       g(H5Gopen2(static_cast<hid_t>(file_), "arrays", H5P_DEFAULT));
@@ -575,8 +541,7 @@ std::vector<std::string> CheckpointReader::array_names() const
     if (g.valid() && H5Gget_info(g, &info) >= 0)
       for (hsize_t k = 0; k < info.nlinks; ++k) {
         const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-        if (n < 0)
-          continue;
+        if (n < 0) continue;
         std::string s(static_cast<std::size_t>(n) + 1, '\0');
         H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, &s[0], s.size(), H5P_DEFAULT);
         s.resize(static_cast<std::size_t>(n));
@@ -589,21 +554,16 @@ std::vector<std::string> CheckpointReader::array_names() const
 
 bool CheckpointReader::has_array(const std::string &name) const
 {
-  if (file_ < 0 || name.empty() || name.find('/') != std::string::npos)
-    return false;
+  if (file_ < 0 || name.empty() || name.find('/') != std::string::npos) return false;
   bool yes = false;
-  H5E_BEGIN_TRY
-  {
-    yes = detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str());
-  }
+  H5E_BEGIN_TRY { yes = detail::has_link(static_cast<hid_t>(file_), ("arrays/" + name).c_str()); }
   H5E_END_TRY;
   return yes;
 }
 
 bool CheckpointReader::has_attribute(const std::string &name) const
 {
-  if (file_ < 0)
-    return false;
+  if (file_ < 0) return false;
   bool yes = false;
   H5E_BEGIN_TRY
   {
@@ -629,12 +589,9 @@ PetscErrorCode CheckpointReader::array_shape_unguarded(const std::string &name, 
   PetscCall(detail::dataset_shape(g, name.c_str(), &rows, &comps, nullptr, nullptr, nullptr));
   H5Id         dset(H5Dopen2(g, name.c_str(), H5P_DEFAULT));
   std::int64_t c = static_cast<std::int64_t>(comps);
-  if (detail::has_attr(dset, "components"))
-    PetscCall(detail::read_attr(dset, "components", &c));
-  if (global_rows)
-    *global_rows = static_cast<PetscInt>(rows);
-  if (components)
-    *components = static_cast<PetscInt>(c);
+  if (detail::has_attr(dset, "components")) PetscCall(detail::read_attr(dset, "components", &c));
+  if (global_rows) *global_rows = static_cast<PetscInt>(rows);
+  if (components) *components = static_cast<PetscInt>(c);
   PetscFunctionReturn(0);
 }
 
@@ -712,13 +669,12 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
       PetscCall(stored_checksum(rank_rows, path_, "rank_rows", name, &stored));
       const std::uint64_t got = detail::row_checksum(rows.data(), rows.size(), 1, 0);
       PetscCheck(as_stored(got) == stored, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-                 "checkpoint '%s' is damaged: rank_rows/%s (the rows of each writer rank) fails its checksum; restart from an earlier checkpoint", path_.c_str(),
-                 name.c_str());
+                 "checkpoint '%s' is damaged: rank_rows/%s (the rows of each writer rank) fails its checksum; restart from an earlier checkpoint",
+                 path_.c_str(), name.c_str());
     }
     std::int64_t sum = 0;
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (static_cast<int>(r) == rank_)
-        b.offset = static_cast<hsize_t>(sum);
+      if (static_cast<int>(r) == rank_) b.offset = static_cast<hsize_t>(sum);
       sum += rows[r];
     }
     PetscCheck(sum == static_cast<std::int64_t>(total), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
@@ -741,8 +697,7 @@ template <class T> PetscErrorCode CheckpointReader::read_typed(const std::string
                "); restart from an earlier checkpoint",
                path_.c_str(), name.c_str(), (unsigned long long)total, static_cast<std::uint64_t>(stored), got);
   }
-  if (components)
-    *components = c;
+  if (components) *components = c;
   PetscFunctionReturn(0);
 }
 

@@ -41,8 +41,7 @@ template <class T> std::uint64_t row_checksum(const T *data, std::uint64_t rows,
   std::uint64_t sum = 0;
   for (std::uint64_t r = 0; r < rows; ++r) {
     std::uint64_t h = mix64((first + r) ^ (comps << 48));
-    for (std::uint64_t c = 0; c < comps; ++c)
-      h = mix64(h ^ word_of(data[r * comps + c]));
+    for (std::uint64_t c = 0; c < comps; ++c) h = mix64(h ^ word_of(data[r * comps + c]));
     sum += h;
   }
   return sum;
@@ -54,8 +53,7 @@ inline std::uint64_t text_checksum(const std::string &s)
   std::uint64_t h = mix64(s.size());
   for (std::size_t k = 0; k < s.size(); k += 8) {
     std::uint64_t w = 0;
-    for (std::size_t b = 0; b < 8 && k + b < s.size(); ++b)
-      w |= static_cast<std::uint64_t>(static_cast<unsigned char>(s[k + b])) << (8 * b);
+    for (std::size_t b = 0; b < 8 && k + b < s.size(); ++b) w |= static_cast<std::uint64_t>(static_cast<unsigned char>(s[k + b])) << (8 * b);
     h = mix64(h ^ w);
   }
   return h;

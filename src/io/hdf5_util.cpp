@@ -10,30 +10,14 @@ herr_t H5Id::reset()
   herr_t rc = 0;
   if (id_ >= 0) {
     switch (H5Iget_type(id_)) {
-    case H5I_FILE:
-      rc = H5Fclose(id_);
-      break;
-    case H5I_GROUP:
-      rc = H5Gclose(id_);
-      break;
-    case H5I_DATASET:
-      rc = H5Dclose(id_);
-      break;
-    case H5I_DATASPACE:
-      rc = H5Sclose(id_);
-      break;
-    case H5I_DATATYPE:
-      rc = H5Tclose(id_);
-      break;
-    case H5I_ATTR:
-      rc = H5Aclose(id_);
-      break;
-    case H5I_GENPROP_LST:
-      rc = H5Pclose(id_);
-      break;
-    default:
-      rc = H5Idec_ref(id_);
-      break;
+    case H5I_FILE: rc = H5Fclose(id_); break;
+    case H5I_GROUP: rc = H5Gclose(id_); break;
+    case H5I_DATASET: rc = H5Dclose(id_); break;
+    case H5I_DATASPACE: rc = H5Sclose(id_); break;
+    case H5I_DATATYPE: rc = H5Tclose(id_); break;
+    case H5I_ATTR: rc = H5Aclose(id_); break;
+    case H5I_GENPROP_LST: rc = H5Pclose(id_); break;
+    default: rc = H5Idec_ref(id_); break;
     }
   }
   id_ = H5I_INVALID_HID;
@@ -62,10 +46,7 @@ PetscErrorCode open_file(const std::string &path, MPI_Comm comm, bool parallel, 
   H5Id fapl;
   PetscCall(file_access(comm, parallel, &fapl));
   hid_t f = H5I_INVALID_HID;
-  H5E_BEGIN_TRY
-  {
-    f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
-  }
+  H5E_BEGIN_TRY { f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl); }
   H5E_END_TRY;
   *file = f;
   PetscCheck(file->valid(), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not an HDF5 file (or is damaged)", path.c_str());
@@ -79,8 +60,7 @@ PetscErrorCode row_block(MPI_Comm comm, hsize_t local, RowBlock *b)
   int                rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Exscan(&n, &off, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm));
-  if (rank == 0)
-    off = 0; // MPI_Exscan leaves rank 0's result undefined
+  if (rank == 0) off = 0; // MPI_Exscan leaves rank 0's result undefined
   PetscCallMPI(MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm));
   b->total  = total;
   b->offset = off;
@@ -113,8 +93,7 @@ PetscErrorCode transfer(bool collective, H5Id *dxpl)
   PetscFunctionBeginUser;
   *dxpl = H5Pcreate(H5P_DATASET_XFER);
   TUMBLER_H5CALL(dxpl->get(), "H5Pcreate(H5P_DATASET_XFER) failed");
-  if (collective)
-    TUMBLER_H5CALL(H5Pset_dxpl_mpio(*dxpl, H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio failed");
+  if (collective) TUMBLER_H5CALL(H5Pset_dxpl_mpio(*dxpl, H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio failed");
   PetscFunctionReturn(0);
 }
 
@@ -132,8 +111,7 @@ PetscErrorCode write_rows(hid_t loc, const char *name, hid_t filetype, hid_t mem
   TUMBLER_H5CALL(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER), "H5Pset_fill_time failed");
   H5Id dset(H5Dcreate2(loc, name, filetype, filespace, H5P_DEFAULT, dcpl, H5P_DEFAULT));
   TUMBLER_H5CALL(dset.get(), "cannot create the dataset '%s'", name);
-  if (b.total == 0)
-    PetscFunctionReturn(0);
+  if (b.total == 0) PetscFunctionReturn(0);
   H5Id memspace, dxpl;
   PetscCall(block_spaces(filespace, b, comps, &memspace));
   PetscCall(transfer(collective, &dxpl));
@@ -147,8 +125,7 @@ PetscErrorCode read_rows(hid_t loc, const char *name, hid_t memtype, void *data,
   PetscFunctionBeginUser;
   H5Id dset(H5Dopen2(loc, name, H5P_DEFAULT));
   TUMBLER_H5CALL(dset.get(), "cannot open the dataset '%s'", name);
-  if (b.total == 0)
-    PetscFunctionReturn(0);
+  if (b.total == 0) PetscFunctionReturn(0);
   H5Id filespace(H5Dget_space(dset));
   TUMBLER_H5CALL(filespace.get(), "H5Dget_space for '%s' failed", name);
   H5Id memspace, dxpl;
@@ -175,12 +152,9 @@ PetscErrorCode dataset_shape(hid_t loc, const char *name, hsize_t *rows, hsize_t
   *comps = nd == 2 ? dims[1] : 1;
   H5Id type(H5Dget_type(dset));
   TUMBLER_H5CALL(type.get(), "H5Dget_type for '%s' failed", name);
-  if (cls)
-    *cls = H5Tget_class(type);
-  if (size)
-    *size = H5Tget_size(type);
-  if (is_signed)
-    *is_signed = H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(type) == H5T_SGN_2;
+  if (cls) *cls = H5Tget_class(type);
+  if (size) *size = H5Tget_size(type);
+  if (is_signed) *is_signed = H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(type) == H5T_SGN_2;
   PetscFunctionReturn(0);
 }
 
@@ -191,8 +165,7 @@ PetscErrorCode write_scalar_attr(hid_t obj, const char *name, hid_t type, const 
   PetscFunctionBeginUser;
   H5Id space(H5Screate(H5S_SCALAR));
   TUMBLER_H5CALL(space.get(), "H5Screate failed");
-  if (has_attr(obj, name))
-    TUMBLER_H5CALL(H5Adelete(obj, name), "cannot replace the attribute '%s'", name);
+  if (has_attr(obj, name)) TUMBLER_H5CALL(H5Adelete(obj, name), "cannot replace the attribute '%s'", name);
   H5Id attr(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT));
   TUMBLER_H5CALL(attr.get(), "cannot create the attribute '%s'", name);
   TUMBLER_H5CALL(H5Awrite(attr, type, v), "cannot write the attribute '%s'", name);
@@ -225,14 +198,8 @@ PetscErrorCode read_scalar_attr(hid_t obj, const char *name, hid_t memtype, H5T_
 
 } // namespace
 
-PetscErrorCode write_attr(hid_t obj, const char *name, double v)
-{
-  return write_scalar_attr(obj, name, H5T_NATIVE_DOUBLE, &v);
-}
-PetscErrorCode write_attr(hid_t obj, const char *name, std::int64_t v)
-{
-  return write_scalar_attr(obj, name, H5T_NATIVE_INT64, &v);
-}
+PetscErrorCode write_attr(hid_t obj, const char *name, double v) { return write_scalar_attr(obj, name, H5T_NATIVE_DOUBLE, &v); }
+PetscErrorCode write_attr(hid_t obj, const char *name, std::int64_t v) { return write_scalar_attr(obj, name, H5T_NATIVE_INT64, &v); }
 
 PetscErrorCode write_attr(hid_t obj, const char *name, const std::string &v)
 {
@@ -246,14 +213,8 @@ PetscErrorCode write_attr(hid_t obj, const char *name, const std::string &v)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode read_attr(hid_t obj, const char *name, double *v)
-{
-  return read_scalar_attr(obj, name, H5T_NATIVE_DOUBLE, H5T_FLOAT, v);
-}
-PetscErrorCode read_attr(hid_t obj, const char *name, std::int64_t *v)
-{
-  return read_scalar_attr(obj, name, H5T_NATIVE_INT64, H5T_INTEGER, v);
-}
+PetscErrorCode read_attr(hid_t obj, const char *name, double *v) { return read_scalar_attr(obj, name, H5T_NATIVE_DOUBLE, H5T_FLOAT, v); }
+PetscErrorCode read_attr(hid_t obj, const char *name, std::int64_t *v) { return read_scalar_attr(obj, name, H5T_NATIVE_INT64, H5T_INTEGER, v); }
 
 PetscErrorCode read_attr(hid_t obj, const char *name, std::string *v)
 {
@@ -268,24 +229,17 @@ PetscErrorCode read_attr(hid_t obj, const char *name, std::string *v)
   std::vector<char> buf(n + 1, '\0');
   TUMBLER_H5CALL(H5Aread(attr, type, buf.data()), "cannot read the attribute '%s'", name);
   std::string s(buf.data(), n);
-  while (!s.empty() && s.back() == '\0')
-    s.pop_back(); // the padding
+  while (!s.empty() && s.back() == '\0') s.pop_back(); // the padding
   *v = s;
   PetscFunctionReturn(0);
 }
 
-bool has_attr(hid_t obj, const char *name)
-{
-  return H5Aexists(obj, name) > 0;
-}
+bool has_attr(hid_t obj, const char *name) { return H5Aexists(obj, name) > 0; }
 
 bool has_link(hid_t loc, const char *name)
 {
   htri_t r = 0;
-  H5E_BEGIN_TRY
-  {
-    r = H5Lexists(loc, name, H5P_DEFAULT);
-  }
+  H5E_BEGIN_TRY { r = H5Lexists(loc, name, H5P_DEFAULT); }
   H5E_END_TRY;
   return r > 0;
 }

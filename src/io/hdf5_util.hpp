@@ -12,10 +12,9 @@
 namespace tumbler::io::detail {
 
 /// Errors (PETSC_ERR_LIB) naming @p what when an HDF5 call returns a negative value.
-#define TUMBLER_H5CALL(expr, ...)                                                                                                                              \
-  do {                                                                                                                                                         \
-    if ((expr) < 0)                                                                                                                                            \
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, __VA_ARGS__);                                                                                                    \
+#define TUMBLER_H5CALL(expr, ...)                                         \
+  do {                                                                    \
+    if ((expr) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, __VA_ARGS__); \
   } while (0)
 
 /// An HDF5 identifier closed (by its kind) when the handle dies.

@@ -23,19 +23,16 @@ struct Lines {
   explicit Lines(const std::string &p) : in(p, std::ios::binary), path(p) {}
   bool next()
   {
-    if (!std::getline(in, line))
-      return false;
+    if (!std::getline(in, line)) return false;
     ++lineno;
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
   }
   // Next line that is not blank.
   bool next_nonblank()
   {
     while (next())
-      if (!detail::trim(line).empty())
-        return true;
+      if (!detail::trim(line).empty()) return true;
     return false;
   }
 };
@@ -47,10 +44,7 @@ PetscErrorCode open_lines(Lines *l)
   PetscFunctionReturn(0);
 }
 
-bool starts_with(const std::string &s, const char *prefix)
-{
-  return s.compare(0, std::strlen(prefix), prefix) == 0;
-}
+bool starts_with(const std::string &s, const char *prefix) { return s.compare(0, std::strlen(prefix), prefix) == 0; }
 
 PetscErrorCode check_map(const std::string &path, const std::vector<int> &map)
 {
@@ -92,8 +86,7 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
   auto              find          = [&](const char *name) {
     int at = -1;
     for (std::size_t k = 0; k < cols.size(); ++k)
-      if (cols[k] == name)
-        at = static_cast<int>(k);
+      if (cols[k] == name) at = static_cast<int>(k);
     return at;
   };
   for (std::size_t a = 0; a < cols.size(); ++a)
@@ -105,13 +98,11 @@ PetscErrorCode parse_columns(Lines *l, const std::vector<std::string> &cols, con
   TUMBLER_CHECK_INPUT(lay->type >= 0, "%s:%d: ITEM: ATOMS has no 'type' column", l->path.c_str(), l->lineno);
   for (int t = 0; t < 4 && lay->pos[0] < 0; ++t) {
     int at[3], found = 0;
-    for (int d = 0; d < 3; ++d)
-      found += (at[d] = find(triples[t][d])) >= 0;
+    for (int d = 0; d < 3; ++d) found += (at[d] = find(triples[t][d])) >= 0;
     TUMBLER_CHECK_INPUT(found == 0 || found == 3, "%s:%d: ITEM: ATOMS has only some of the columns %s %s %s", l->path.c_str(), l->lineno, triples[t][0],
                         triples[t][1], triples[t][2]);
     if (found == 3) {
-      for (int d = 0; d < 3; ++d)
-        lay->pos[d] = at[d];
+      for (int d = 0; d < 3; ++d) lay->pos[d] = at[d];
       lay->scaled = t >= 2;
     }
   }
@@ -165,8 +156,7 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
       detail::split_blanks(item.substr(std::strlen("ITEM: BOX BOUNDS")), &fields);
       f->box.triclinic = fields.size() >= 3 && fields[0] == "xy" && fields[1] == "xz" && fields[2] == "yz";
       f->box.boundary.clear();
-      for (std::size_t k = f->box.triclinic ? 3 : 0; k < fields.size(); ++k)
-        f->box.boundary += (f->box.boundary.empty() ? "" : " ") + fields[k];
+      for (std::size_t k = f->box.triclinic ? 3 : 0; k < fields.size(); ++k) f->box.boundary += (f->box.boundary.empty() ? "" : " ") + fields[k];
       for (int d = 0; d < 3; ++d) {
         TUMBLER_CHECK_INPUT(l->next_nonblank(), "%s:%d: the file ends inside ITEM: BOX BOUNDS", l->path.c_str(), l->lineno);
         detail::split_blanks(l->line, &fields);
@@ -174,8 +164,7 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
         TUMBLER_CHECK_INPUT(fields.size() == want, "%s:%d: a BOX BOUNDS line needs %zu numbers, found %zu", l->path.c_str(), l->lineno, want, fields.size());
         PetscCall(read_real(l, fields[0], "box bound", &f->box.lo[d]));
         PetscCall(read_real(l, fields[1], "box bound", &f->box.hi[d]));
-        if (f->box.triclinic)
-          PetscCall(read_real(l, fields[2], "box tilt", &f->box.tilt[d]));
+        if (f->box.triclinic) PetscCall(read_real(l, fields[2], "box tilt", &f->box.tilt[d]));
       }
       has_box = true;
     } else if (starts_with(item, "ITEM: ATOMS")) {
@@ -226,8 +215,7 @@ PetscErrorCode parse_frame(Lines *l, const std::vector<int> &map, DumpFrame *f)
       PetscCall(read_real(l, fields[lay.pos[d]], pos_names[d], &p));
       t.x[3 * i + d] = lay.scaled ? f->box.lo[d] + p * (f->box.hi[d] - f->box.lo[d]) : p;
       PetscCall(read_real(l, fields[lay.vel[d]], vel_names[d], &t.v[3 * i + d]));
-      if (lay.has_omega)
-        PetscCall(read_real(l, fields[lay.omega[d]], om_names[d], &t.w[3 * i + d]));
+      if (lay.has_omega) PetscCall(read_real(l, fields[lay.omega[d]], om_names[d], &t.w[3 * i + d]));
     }
   }
   PetscFunctionReturn(0);
@@ -241,8 +229,7 @@ PetscErrorCode index_frames(Lines *l, std::vector<std::streampos> *pos, std::vec
   lines->clear();
   for (;;) {
     const std::streampos here = l->in.tellg();
-    if (!l->next())
-      break;
+    if (!l->next()) break;
     if (starts_with(l->line, "ITEM: TIMESTEP")) {
       pos->push_back(here);
       lines->push_back(l->lineno);

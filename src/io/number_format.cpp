@@ -21,8 +21,7 @@ void append_double(std::string *out, double v)
   // 15 digits are exact for most decimal inputs (0.1 prints as 0.1); 17 always round-trip.
   for (int digits = 15; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (digits == 17 || std::strtod(buf, nullptr) == v)
-      break;
+    if (digits == 17 || std::strtod(buf, nullptr) == v) break;
   }
   *out += buf;
 }

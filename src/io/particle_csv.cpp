@@ -61,8 +61,7 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, in
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = detail::trim(line);
-    if (t.empty() || t[0] == '#')
-      continue;
+    if (t.empty() || t[0] == '#') continue;
     detail::split(t, ',', &fields);
     if (!ncols) {
       PetscCall(parse_header(path, lineno, fields, where, &has_omega));
@@ -72,8 +71,7 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, in
     TUMBLER_CHECK_INPUT(fields.size() == ncols, "%s:%d: %zu fields, but the header has %zu columns", path.c_str(), lineno, fields.size(), ncols);
     double val[NCOL] = {0};
     for (int c = RADIUS; c < NCOL; ++c) {
-      if (where[c] < 0)
-        continue;
+      if (where[c] < 0) continue;
       const std::string &f = fields[where[c]];
       TUMBLER_CHECK_INPUT(detail::parse_double(f, &val[c]), "%s:%d: column '%s': cannot read '%s' as a number", path.c_str(), lineno, col_names[c], f.c_str());
       TUMBLER_CHECK_INPUT(std::isfinite(val[c]), "%s:%d: column '%s': '%s' is not a finite number", path.c_str(), lineno, col_names[c], f.c_str());
@@ -84,8 +82,9 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, in
     TUMBLER_CHECK_INPUT(detail::parse_int64(fields[where[SPECIES]], &species), "%s:%d: column 'species': cannot read '%s' as an integer", path.c_str(), lineno,
                         fields[where[SPECIES]].c_str());
     TUMBLER_CHECK_INPUT(species >= 0 && species <= INT_MAX, "%s:%d: species = %" PRId64 " must be >= 0 (species are 0-based)", path.c_str(), lineno, species);
-    TUMBLER_CHECK_INPUT(n_species < 0 || species < n_species, "%s:%d: species = %" PRId64 " is out of range: this run defines %d species (0 to %d, -species_density)", path.c_str(), lineno,
-                        species, n_species, n_species - 1);
+    TUMBLER_CHECK_INPUT(n_species < 0 || species < n_species,
+                        "%s:%d: species = %" PRId64 " is out of range: this run defines %d species (0 to %d, -species_density)", path.c_str(), lineno, species,
+                        n_species, n_species - 1);
     TUMBLER_CHECK_INPUT(val[RADIUS] > 0, "%s:%d: radius = %s m must be > 0", path.c_str(), lineno, fields[where[RADIUS]].c_str());
     const auto seen = first_line.emplace(id, lineno);
     TUMBLER_CHECK_INPUT(seen.second, "%s:%d: duplicate id %" PRId64 " (first on line %d)", path.c_str(), lineno, id, seen.first->second);
@@ -96,7 +95,8 @@ PetscErrorCode read_particle_csv(const std::string &path, ParticleTable *out, in
     out->v.insert(out->v.end(), {val[VX], val[VY], val[VZ]});
     out->w.insert(out->w.end(), {val[WX], val[WY], val[WZ]});
   }
-  TUMBLER_CHECK_INPUT(ncols > 0, "%s: no header row (the file is empty or only comments; expected a line such as 'id,species,radius,x,y,z,vx,vy,vz')", path.c_str());
+  TUMBLER_CHECK_INPUT(ncols > 0, "%s: no header row (the file is empty or only comments; expected a line such as 'id,species,radius,x,y,z,vx,vy,vz')",
+                      path.c_str());
   out->has_omega = has_omega;
   PetscFunctionReturn(0);
 }
@@ -127,13 +127,10 @@ PetscErrorCode write_sorted(const std::string &path, const ParticleTable &all, b
     std::snprintf(num, sizeof num, "%" PRId64 ",%d", all.id[i], all.species[i]);
     buf += num;
     put(all.radius[i]);
-    for (int d = 0; d < 3; ++d)
-      put(all.x[3 * i + d]);
-    for (int d = 0; d < 3; ++d)
-      put(all.v[3 * i + d]);
+    for (int d = 0; d < 3; ++d) put(all.x[3 * i + d]);
+    for (int d = 0; d < 3; ++d) put(all.v[3 * i + d]);
     if (has_omega)
-      for (int d = 0; d < 3; ++d)
-        put(all.w[3 * i + d]);
+      for (int d = 0; d < 3; ++d) put(all.w[3 * i + d]);
     buf += '\n';
     if (buf.size() > (1u << 20) || k + 1 == n) {
       PetscCheck(std::fwrite(buf.data(), 1, buf.size(), f.file()) == buf.size(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write '%s': %s", path.c_str(),
@@ -149,18 +146,9 @@ PetscErrorCode write_sorted(const std::string &path, const ParticleTable &all, b
 }
 
 template <class T> MPI_Datatype mpi_type();
-template <> MPI_Datatype        mpi_type<double>()
-{
-  return MPI_DOUBLE;
-}
-template <> MPI_Datatype mpi_type<int>()
-{
-  return MPI_INT;
-}
-template <> MPI_Datatype mpi_type<std::int64_t>()
-{
-  return MPI_INT64_T;
-}
+template <> MPI_Datatype        mpi_type<double>() { return MPI_DOUBLE; }
+template <> MPI_Datatype        mpi_type<int>() { return MPI_INT; }
+template <> MPI_Datatype        mpi_type<std::int64_t>() { return MPI_INT64_T; }
 
 // Gathers per_row entries per row of every rank onto rank 0 (rows[] known on rank 0).
 template <class T> PetscErrorCode gather_rows(MPI_Comm comm, const T *local, int local_rows, int per_row, const std::vector<int> &rows, std::vector<T> *all)
@@ -210,12 +198,10 @@ PetscErrorCode write_particle_csv(MPI_Comm comm, const std::string &path, const 
   PetscCall(gather_rows(comm, local.radius.data(), n, 1, rows, &all.radius));
   PetscCall(gather_rows(comm, local.x.data(), n, 3, rows, &all.x));
   PetscCall(gather_rows(comm, local.v.data(), n, 3, rows, &all.v));
-  if (has_omega)
-    PetscCall(gather_rows(comm, w, n, 3, rows, &all.w));
+  if (has_omega) PetscCall(gather_rows(comm, w, n, 3, rows, &all.w));
   // Rank 0 alone writes; its verdict is shared so that every rank returns the same code.
   PetscErrorCode status = 0;
-  if (rank == 0)
-    status = write_sorted(path, all, has_omega != 0);
+  if (rank == 0) status = write_sorted(path, all, has_omega != 0);
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "writing the particle file '%s' failed on rank 0", path.c_str());
   PetscFunctionReturn(0);

@@ -19,20 +19,11 @@ std::string xml_escape(const std::string &s)
   std::string e;
   for (char c : s) {
     switch (c) {
-    case '&':
-      e += "&amp;";
-      break;
-    case '<':
-      e += "&lt;";
-      break;
-    case '>':
-      e += "&gt;";
-      break;
-    case '"':
-      e += "&quot;";
-      break;
-    default:
-      e += c;
+    case '&': e += "&amp;"; break;
+    case '<': e += "&lt;"; break;
+    case '>': e += "&gt;"; break;
+    case '"': e += "&quot;"; break;
+    default: e += c;
     }
   }
   return e;
@@ -48,10 +39,8 @@ bool file_exists(const std::string &p)
 void data_item(std::string *x, const std::string &file, const char *dataset, std::int64_t n, int comps, const char *type, int precision)
 {
   char buf[160];
-  if (comps == 1)
-    std::snprintf(buf, sizeof buf, "%" PRId64, n);
-  else
-    std::snprintf(buf, sizeof buf, "%" PRId64 " %d", n, comps);
+  if (comps == 1) std::snprintf(buf, sizeof buf, "%" PRId64, n);
+  else std::snprintf(buf, sizeof buf, "%" PRId64 " %d", n, comps);
   *x += "          <DataItem Dimensions=\"" + std::string(buf) + "\" NumberType=\"" + type + "\" Precision=\"" + std::to_string(precision) +
         "\" Format=\"HDF\">" + xml_escape(file) + ":/" + dataset + "</DataItem>\n";
 }
@@ -65,14 +54,8 @@ std::string ParticleSnapshotWriter::snapshot_name(std::size_t index) const
   return base_ + buf;
 }
 
-std::string ParticleSnapshotWriter::snapshot_path(std::size_t index) const
-{
-  return dir_ + "/" + snapshot_name(index);
-}
-std::string ParticleSnapshotWriter::xdmf_path() const
-{
-  return dir_ + "/" + base_ + ".xdmf";
-}
+std::string ParticleSnapshotWriter::snapshot_path(std::size_t index) const { return dir_ + "/" + snapshot_name(index); }
+std::string ParticleSnapshotWriter::xdmf_path() const { return dir_ + "/" + base_ + ".xdmf"; }
 
 std::string ParticleSnapshotWriter::grid_xml(std::size_t k) const
 {
@@ -152,8 +135,7 @@ PetscErrorCode list_particle_snapshots(const std::string &dir, const std::string
   out->clear();
   for (std::size_t k = 0;; ++k) {
     const std::string p = numbered(dir, basename, k);
-    if (!file_exists(p))
-      break;
+    if (!file_exists(p)) break;
     SnapshotInfo info;
     PetscCall(snapshot_info(p, &info));
     out->push_back(info);
@@ -169,8 +151,7 @@ PetscErrorCode ParticleSnapshotWriter::scan_existing(double resume_time)
   std::vector<SnapshotInfo> found;
   PetscCall(list_particle_snapshots(dir_, base_, &found));
   for (std::size_t k = 0; k < found.size(); ++k) {
-    if (!(found[k].time <= resume_time))
-      break; // written after the checkpoint: will be overwritten
+    if (!(found[k].time <= resume_time)) break; // written after the checkpoint: will be overwritten
     entries_.push_back({k, found[k].time, static_cast<std::int64_t>(found[k].step), found[k].grains});
   }
   PetscFunctionReturn(0);
@@ -190,11 +171,9 @@ PetscErrorCode ParticleSnapshotWriter::open(MPI_Comm comm, const std::string &di
   PetscErrorCode status = 0;
   if (rank_ == 0) {
     status = ensure_directory(dir_);
-    if (!status && resume)
-      status = scan_existing(resume_time);
+    if (!status && resume) status = scan_existing(resume_time);
     // Rewritten now, so that an index left by an earlier run never lists stale snapshots.
-    if (!status)
-      status = write_xdmf();
+    if (!status) status = write_xdmf();
   }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
   PetscCheck(status == 0, comm, status, "opening the snapshot series '%s/%s' failed on rank 0", dir_.c_str(), base_.c_str());
@@ -202,8 +181,7 @@ PetscErrorCode ParticleSnapshotWriter::open(MPI_Comm comm, const std::string &di
   unsigned long n = entries_.size();
   PetscCallMPI(MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, comm));
   entries_.resize(n);
-  if (n)
-    PetscCallMPI(MPI_Bcast(entries_.data(), static_cast<int>(n * sizeof(Entry)), MPI_BYTE, 0, comm));
+  if (n) PetscCallMPI(MPI_Bcast(entries_.data(), static_cast<int>(n * sizeof(Entry)), MPI_BYTE, 0, comm));
   next_ = n;
   PetscFunctionReturn(0);
 }
@@ -250,8 +228,7 @@ PetscErrorCode ParticleSnapshotWriter::write(double time, PetscInt step, const P
   PetscErrorCode status = 0;
   if (rank_ == 0) {
     status = finish_temporary(tmp, path);
-    if (!status)
-      status = write_xdmf();
+    if (!status) status = write_xdmf();
   }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm_));
   PetscCheck(status == 0, comm_, status, "finishing the snapshot '%s' failed on rank 0", path.c_str());
@@ -271,8 +248,7 @@ PetscErrorCode read_particle_snapshot(const std::string &path, ParticleTable *ou
                names[k]);
     hsize_t rows, c;
     PetscCall(detail::dataset_shape(file, names[k], &rows, &c, nullptr, nullptr, nullptr));
-    if (k == 0)
-      n = rows;
+    if (k == 0) n = rows;
     PetscCheck(rows == n && c == static_cast<hsize_t>(comps[k]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
                "'%s': dataset /%s is %llu x %llu, expected %llu x %d", path.c_str(), names[k], (unsigned long long)rows, (unsigned long long)c,
                (unsigned long long)n, comps[k]);
@@ -287,18 +263,15 @@ PetscErrorCode read_particle_snapshot(const std::string &path, ParticleTable *ou
   PetscCall(detail::read_rows(file, "velocity", H5T_NATIVE_DOUBLE, out->v.data(), b, 3, false));
   PetscCall(detail::read_rows(file, "omega", H5T_NATIVE_DOUBLE, out->w.data(), b, 3, false));
   std::int64_t has_omega = 1, s = 0;
-  if (detail::has_attr(file, "has_omega"))
-    PetscCall(detail::read_attr(file, "has_omega", &has_omega));
+  if (detail::has_attr(file, "has_omega")) PetscCall(detail::read_attr(file, "has_omega", &has_omega));
   out->has_omega = has_omega != 0;
   double t       = 0;
   for (const char *a : {"time", "step"})
     PetscCheck(detail::has_attr(file, a), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "'%s' is not a particle snapshot: no attribute '%s'", path.c_str(), a);
   PetscCall(detail::read_attr(file, "time", &t));
   PetscCall(detail::read_attr(file, "step", &s));
-  if (time)
-    *time = t;
-  if (step)
-    *step = static_cast<PetscInt>(s);
+  if (time) *time = t;
+  if (step) *step = static_cast<PetscInt>(s);
   PetscFunctionReturn(0);
 }
 

@@ -6,26 +6,20 @@
 
 namespace tumbler::io::detail {
 
-static bool blank(char c)
-{
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
-}
+static bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 std::string trim(const std::string &s)
 {
   std::size_t a = 0, b = s.size();
-  while (a < b && blank(s[a]))
-    ++a;
-  while (b > a && blank(s[b - 1]))
-    --b;
+  while (a < b && blank(s[a])) ++a;
+  while (b > a && blank(s[b - 1])) --b;
   return s.substr(a, b - a);
 }
 
 std::string lower(std::string s)
 {
   for (char &c : s)
-    if (c >= 'A' && c <= 'Z')
-      c = static_cast<char>(c - 'A' + 'a');
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   return s;
 }
 
@@ -36,8 +30,7 @@ void split(const std::string &line, char sep, std::vector<std::string> *fields)
   for (;;) {
     const std::size_t end = line.find(sep, start);
     fields->push_back(trim(line.substr(start, end == std::string::npos ? std::string::npos : end - start)));
-    if (end == std::string::npos)
-      break;
+    if (end == std::string::npos) break;
     start = end + 1;
   }
 }
@@ -48,21 +41,17 @@ void split_blanks(const std::string &line, std::vector<std::string> *fields)
   std::size_t       i = 0;
   const std::size_t n = line.size();
   while (i < n) {
-    while (i < n && blank(line[i]))
-      ++i;
+    while (i < n && blank(line[i])) ++i;
     std::size_t j = i;
-    while (j < n && !blank(line[j]))
-      ++j;
-    if (j > i)
-      fields->push_back(line.substr(i, j - i));
+    while (j < n && !blank(line[j])) ++j;
+    if (j > i) fields->push_back(line.substr(i, j - i));
     i = j;
   }
 }
 
 bool parse_double(const std::string &s, double *v)
 {
-  if (s.empty())
-    return false;
+  if (s.empty()) return false;
   char *end = nullptr;
   errno     = 0;
   *v        = std::strtod(s.c_str(), &end);
@@ -72,8 +61,7 @@ bool parse_double(const std::string &s, double *v)
 
 bool parse_int64(const std::string &s, std::int64_t *v)
 {
-  if (s.empty())
-    return false;
+  if (s.empty()) return false;
   char *end         = nullptr;
   errno             = 0;
   const long long x = std::strtoll(s.c_str(), &end, 10);

@@ -17,8 +17,7 @@ namespace {
 std::string join(const std::vector<std::string> &columns)
 {
   std::string s;
-  for (const auto &c : columns)
-    s += (s.empty() ? "" : ",") + c;
+  for (const auto &c : columns) s += (s.empty() ? "" : ",") + c;
   return s;
 }
 
@@ -29,8 +28,7 @@ PetscErrorCode resumed_text(const std::string &path, const std::string &header, 
   *text = header + "\n";
   *kept = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    PetscFunctionReturn(0); // nothing to resume from: start fresh
+  if (!in) PetscFunctionReturn(0); // nothing to resume from: start fresh
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string        old         = ss.str();
@@ -40,13 +38,11 @@ PetscErrorCode resumed_text(const std::string &path, const std::string &header, 
   std::vector<std::string> fields;
   while (pos < old.size()) {
     const std::size_t nl = old.find('\n', pos);
-    if (nl == std::string::npos)
-      break; // a row torn by a kill: drop it
+    if (nl == std::string::npos) break; // a row torn by a kill: drop it
     const std::string line = detail::trim(old.substr(pos, nl - pos));
     pos                    = nl + 1;
     ++lineno;
-    if (line.empty())
-      continue;
+    if (line.empty()) continue;
     if (!seen_header) {
       TUMBLER_CHECK_INPUT(line == header, "%s:%d: cannot resume: the header '%s' differs from this run's columns '%s'", path.c_str(), lineno, line.c_str(),
                           header.c_str());
@@ -55,10 +51,8 @@ PetscErrorCode resumed_text(const std::string &path, const std::string &header, 
     }
     detail::split(line, ',', &fields);
     double t;
-    if (fields.size() != ncols || !detail::parse_double(fields[0], &t))
-      continue; // damaged row
-    if (!(t <= resume_time))
-      continue;
+    if (fields.size() != ncols || !detail::parse_double(fields[0], &t)) continue; // damaged row
+    if (!(t <= resume_time)) continue;
     *text += line + "\n";
     ++*kept;
   }
@@ -79,8 +73,7 @@ PetscErrorCode start_file(const std::string &path, const std::string &text, FILE
 
 TimeSeriesCsv::~TimeSeriesCsv()
 {
-  if (fp_)
-    std::fclose(fp_);
+  if (fp_) std::fclose(fp_);
 }
 
 PetscErrorCode TimeSeriesCsv::open(MPI_Comm comm, const std::string &path, const std::vector<std::string> &columns, bool resume, double resume_time)
@@ -105,10 +98,8 @@ PetscErrorCode TimeSeriesCsv::open(MPI_Comm comm, const std::string &path, const
     const std::string header = join(columns);
     std::string       text   = header + "\n";
     std::size_t       k      = 0;
-    if (resume)
-      status = resumed_text(path, header, columns.size(), resume_time, &text, &k);
-    if (!status)
-      status = start_file(path, text, &fp_);
+    if (resume) status = resumed_text(path, header, columns.size(), resume_time, &text, &k);
+    if (!status) status = start_file(path, text, &fp_);
     kept = k;
   }
   PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
@@ -129,8 +120,7 @@ PetscErrorCode TimeSeriesCsv::append(const std::vector<double> &row)
   if (rank_ == 0) {
     line_.clear();
     for (std::size_t k = 0; k < row.size(); ++k) {
-      if (k)
-        line_ += ',';
+      if (k) line_ += ',';
       append_double(&line_, row[k]);
     }
     line_ += '\n';

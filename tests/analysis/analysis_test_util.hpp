@@ -1,9 +1,9 @@
 // Helpers of the analysis tests: synthetic drums, a temporary folder shared by the ranks,
 // and an error handler that keeps the first error message.
 #pragma once
+#include "test_util.hpp"
 #include "tumbler/config/drum.hpp"
 #include "tumbler/io/particle_table.hpp"
-#include "test_util.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -39,15 +39,13 @@ inline io::ParticleTable drum_bed(const DrumGeometry &drum, double d, double lev
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         double x[3] = {drum.cx - drum.radius + (i + 0.5) * d + jit(rng), drum.cy - drum.radius + (j + 0.5) * d + jit(rng), (k + 0.5) * d + 0.5 * jit(rng)};
-        if (std::hypot(x[0] - drum.cx, x[1] - drum.cy) > drum.radius - 0.5 * d || x[1] > drum.cy + level)
-          continue;
+        if (std::hypot(x[0] - drum.cx, x[1] - drum.cy) > drum.radius - 0.5 * d || x[1] > drum.cy + level) continue;
         const std::size_t p = t.size();
         t.resize(p + 1);
         t.id[p]      = (std::int64_t)p + 1;
         t.radius[p]  = 0.5 * d * 0.98;
         t.species[p] = species(x, rng);
-        for (int c = 0; c < 3; ++c)
-          t.x[3 * p + c] = x[c];
+        for (int c = 0; c < 3; ++c) t.x[3 * p + c] = x[c];
         double u[2] = {0, 0};
         velocity(x, t.species[p], u);
         t.v[3 * p] = u[0], t.v[3 * p + 1] = u[1], t.v[3 * p + 2] = 0.0;

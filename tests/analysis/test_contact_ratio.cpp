@@ -46,16 +46,13 @@ TEST_CASE("contact ratios: cell lists agree with all pairs", "[unit][analysis][c
   std::mt19937_64                        rng(7);
   std::uniform_real_distribution<double> u(0.0, 0.02), rad(0.9e-3, 1.1e-3);
   io::ParticleTable                      t;
-  for (int i = 0; i < 3000; ++i)
-    push(t, u(rng), u(rng), 0.3 * u(rng), i % 3 == 0 ? 0 : 1, rad(rng));
+  for (int i = 0; i < 3000; ++i) push(t, u(rng), u(rng), 0.3 * u(rng), i % 3 == 0 ? 0 : 1, rad(rng));
   ContactCounts brute;
   for (std::size_t p = 0; p < t.size(); ++p)
     for (std::size_t q = p + 1; q < t.size(); ++q) {
       double d2 = 0;
-      for (int k = 0; k < 3; ++k)
-        d2 += (t.x[3 * p + k] - t.x[3 * q + k]) * (t.x[3 * p + k] - t.x[3 * q + k]);
-      if (is_contact(d2, t.radius[p], t.radius[q], 1.05))
-        count_contact(t.species[p], t.species[q], 0, brute);
+      for (int k = 0; k < 3; ++k) d2 += (t.x[3 * p + k] - t.x[3 * q + k]) * (t.x[3 * p + k] - t.x[3 * q + k]);
+      if (is_contact(d2, t.radius[p], t.radius[q], 1.05)) count_contact(t.species[p], t.species[q], 0, brute);
     }
   const ContactRatios z = contact_ratios(t, 0, 1.05);
   INFO("contacts " << brute.total());

@@ -28,8 +28,7 @@ TEST_CASE("mixing law fit recovers b and c from noisy synthetic runs", "[unit][a
   CHECK(f.rms == Approx(0.01).margin(0.004));
 
   // exact data: recovered to round-off
-  for (std::size_t i = 0; i < D.size(); ++i)
-    M[i] = mixing_law(D[i], b, c);
+  for (std::size_t i = 0; i < D.size(); ++i) M[i] = mixing_law(D[i], b, c);
   const ExpFit e = fit_mixing_law(D, M);
   CHECK(e.b == Approx(b).epsilon(1e-8));
   CHECK(e.c == Approx(c).epsilon(1e-8));
@@ -86,8 +85,7 @@ TEST_CASE("weighted line and bilinear fits discount a point with a large standar
   CHECK(std::fabs(lu.a0 - 0.3) + std::fabs(lu.a1 - 0.1) > 0.02);
   // the standard errors follow the scatter, not the weights' absolute size
   std::vector<double> w100(w);
-  for (double &v : w100)
-    v *= 100;
+  for (double &v : w100) v *= 100;
   const LineFit l100 = fit_line(x, yl, w100);
   CHECK(l100.se_a1 == Approx(lw.se_a1).epsilon(1e-9));
   const BilinearFit bw = fit_bilinear(x, yb, w), bu = fit_bilinear(x, yb);
@@ -114,13 +112,11 @@ TEST_CASE("sweep fit groups runs by Re_g and fits c and b against log10 Re_g", "
   std::vector<double>              res = {150, 300, 600, 1200, 2400, 4800, 9600};
   for (double re : res) {
     const double lx = std::log10(re), c = 0.05 + 0.06 * lx, b = lx < 3.0 ? -0.3 - 0.15 * (lx - 3.0) : -0.3 + 0.1 * (lx - 3.0);
-    for (double d : {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0, 9.0, 12.0, 17.0})
-      runs.push_back({d, mixing_law(d, b, c) + noise(rng), re});
+    for (double d : {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0, 9.0, 12.0, 17.0}) runs.push_back({d, mixing_law(d, b, c) + noise(rng), re});
   }
   const SweepFit s = fit_sweep(runs);
   REQUIRE(s.groups.size() == res.size());
-  for (std::size_t g = 0; g < res.size(); ++g)
-    CHECK(s.groups[g].Re_g == Approx(res[g]));
+  for (std::size_t g = 0; g < res.size(); ++g) CHECK(s.groups[g].Re_g == Approx(res[g]));
   REQUIRE(s.c_vs_log_re.valid);
   CHECK(s.c_vs_log_re.weighted);
   CHECK(s.b_vs_log_re.weighted);
@@ -144,8 +140,7 @@ TEST_CASE("sweep fit weighs the rates with the pooled residual variance", "[unit
   const std::vector<double>        res = {50, 100, 200, 300, 450, 600};
   for (double re : res) {
     const double lx = std::log10(re), c = 0.2 + 0.05 * lx, b = -0.8 + 0.2 * lx;
-    for (double d : {2.0, 3.57, 4.99, 7.5, 17.8})
-      runs.push_back({d, mixing_law(d, b, c) + (re == 200 ? 0.0 : noise(rng)), re});
+    for (double d : {2.0, 3.57, 4.99, 7.5, 17.8}) runs.push_back({d, mixing_law(d, b, c) + (re == 200 ? 0.0 : noise(rng)), re});
   }
   const SweepFit s = fit_sweep(runs);
   REQUIRE(s.groups.size() == res.size());

@@ -49,8 +49,7 @@ TEST_CASE("Gamma2: solid-body rotation gives 1, pure shear the lattice value (->
     int    n = 0;
     for (int dj = -k; dj <= k; ++dj)
       for (int di = -k; di <= k; ++di)
-        if (di || dj)
-          s += std::abs(dj) / std::hypot(di, dj), ++n;
+        if (di || dj) s += std::abs(dj) / std::hypot(di, dj), ++n;
     GammaFields g = gamma_criteria(shear, k, Neighbourhood::square);
     INFO("square k = " << k << ": Gamma2 = " << at_centre(shear, g.gamma2));
     CHECK(at_centre(shear, g.gamma2) == Approx(-s / n).epsilon(1e-12));
@@ -107,8 +106,7 @@ TEST_CASE("Gamma2: two separated vortices of opposite sense", "[unit][analysis][
   const double rc = 6e-3, x1 = -20e-3, x2 = 22e-3;
   auto         lo = [&](double x, double y, double G, double *u, double *v) {
     const double r2 = x * x + y * y;
-    if (r2 == 0)
-      return;
+    if (r2 == 0) return;
     const double f = G / (2 * M_PI * r2) * (1 - std::exp(-r2 / (rc * rc)));
     *u += -f * y, *v += f * x;
   };
@@ -136,8 +134,7 @@ TEST_CASE("Gamma: cells without data are skipped, sparse neighbourhoods undefine
   VectorField2D f = sample(11, 1e-3, [&](double x, double y, double *u, double *v) { *u = -y, *v = x; });
   for (int j = 0; j < 11; ++j)
     for (int i = 0; i < 11; ++i)
-      if (i > 5)
-        f.valid[j * 11 + i] = 0, f.u[j * 11 + i] = NAN;
+      if (i > 5) f.valid[j * 11 + i] = 0, f.u[j * 11 + i] = NAN;
   GammaFields g = gamma_criteria(f, 1, Neighbourhood::square);
   CHECK(std::isnan(g.gamma2[5 * 11 + 7]));    // no data
   CHECK(std::isfinite(g.gamma2[5 * 11 + 5])); // 5 of 8 neighbours

@@ -44,13 +44,11 @@ TEST_CASE("Lacey: invalid when one species or one cell", "[unit][analysis][lacey
   const double lo[3] = {0, 0, 0}, hi[3] = {2e-3, 1e-3, 1e-3};
   LaceyBins    bins(lo, hi, 1e-3, false);
   const double p[3] = {0.5e-3, 0.5e-3, 0.5e-3}, q[3] = {1.5e-3, 0.5e-3, 0.5e-3};
-  for (int k = 0; k < 3; ++k)
-    bins.add(p, true), bins.add(q, true);
+  for (int k = 0; k < 3; ++k) bins.add(p, true), bins.add(q, true);
   CHECK_FALSE(bins.compute(1).valid);
   CHECK(std::isnan(bins.compute(1).M));
   bins.clear();
-  for (int k = 0; k < 3; ++k)
-    bins.add(p, k == 0);
+  for (int k = 0; k < 3; ++k) bins.add(p, k == 0);
   CHECK_FALSE(bins.compute(1).valid); // one counted cell
 }
 
@@ -113,8 +111,7 @@ TEST_CASE("Lacey by volume: hand-computed two-cell case with a size ratio of 2",
   LaceyBins    bins(lo, hi, 1e-3, false, {1.0, 8.0});
   REQUIRE(bins.by_volume());
   const double a[3] = {0.5e-3, 0.5e-3, 0.5e-3}, b[3] = {1.5e-3, 0.5e-3, 0.5e-3};
-  for (int k = 0; k < 3; ++k)
-    bins.add(a, true, 0);
+  for (int k = 0; k < 3; ++k) bins.add(a, true, 0);
   bins.add(a, false, 1);
   bins.add(b, true, 0);
   bins.add(b, false, 1), bins.add(b, false, 1);
@@ -163,7 +160,7 @@ TEST_CASE("Lacey by volume: about 0 segregated and about 1 random, whatever the 
   const auto mix = sized_bed([](int, double r) { return r < 0.3; }, rng);
   std::printf("2:1 sizes, segregated: M by volume %.4f, by count %.4f; random: by volume %.4f, by count %.4f\n", seg.first, seg.second, mix.first, mix.second);
   CHECK(seg.first == Approx(0.0).margin(1e-12)); // pure cells: exactly 0
-  CHECK(seg.second < -0.5);                       // the count form leaves [0, 1] (cells hold 8x fewer large grains)
+  CHECK(seg.second < -0.5);                      // the count form leaves [0, 1] (cells hold 8x fewer large grains)
   // random: 144 cells, the estimate's own spread is ~ sqrt(2/143) = 0.12 of sigma^2 for a
   // random bed; 0.25 is two of those
   CHECK(mix.first == Approx(1.0).margin(0.25));

@@ -14,8 +14,8 @@
 #include <sstream>
 
 using namespace tumbler::analysis;
-using tumbler::test_support::ErrorCapture;
 using tumbler::test_support::data_rows;
+using tumbler::test_support::ErrorCapture;
 using tumbler::test_support::failures_of;
 using tumbler::test_support::mutation_seed;
 using tumbler::test_support::MutationOutcome;
@@ -25,7 +25,7 @@ using tumbler::test_support::write_text;
 TEST_CASE("damaged velocity-field CSVs are refused naming the file, or read as they stand", "[unit][analysis]")
 {
   tumbler::test_support::TempDir dir(PETSC_COMM_SELF, "analysis");
-  const std::string              p = dir.file("field.csv");
+  const std::string              p    = dir.file("field.csv");
   std::string                    good = "x,y,u,v\n";
   for (int j = 0; j < 6; ++j)
     for (int i = 0; i < 6; ++i) {
@@ -46,8 +46,7 @@ TEST_CASE("damaged velocity-field CSVs are refused naming the file, or read as t
     MutationOutcome o;
     err.clear();
     o.rc = read_velocity_field_csv(p, &f);
-    if (o.rc)
-      o.ok = (o.rc == PETSC_ERR_USER_INPUT || o.rc == PETSC_ERR_FILE_OPEN) && err.message().find(p) != std::string::npos;
+    if (o.rc) o.ok = (o.rc == PETSC_ERR_USER_INPUT || o.rc == PETSC_ERR_FILE_OPEN) && err.message().find(p) != std::string::npos;
     else {
       std::size_t valid = 0;
       for (std::size_t c = 0; c < f.valid.size(); ++c)
@@ -57,8 +56,7 @@ TEST_CASE("damaged velocity-field CSVs are refused naming the file, or read as t
         }
       o.ok = o.ok && valid == data_rows(text) && f.valid.size() <= 64 * std::max<std::size_t>(valid, 1);
     }
-    if (!o.ok)
-      o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + ", cells " + std::to_string(f.valid.size()) + "\nfile:\n" + text;
+    if (!o.ok) o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + ", cells " + std::to_string(f.valid.size()) + "\nfile:\n" + text;
     return o;
   });
   INFO(failures_of(t));
@@ -76,24 +74,21 @@ TEST_CASE("damaged numeric tables are refused naming the file, or read as they s
     good += row;
   }
   ErrorCapture err;
-  const int    n = 3000;
+  const int    n     = 3000;
   const auto   tally = run_mutations(mutation_seed() + 4, good, n, [&](const std::string &text) {
     NumericTable    t;
     MutationOutcome o;
     err.clear();
     o.rc = parse_numeric_csv("runs.csv", text, &t);
-    if (o.rc)
-      o.ok = o.rc == PETSC_ERR_USER_INPUT && err.message().find("runs.csv") != std::string::npos;
+    if (o.rc) o.ok = o.rc == PETSC_ERR_USER_INPUT && err.message().find("runs.csv") != std::string::npos;
     else {
       o.ok = t.rows.size() == data_rows(text) && t.lines.size() == t.rows.size();
       for (const auto &r : t.rows) {
         o.ok = o.ok && r.size() == t.names.size();
-        for (double v : r)
-          o.ok = o.ok && std::isfinite(v);
+        for (double v : r) o.ok = o.ok && std::isfinite(v);
       }
     }
-    if (!o.ok)
-      o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + "\nfile:\n" + text;
+    if (!o.ok) o.why = "rc " + std::to_string(o.rc) + ", message: " + err.message() + "\nfile:\n" + text;
     return o;
   });
   INFO(failures_of(tally));

@@ -4,10 +4,7 @@
 
 using namespace tumbler::analysis;
 
-static void set(const char *k, const char *v)
-{
-  PetscOptionsSetValue(nullptr, k, v);
-}
+static void set(const char *k, const char *v) { PetscOptionsSetValue(nullptr, k, v); }
 
 TEST_CASE("analysis options are read under their documented names and checked", "[unit][analysis][options]")
 {

@@ -39,8 +39,7 @@ TEST_CASE("Lacey bins and velocity sums: split over ranks equals serial, bit for
     const bool   tr = (rng() % 3) == 0;
     all.add(x, tr);
     vall.add(x[0], x[1], tr ? 0 : 1, a, b);
-    if (i % size == rank)
-      part.add(x, tr), vpart.add(x[0], x[1], tr ? 0 : 1, a, b);
+    if (i % size == rank) part.add(x, tr), vpart.add(x[0], x[1], tr ? 0 : 1, a, b);
   }
   REQUIRE(part.allreduce(PETSC_COMM_WORLD) == 0);
   REQUIRE(vpart.allreduce(PETSC_COMM_WORLD) == 0);
@@ -53,8 +52,7 @@ TEST_CASE("Lacey bins and velocity sums: split over ranks equals serial, bit for
     CHECK(A.valid == B.valid);
     bool same = true;
     for (long long c = 0; c < g.size(); ++c)
-      if (A.valid[c])
-        same = same && A.u[c] == B.u[c] && A.v[c] == B.v[c];
+      if (A.valid[c]) same = same && A.u[c] == B.u[c] && A.v[c] == B.v[c];
     CHECK(same);
   }
 }
@@ -63,8 +61,7 @@ static std::string without_ranks(std::string j)
 {
   const std::string key = "\"ranks\": ";
   const auto        at  = j.find(key);
-  if (at != std::string::npos)
-    j.replace(at + key.size(), j.find_first_of(",\n", at) - at - key.size(), "?");
+  if (at != std::string::npos) j.replace(at + key.size(), j.find_first_of(",\n", at) - at - key.size(), "?");
   return j;
 }
 
@@ -81,8 +78,7 @@ TEST_CASE("tumbler-analyze pipeline: 1 rank and all ranks give the same report",
         p.drum, 1e-3, 0.002, 10 + k, [k](const double *x, std::mt19937_64 &g) { return (g() % 3 < (unsigned)k) ? (int)(g() & 1) : (x[1] < -0.01 ? 0 : 1); },
         [](const double *x, int s, double *u) { u[0] = -(s ? 1.5 : 2.0) * (x[1] + 0.01), u[1] = (s ? 1.5 : 2.0) * x[0]; });
     const std::string f = tmp.file("snap" + std::to_string(k) + ".csv");
-    if (rank == 0)
-      REQUIRE(io::write_particle_csv(PETSC_COMM_SELF, f, t) == 0);
+    if (rank == 0) REQUIRE(io::write_particle_csv(PETSC_COMM_SELF, f, t) == 0);
     files.push_back(f);
   }
   {
@@ -95,8 +91,7 @@ TEST_CASE("tumbler-analyze pipeline: 1 rank and all ranks give the same report",
         const std::size_t n = mine.size();
         mine.resize(n + 1);
         mine.id[n] = t.id[i], mine.species[n] = t.species[i], mine.radius[n] = t.radius[i];
-        for (int c = 0; c < 3; ++c)
-          mine.x[3 * n + c] = t.x[3 * i + c], mine.v[3 * n + c] = t.v[3 * i + c];
+        for (int c = 0; c < 3; ++c) mine.x[3 * n + c] = t.x[3 * i + c], mine.v[3 * n + c] = t.v[3 * i + c];
       }
     io::ParticleSnapshotWriter w;
     REQUIRE(w.open(PETSC_COMM_WORLD, tmp.file("h5")) == 0);
@@ -119,8 +114,7 @@ TEST_CASE("tumbler-analyze pipeline: 1 rank and all ranks give the same report",
   REQUIRE(report_json(ser, &b) == 0);
   CHECK(par.ranks == size);
   const bool same = without_ranks(a) == without_ranks(b);
-  if (!same)
-    INFO(a.substr(0, 3000) << "\n----\n" << b.substr(0, 3000));
+  if (!same) INFO(a.substr(0, 3000) << "\n----\n" << b.substr(0, 3000));
   CHECK(same);
   CHECK(par.n_vortices() == ser.n_vortices());
 }

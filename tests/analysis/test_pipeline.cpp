@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 
 using namespace tumbler;
 using namespace tumbler::analysis;
@@ -68,10 +68,8 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
   const Vortex *v0 = nullptr, *v1 = nullptr;
   for (const FieldResult &f : r.fields)
     for (const Vortex &v : f.vortices) {
-      if (v.field == 0)
-        v0 = &v;
-      if (v.field == 1)
-        v1 = &v;
+      if (v.field == 0) v0 = &v;
+      if (v.field == 1) v1 = &v;
     }
   REQUIRE(v0);
   REQUIRE(v1);
@@ -100,8 +98,7 @@ TEST_CASE("pipeline: segregated bed with one vortex per species", "[unit][analys
   const VectorField2D &lab = r.fields[0].velocity, &drm = rd.fields[0].velocity;
   long long            c = -1;
   for (long long k = 0; k < lab.grid.size() && c < 0; ++k)
-    if (lab.valid[k])
-      c = k;
+    if (lab.valid[k]) c = k;
   REQUIRE(c >= 0);
   const double om = p.drum.omega(), y = lab.grid.yc((int)(c / lab.grid.nx));
   // the bin average of -omega (y - cy) equals -omega times the mean y of its grains, close to the centre
@@ -227,8 +224,7 @@ TEST_CASE("pipeline: gridded velocity field CSV and run table", "[unit][analysis
   // points in reverse order, one corner missing
   for (int j = 40; j >= 0; --j)
     for (int i = 40; i >= 0; --i) {
-      if (i == 0 && j == 0)
-        continue;
+      if (i == 0 && j == 0) continue;
       const double x = -0.01 + i * h, y = -0.01 + j * h, r2 = x * x + y * y;
       const double f = r2 > 0 ? 0.01 / (2 * M_PI * r2) * (1 - std::exp(-r2 / (rc * rc))) : 0.0;
       std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g\n", x, y, -f * y, f * x);
@@ -308,8 +304,7 @@ TEST_CASE("pipeline: the segregated reference is the bed's own M when it is a co
     for (int j = -29; j <= 0; ++j)
       for (int i = -29; i <= 29; ++i) {
         const double x = 1e-3 * i + 0.0003, y = 1e-3 * j + 0.0004, z = 0.0005 + 0.001 * k;
-        if (x * x + y * y > 0.028 * 0.028)
-          continue;
+        if (x * x + y * y > 0.028 * 0.028) continue;
         const bool inner = x * x + (y + 0.012) * (y + 0.012) < 0.008 * 0.008;
         for (io::ParticleTable *t : {&core, &shuffled}) {
           t->id.push_back((std::int64_t)t->id.size());

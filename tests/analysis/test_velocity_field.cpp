@@ -61,8 +61,7 @@ TEST_CASE("velocity averages: depth selection, species fields, drum frame", "[un
     double        umax = 0;
     int           n    = 0;
     for (long long k = 0; k < g.size(); ++k)
-      if (f.valid[k])
-        umax = std::max(umax, std::hypot(f.u[k], f.v[k])), ++n;
+      if (f.valid[k]) umax = std::max(umax, std::hypot(f.u[k], f.v[k])), ++n;
     CHECK(n > 10);
     CHECK(umax < 1e-9); // fixed-point quantum
   }

@@ -1,8 +1,8 @@
 // The paper's vortex names (vortex_naming.hpp): V1 the heavy field's largest core, V3 the light core
 // nearest the drum axis when the light field has two or more, V2 the largest other light core; so
 // A_V2 < A_V3 can occur (the paper reports it at D = 5), which a ranking by size could not give.
-#include <catch2/catch.hpp>
 #include "tumbler/analysis/vortex_naming.hpp"
+#include <catch2/catch.hpp>
 
 using namespace tumbler::analysis;
 

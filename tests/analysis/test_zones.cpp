@@ -16,15 +16,14 @@ TEST_CASE("zones: quadrants about the axis and boxes count each grain once", "[u
   d.cx = 0.01, d.cy = -0.02;
   // grains: one per quadrant of the axis (0.01, -0.02), one on the axis itself (counts in q1:
   // lower bounds inclusive), one exactly on the box's upper x bound (out), one above z 5 mm
-  const double             pts[][3] = {{0.02, -0.01, 1e-3}, {0.0, -0.01, 1e-3}, {0.0, -0.03, 1e-3}, {0.02, -0.03, 1e-3}, {0.01, -0.02, 1e-3},
-                                       {1e-2, 5e-3, 1e-3}, {5e-3, 5e-3, 8e-3}};
-  const int                species[] = {0, 1, 0, 1, 0, 1, 0};
+  const double               pts[][3]  = {{0.02, -0.01, 1e-3}, {0.0, -0.01, 1e-3}, {0.0, -0.03, 1e-3}, {0.02, -0.03, 1e-3},
+                                          {0.01, -0.02, 1e-3}, {1e-2, 5e-3, 1e-3}, {5e-3, 5e-3, 8e-3}};
+  const int                  species[] = {0, 1, 0, 1, 0, 1, 0};
   tumbler::io::ParticleTable t;
   t.resize(7);
   for (int i = 0; i < 7; ++i) {
     t.id[i] = i, t.species[i] = species[i], t.radius[i] = 1e-3;
-    for (int k = 0; k < 3; ++k)
-      t.x[3 * i + k] = pts[i][k];
+    for (int k = 0; k < 3; ++k) t.x[3 * i + k] = pts[i][k];
   }
   std::vector<double> c(zones.size() * 2, 0.0);
   count_in_zones(t, d, zones, 2, c.data());
@@ -49,13 +48,12 @@ TEST_CASE("zones: quadrants about the axis and boxes count each grain once", "[u
 TEST_CASE("zones: malformed lists are refused with the option and the entry", "[unit][analysis]")
 {
   auto refused = [](const char *text, std::vector<std::string> want) {
-    std::vector<Zone>                    z;
+    std::vector<Zone>                   z;
     tumbler::test_support::ErrorCapture cap;
-    const PetscErrorCode                 rc = parse_zones("-analysis_zones", text, &z);
+    const PetscErrorCode                rc = parse_zones("-analysis_zones", text, &z);
     INFO("'" << text << "': " << cap.message());
     CHECK(rc == PETSC_ERR_USER_INPUT);
-    for (const auto &w : want)
-      CHECK(cap.message().find(w) != std::string::npos);
+    for (const auto &w : want) CHECK(cap.message().find(w) != std::string::npos);
   };
   refused("q5", {"-analysis_zones", "'q5'", "q1..q4"});
   refused("q1;;q3", {"empty zone"});

@@ -32,6 +32,8 @@ add_test(NAME app_coupled_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled
 set_tests_properties(app_coupled_ranks PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 600)
 add_test(NAME app_module_order COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/module_order.cmake)
 set_tests_properties(app_module_order PROPERTIES LABELS "unit")
+add_test(NAME app_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(app_format PROPERTIES LABELS "unit")
 # submerged runs: stable with and without d(eps)/dt, the projection's right-hand side compatible
 add_test(NAME app_coupled_deps_dt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_deps_dt_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
 set_tests_properties(app_coupled_deps_dt PROPERTIES LABELS "regression" TIMEOUT 300)
@@ -49,5 +51,5 @@ set_tests_properties(app_disk_full PROPERTIES LABELS "regression;mpi" PROCESSORS
 add_test(NAME app_rank_kill_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rank_kill_check.sh $<TARGET_FILE:tumbler> ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_rank_kill_np2 PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 300)
 # the quick set (tests/CMakeLists.txt): short runs of this directory
-tumbler_quick(app_help app_monitor app_monitor_np2 app_coupled_outputs app_solver_vs_analyze app_restart app_coupled_restart app_module_order)
+tumbler_quick(app_help app_monitor app_monitor_np2 app_coupled_outputs app_solver_vs_analyze app_restart app_coupled_restart app_module_order app_format)
 tumbler_scale_timeouts()

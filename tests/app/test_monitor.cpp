@@ -13,8 +13,8 @@ TEST_CASE("contact ratios of a simple cubic lattice split in two species", "[reg
   // contacts at l <= 1.05 d); species 0 (the denser, heavy) for the 4 columns x < 0.
   // Pairs: along x 7*8*4 = 224 (32 across the species interface), along y 8*7*4 = 224,
   // along z 8*8*3 = 192, all within one species: hh = ll = (224 - 32)/2 + 224/2 + 192/2 = 304.
-  const int    nx = 8, ny = 8, nz = 4;
-  const double d  = 2e-3;
+  const int      nx = 8, ny = 8, nz = 4;
+  const double   d = 2e-3;
   app::RunParams r;
   r.drum.radius = 0.03;
   r.drum.length = 0.012;
@@ -28,12 +28,12 @@ TEST_CASE("contact ratios of a simple cubic lattice split in two species", "[reg
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
       for (int l = 0; l < nz; ++l, ++k) {
-        t.id[k]          = k;
-        t.species[k]     = i < nx / 2 ? 0 : 1;
-        t.radius[k]      = d / 2;
-        t.x[3 * k]       = (i - (nx - 1) / 2.0) * d;
-        t.x[3 * k + 1]   = (j - (ny - 1) / 2.0) * d;
-        t.x[3 * k + 2]   = 0.002 + l * d;
+        t.id[k]        = k;
+        t.species[k]   = i < nx / 2 ? 0 : 1;
+        t.radius[k]    = d / 2;
+        t.x[3 * k]     = (i - (nx - 1) / 2.0) * d;
+        t.x[3 * k + 1] = (j - (ny - 1) / 2.0) * d;
+        t.x[3 * k + 2] = 0.002 + l * d;
       }
   int rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);

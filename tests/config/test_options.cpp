@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
 #include "tumbler/config/options.hpp"
 #include "tumbler/config/registry.hpp"
+#include <catch2/catch.hpp>
 
 using namespace tumbler;
 

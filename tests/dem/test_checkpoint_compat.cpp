@@ -47,7 +47,7 @@ std::vector<Grain> bed()
         Grain a;
         a.x[0] = x, a.x[1] = y, a.x[2] = z;
         const bool big_layer = std::fabs(z - 5.1e-3) < 1e-4 || std::fabs(z - 10.3e-3) < 1e-4;
-        a.species = big_layer && sites.size() % 3 == 0 ? 1 : 0;
+        a.species            = big_layer && sites.size() % 3 == 0 ? 1 : 0;
         sites.push_back(a);
       }
   for (const auto &a : sites) {
@@ -72,7 +72,7 @@ void rewrite(const std::string &from, const std::string &to, History how)
 {
   CheckpointReader r;
   REQUIRE(r.open(PETSC_COMM_SELF, from) == 0);
-  CheckpointWriter           w;
+  CheckpointWriter          w;
   std::vector<std::int32_t> count;
   REQUIRE(r.read_array("dem_history_count", &count) == 0);
   for (const auto &name : r.array_names()) {
@@ -171,11 +171,11 @@ TEST_CASE("a checkpoint in the former per-grain slot layout restarts bit for bit
     std::printf("%zu grains, %d springs at most on one grain\n", count.size(), most);
     CHECK(most > 8); // a big grain among small ones holds many springs
   }
-  const int  n   = 2000;
-  const auto ra  = restart(a, n);
-  const auto rb  = restart(b, n);
-  const auto rc  = restart(c, n);
-  const auto rz  = restart(z, n);
+  const int  n        = 2000;
+  const auto ra       = restart(a, n);
+  const auto rb       = restart(b, n);
+  const auto rc       = restart(c, n);
+  const auto rz       = restart(z, n);
   auto       max_diff = [](const auto &p, const auto &q) {
     double d = 0;
     for (const auto &[id, s] : p)
@@ -185,7 +185,7 @@ TEST_CASE("a checkpoint in the former per-grain slot layout restarts bit for bit
   std::printf("after %d steps: slots vs entries max |dx| = %.3g m; springs zeroed vs kept: %.3g m\n", n, max_diff(ra, rb), max_diff(ra, rz));
   CHECK(ra.size() == rb.size());
   CHECK(ra == rc);
-  CHECK(ra == rb);            // bit for bit
+  CHECK(ra == rb);                // bit for bit
   CHECK(max_diff(ra, rz) > 1e-9); // the history changes the run
   for (const auto &f : {a, b, c, z}) std::remove(f.c_str());
 }

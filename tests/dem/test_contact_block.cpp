@@ -26,20 +26,19 @@ using tumbler::dem::contact_block_isas;
 using tumbler::dem::contact_block_select;
 
 // runs body once per instruction set of the block kernel, as a section of its own, then goes back to auto
-#define FOR_EACH_ISA(...)                                         \
-  for (const std::string &isa : contact_block_isas())             \
-    DYNAMIC_SECTION("instruction set " << isa)                    \
-    {                                                             \
-      REQUIRE(contact_block_select(isa));                         \
-      __VA_ARGS__;                                                \
-      REQUIRE(contact_block_select("auto"));                      \
+#define FOR_EACH_ISA(...)                                                                        \
+  for (const std::string &isa : contact_block_isas()) DYNAMIC_SECTION("instruction set " << isa) \
+    {                                                                                            \
+      REQUIRE(contact_block_select(isa));                                                        \
+      __VA_ARGS__;                                                                               \
+      REQUIRE(contact_block_select("auto"));                                                     \
     }
 
 struct Case {
-  Vec3   xa, xb, va, vb, wa, wb, h;
-  double ra, rb, ma, mb;
+  Vec3                     xa, xb, va, vb, wa, wb, h;
+  double                   ra, rb, ma, mb;
   tumbler::dem::ContactLaw law;
-  PairConst c; ///< grain_pair_const(law, ra, ma, rb, mb)
+  PairConst                c; ///< grain_pair_const(law, ra, ma, rb, mb)
 };
 
 /// What the pair-by-pair loop gives for one case: force on a, torques on a and b, new stretch.
@@ -47,18 +46,18 @@ struct Case {
 template <class Rolling> tumbler::dem::ContactResult reference(const Case &k, double dt, Vec3 *f, Vec3 *ta, Vec3 *tb, Vec3 *h)
 {
   using namespace tumbler::dem;
-  const Vec3   dx = k.xa - k.xb;
-  const double d = std::sqrt(dot(dx, dx)), delta = (k.ra + k.rb) - d;
-  const Vec3   nrm = (1.0 / d) * dx;
-  const double la = k.ra - 0.5 * delta, lb = k.rb - 0.5 * delta;
-  const Vec3   vrel = (k.va - k.vb) - cross(la * k.wa + lb * k.wb, nrm);
-  double       st[3] = {k.h.x, k.h.y, k.h.z};
-  const ContactResult c = contact<Rolling>(k.c, delta, nrm, vrel, k.wa - k.wb, st);
-  const Vec3 nxft = cross(nrm, c.ft);
-  *f  = c.force;
-  *ta = (-la) * nxft + c.rolling;
-  *tb = (-lb) * nxft - c.rolling;
-  *h  = load3(st);
+  const Vec3          dx = k.xa - k.xb;
+  const double        d = std::sqrt(dot(dx, dx)), delta = (k.ra + k.rb) - d;
+  const Vec3          nrm = (1.0 / d) * dx;
+  const double        la = k.ra - 0.5 * delta, lb = k.rb - 0.5 * delta;
+  const Vec3          vrel  = (k.va - k.vb) - cross(la * k.wa + lb * k.wb, nrm);
+  double              st[3] = {k.h.x, k.h.y, k.h.z};
+  const ContactResult c     = contact<Rolling>(k.c, delta, nrm, vrel, k.wa - k.wb, st);
+  const Vec3          nxft  = cross(nrm, c.ft);
+  *f                        = c.force;
+  *ta                       = (-la) * nxft + c.rolling;
+  *tb                       = (-lb) * nxft - c.rolling;
+  *h                        = load3(st);
   return c;
 }
 
@@ -71,27 +70,27 @@ std::vector<Case> make_cases(int count, std::uint64_t seed)
   law.e_star = 1e7, law.g_star = 4e6, law.alpha = 0.3, law.mu_s = 0.5, law.mu_r = 0.01, law.dt = 5e-5, law.e = 0.6;
   std::vector<Case> cases;
   for (int i = 0; i < count; ++i) {
-    Case         k;
-    const int    kind = i % 8;
+    Case      k;
+    const int kind = i % 8;
     k.ra = r * (0.8 + 0.4 * p(rng)), k.rb = r * (0.8 + 0.4 * p(rng));
     k.ma = m * std::pow(k.ra / r, 3), k.mb = m * std::pow(k.rb / r, 3);
     k.law = law;
     k.c   = tumbler::dem::grain_pair_const(law, k.ra, k.ma, k.rb, k.mb);
     Vec3 dir{u(rng), u(rng), u(rng)};
     if (kind == 3) dir = {1.0, 0.0, 0.0}; // a normal along x: the stretch below lies exactly along it
-    dir = (1.0 / tumbler::dem::norm(dir)) * dir;
+    dir                = (1.0 / tumbler::dem::norm(dir)) * dir;
     const double delta = (k.ra + k.rb) * 0.02 * (0.01 + p(rng));
-    k.xb = {u(rng) * 0.05, u(rng) * 0.05, u(rng) * 0.05};
-    k.xa = k.xb + ((k.ra + k.rb) - delta) * dir;
-    const double vs = kind == 1 ? 5.0 : (kind == 5 ? 1e-4 : 0.3); // 1: separating fast, the normal force clamps to 0
+    k.xb               = {u(rng) * 0.05, u(rng) * 0.05, u(rng) * 0.05};
+    k.xa               = k.xb + ((k.ra + k.rb) - delta) * dir;
+    const double vs    = kind == 1 ? 5.0 : (kind == 5 ? 1e-4 : 0.3); // 1: separating fast, the normal force clamps to 0
     k.va = {vs * u(rng), vs * u(rng), vs * u(rng)}, k.vb = {vs * u(rng), vs * u(rng), vs * u(rng)};
     if (kind == 1) k.va = k.va + 20.0 * dir;
     k.wa = {100 * u(rng), 100 * u(rng), 100 * u(rng)}, k.wb = {100 * u(rng), 100 * u(rng), 100 * u(rng)};
-    if (kind == 2) k.wb = k.wa;                                            // not rolling: w_roll = 0
-    if (kind == 6) k.wb = k.wa + Vec3{1e-5 * u(rng), 1e-5 * u(rng), 1e-5 * u(rng)}; // barely rolling: the cap binds
-    const double hs = kind == 4 ? 1e-4 : (kind == 5 ? 1e-9 : 1e-6);        // 4: sliding, 5: sticking (slow too)
-    k.h = kind == 0 ? Vec3{} : Vec3{hs * u(rng), hs * u(rng), hs * u(rng)}; // 0: no stretch yet
-    if (kind == 3) k.h = {hs, 0.0, 0.0};                                   // rotated length has no direction
+    if (kind == 2) k.wb = k.wa;                                                         // not rolling: w_roll = 0
+    if (kind == 6) k.wb = k.wa + Vec3{1e-5 * u(rng), 1e-5 * u(rng), 1e-5 * u(rng)};     // barely rolling: the cap binds
+    const double hs = kind == 4 ? 1e-4 : (kind == 5 ? 1e-9 : 1e-6);                     // 4: sliding, 5: sticking (slow too)
+    k.h             = kind == 0 ? Vec3{} : Vec3{hs * u(rng), hs * u(rng), hs * u(rng)}; // 0: no stretch yet
+    if (kind == 3) k.h = {hs, 0.0, 0.0};                                                // rotated length has no direction
     cases.push_back(k);
   }
   return cases;
@@ -100,7 +99,8 @@ std::vector<Case> make_cases(int count, std::uint64_t seed)
 double scale_of(Vec3 a) { return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}); }
 
 /// Made: the block makes the constants from the masses and the law, as for grains not of their species' size.
-template <class Rolling, bool Made> void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped, int *capped = nullptr, int *sticking = nullptr)
+template <class Rolling, bool Made>
+void check_block(const std::vector<Case> &cases, double dt, int *sliding, int *clamped, int *capped = nullptr, int *sticking = nullptr)
 {
 #ifdef __FMA__
   const double rel = 1e-12;
@@ -117,10 +117,10 @@ template <class Rolling, bool Made> void check_block(const std::vector<Case> &ca
   for (std::size_t first = 0; first < cases.size(); first += ContactBlock::capacity) {
     blk->n = 0;
     for (std::size_t i = first; i < cases.size() && !blk->full(); ++i) {
-      const Case &k  = cases[i];
-      const Vec3  dx = k.xa - k.xb;
+      const Case  &k    = cases[i];
+      const Vec3   dx   = k.xa - k.xb;
       const double h[3] = {k.h.x, k.h.y, k.h.z};
-      const int    l  = blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
+      const int    l    = blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
       if (Made) { // the constants poisoned: the kernel must make its own
         blk->kn[l] = blk->cn[l] = blk->kt1[l] = blk->ct[l] = blk->r_star[l] = blk->i_star[l] = std::nan("");
         blk->set_motion(l, k.va - k.vb, k.wa, k.wb, k.ma, k.mb, k.law, h);
@@ -200,8 +200,8 @@ TEST_CASE("a partly filled block evaluates its lanes and leaves the others alone
     for (int l = 0; l < ContactBlock::capacity; ++l) blk->fx[l] = blk->hx[l] = -7.0;
     blk->n = 0;
     for (int i = 0; i < 5; ++i) {
-      const Case  &k  = cases[i];
-      const Vec3   dx = k.xa - k.xb;
+      const Case  &k    = cases[i];
+      const Vec3   dx   = k.xa - k.xb;
       const double h[3] = {k.h.x, k.h.y, k.h.z};
       blk->push(i, 0, 1, dx, tumbler::dem::dot(dx, dx), k.ra, k.rb, k.va - k.vb, k.wa, k.wb, k.c, h);
     }

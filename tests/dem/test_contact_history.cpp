@@ -28,8 +28,8 @@ double spring(std::int64_t a, std::int64_t b, int d) { return std::ldexp((double
 // every third pair has no stretch (listed, not in contact) and must not be stored
 PairList make_pairs(const std::vector<std::int64_t> &id, std::mt19937 &rng, bool with_stretch)
 {
-  PairList p;
-  const int n = (int)id.size();
+  PairList                         p;
+  const int                        n = (int)id.size();
   std::vector<std::pair<int, int>> list;
   for (int j = 1; j < n; ++j) list.push_back({0, j});
   for (int j = 1; j + 1 < n; ++j) list.push_back({j, j + 1});
@@ -82,15 +82,16 @@ TEST_CASE("contact history returns every spring to its pair after a reorder and 
   const int                 n = 40; // grain 0 touches 39 grains: more than the 37 slots a 2:1 mixture had
   std::vector<std::int64_t> id(n);
   for (int i = 0; i < n; ++i) id[i] = 1000 - 7 * i; // ids not in index order
-  const PairList  before = make_pairs(id, rng, true);
-  const auto      want   = springs_of(before, id);
+  const PairList before = make_pairs(id, rng, true);
+  const auto     want   = springs_of(before, id);
   ContactHistory h;
   h.pack(before, id.data(), n);
   size_t nonzero = 0;
   for (size_t k = 0; k < before.size(); ++k) nonzero += before.stretch[3 * k] != 0.0;
   CHECK(h.grains() == n);
   CHECK(h.entries() == 2 * nonzero); // both ends of each stored pair, none of the zero ones
-  CHECK(h.count(0) == (PetscInt)std::count_if(want.begin(), want.end(), [&](auto &e) { return (e.first.first == id[0] || e.first.second == id[0]) && e.second[0] != 0.0; }));
+  CHECK(h.count(0) ==
+        (PetscInt)std::count_if(want.begin(), want.end(), [&](auto &e) { return (e.first.first == id[0] || e.first.second == id[0]) && e.second[0] != 0.0; }));
   CHECK(h.count(0) > 16);
 
   // reorder the grains (as sort_local does) and list the pairs anew in another order
@@ -109,9 +110,9 @@ TEST_CASE("contact history returns every spring to its pair after a reorder and 
     s->unpack(id2.data(), n, &after);
     int exact = 0, zero_ok = 0;
     for (size_t k = 0; k < after.size(); ++k) {
-      const auto   key = std::make_pair(id2[after.a[k]], id2[after.b[k]]);
-      const auto   it  = want.find(key);
-      const double *g  = after.stretch.data() + 3 * k;
+      const auto    key = std::make_pair(id2[after.a[k]], id2[after.b[k]]);
+      const auto    it  = want.find(key);
+      const double *g   = after.stretch.data() + 3 * k;
       if (it == want.end() || it->second[0] == 0.0) {
         zero_ok += g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0; // a pair new to the list, or not in contact: no spring
         continue;
@@ -140,7 +141,7 @@ TEST_CASE("contact history moves with its grains between ranks", "[mpi][dem]")
   const int                 n = 30;
   std::vector<std::int64_t> id(n);
   for (int i = 0; i < n; ++i) id[i] = 100 * rank + i;
-  const PairList  pairs = make_pairs(id, rng, true);
+  const PairList pairs = make_pairs(id, rng, true);
   ContactHistory h;
   h.pack(pairs, id.data(), n);
   std::vector<PetscInt>     dest(n);
@@ -169,10 +170,10 @@ TEST_CASE("contact history moves with its grains between ranks", "[mpi][dem]")
   CHECK(h.grains() == (PetscInt)now.size());
   // every entry is with a grain of this rank now and carries the spring of its own pair (the
   // springs are a function of the two ids), and every stored end arrived once
-  const auto counts = h.counts();
+  const auto counts   = h.counts();
   const auto partners = h.partners();
   const auto springs  = h.stretches();
-  size_t     e      = 0;
+  size_t     e        = 0;
   long       here = 0, wrong = 0;
   for (size_t i = 0; i < now.size(); ++i)
     for (int c = 0; c < counts[i]; ++c, ++e, ++here) {

@@ -48,9 +48,9 @@ bool inside(const double *lo, const double *hi, const double *p)
 
 TEST_CASE("bisection boxes tile space, balance the weight and round-trip as text", "[unit][dem]")
 {
-  const int           n = 20000;
-  const auto          x = cloud(n, 0.15, 0.075, 0.03, 7);
-  double              worst_imbalance = 0;
+  const int  n               = 20000;
+  const auto x               = cloud(n, 0.15, 0.075, 0.03, 7);
+  double     worst_imbalance = 0;
   for (DecompositionType how : {DecompositionType::rcb, DecompositionType::slab})
     for (int P : {1, 2, 3, 5, 8, 13, 32, 96}) {
       INFO((how == DecompositionType::rcb ? "rcb" : "slab") << " on " << P << " ranks");
@@ -92,7 +92,7 @@ TEST_CASE("bisection boxes tile space, balance the weight and round-trip as text
       if (how == DecompositionType::slab) CHECK(dec.text().find("2:") == std::string::npos);
       // neighbours: symmetric, and every pair of points closer than the cut on two ranks is
       // between neighbours (points of a 2.4 mm cut, checked on a subsample)
-      const double     cut = 2.4e-3;
+      const double                  cut = 2.4e-3;
       std::vector<std::vector<int>> nb(P);
       for (int r = 0; r < P; ++r) nb[r] = dec.neighbours(r, cut);
       bool symmetric = true, complete = true;
@@ -114,8 +114,8 @@ TEST_CASE("bisection boxes tile space, balance the weight and round-trip as text
 
 TEST_CASE("rcb cuts the longest extent first; weights move the cuts", "[unit][dem]")
 {
-  const int  n = 8000;
-  const auto x = cloud(n, 0.15, 0.075, 0.3, 11); // long along z, as the long drum
+  const int     n = 8000;
+  const auto    x = cloud(n, 0.15, 0.075, 0.3, 11); // long along z, as the long drum
   Decomposition dec;
   dec.reset(2);
   REQUIRE(dec.build(PETSC_COMM_SELF, DecompositionType::rcb, n, x.data(), nullptr) == 0);

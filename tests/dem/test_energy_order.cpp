@@ -33,14 +33,14 @@ TEST_CASE("elastic frictionless collisions conserve the kinetic energy", "[verif
   // the Hertz force ~ delta^{3/2} is not smooth. Measured: 3e-6 at dt = t_c/100, so 1e-4
   // (the brief's) has a wide margin yet fails for any dissipation left in the model (a
   // dashpot with e = 0.999 alone would remove 2e-3 of the energy of each head-on pair).
-  const Material m  = elastic_frictionless();
-  const Species  s0{2500.0, 2e-3, 0}, s1{7800.0, 3e-3, 0};
-  const double   v  = 0.5;
-  const double   r0 = 1e-3, m0 = sphere_mass(s0.density, r0);
-  const double   tc = tumbler::dem::hertz_collision_time(m0 / 2, r0 / 2, m.e_star(), 2 * v); // stiffest, fastest pair
-  DemParams      p  = make_params({s0, s1}, m, tc / 100.0);
-  const auto     drum = make_drum(0.03, 0.03, 0.0);
-  const double   zc   = 0.015;
+  const Material     m = elastic_frictionless();
+  const Species      s0{2500.0, 2e-3, 0}, s1{7800.0, 3e-3, 0};
+  const double       v  = 0.5;
+  const double       r0 = 1e-3, m0 = sphere_mass(s0.density, r0);
+  const double       tc   = tumbler::dem::hertz_collision_time(m0 / 2, r0 / 2, m.e_star(), 2 * v); // stiffest, fastest pair
+  DemParams          p    = make_params({s0, s1}, m, tc / 100.0);
+  const auto         drum = make_drum(0.03, 0.03, 0.0);
+  const double       zc   = 0.015;
   std::vector<Grain> g(5);
   for (int k = 0; k < 5; ++k) g[k].id = k;
   // head-on, species 0 against species 1
@@ -83,10 +83,10 @@ double elastic_pair_position(double dt, long nsteps, double v)
 {
   const Material m = elastic_frictionless();
   const Species  sp{2500.0, 2e-3, 0};
-  DemParams      p  = make_params({sp}, m, dt);
+  DemParams      p          = make_params({sp}, m, dt);
   p.min_steps_per_collision = 1.0; // the coarsest run uses 20 steps; let the check not interfere
-  const auto     drum = make_drum(0.03, 0.03, 0.0);
-  Grain          a, b;
+  const auto drum           = make_drum(0.03, 0.03, 0.0);
+  Grain      a, b;
   a.id = 0, b.id = 1;
   a.x[0] = -1e-3, a.x[2] = 0.015, a.v[0] = v / 2;
   b.x[0] = 1e-3, b.x[2] = 0.015, b.v[0] = -v / 2;
@@ -106,9 +106,9 @@ TEST_CASE("velocity Verlet is second order on an elastic Hertz impact", "[verifi
   // position at a fixed time after the impact, set by the O(dt^2) phase error of the
   // contact, should fall like dt^2. Reference: dt0/128 (its own error is ~(1/32)^2 of the
   // finest run's, changing p by < 0.01). Accept p in [1.8, 2.3].
-  const Material m  = elastic_frictionless();
-  const double   v  = 1.0, r = 1e-3, mass = sphere_mass(2500.0, r);
-  const double   tc = tumbler::dem::hertz_collision_time(mass / 2, r / 2, m.e_star(), v);
+  const Material m = elastic_frictionless();
+  const double   v = 1.0, r = 1e-3, mass = sphere_mass(2500.0, r);
+  const double   tc  = tumbler::dem::hertz_collision_time(mass / 2, r / 2, m.e_star(), v);
   const double   dt0 = tc / 20;
   const long     n0  = 40; // T = 2 t_c: contact over, grains apart by ~v t_c
   const double   ref = elastic_pair_position(dt0 / 128, n0 * 128, v);
@@ -118,8 +118,8 @@ TEST_CASE("velocity Verlet is second order on an elastic Hertz impact", "[verifi
     err[k]       = std::abs(elastic_pair_position(dt0 / f, n0 * f, v) - ref);
   }
   const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
-  std::printf("order: t_c = %.4e s; |x - x_ref| at dt0 = t_c/20, /40, /80: %.3e %.3e %.3e m (x_ref = %.9e m); p = %.3f, %.3f\n", tc, err[0], err[1], err[2], ref, p1,
-              p2);
+  std::printf("order: t_c = %.4e s; |x - x_ref| at dt0 = t_c/20, /40, /80: %.3e %.3e %.3e m (x_ref = %.9e m); p = %.3f, %.3f\n", tc, err[0], err[1], err[2],
+              ref, p1, p2);
   CHECK(err[2] > 0.0);
   CHECK(p1 >= 1.8);
   CHECK(p1 <= 2.3);

@@ -64,11 +64,11 @@ TEST_CASE("a sliding grain on the end cap stops slipping where Coulomb friction 
   const auto         drum = make_drum(0.05, 0.05, 0.0);
   Scene              s(PETSC_COMM_WORLD, rg.params(RollingModel::none), drum, {rg.grain(v0, 0.0)});
   const double       beta   = rg.inertia / (rg.mass * rg.la * rg.la); // 2/5 (r/la)^2
-  const double       t_star = v0 * beta / ((1 + beta) * mu * rg.g);    // 2 v0/(7 mu g) for beta = 2/5
+  const double       t_star = v0 * beta / ((1 + beta) * mu * rg.g);   // 2 v0/(7 mu g) for beta = 2/5
   const double       s_star = v0 * t_star - 0.5 * mu * rg.g * t_star * t_star;
   const double       v_roll = v0 / (1 + beta);
   double             t_stop = -1, s_stop = 0;
-  const double       x0     = -0.01;
+  const double       x0 = -0.01;
   while (s.time() < 0.05) {
     s.step(0.0);
     const auto  &t    = s.table();
@@ -79,8 +79,8 @@ TEST_CASE("a sliding grain on the end cap stops slipping where Coulomb friction 
       s_stop = t.x[3 * i] - x0;
     }
   }
-  const auto  &t = s.table();
-  const int    i = s.row(0);
+  const auto &t = s.table();
+  const int   i = s.row(0);
   std::printf("sliding: slip ends at t = %.5e s (analytic %.5e), after %.5e m (analytic %.5e); rolling speed %.6e m/s (analytic %.6e), v/(la w) = %.6f\n",
               t_stop, t_star, s_stop, s_star, t.v[3 * i], v_roll, t.v[3 * i] / (rg.la * t.w[3 * i + 1]));
   REQUIRE(t_stop > 0);
@@ -108,8 +108,8 @@ TEST_CASE("a grain rolling on the end cap stops in the time the CDT rolling torq
   const RestingGrain rg(0.3, mu_r);
   const auto         drum = make_drum(0.05, 0.05, 0.0);
   Scene              s(PETSC_COMM_WORLD, rg.params(RollingModel::cdt), drum, {rg.grain(v0, v0 / rg.la)});
-  const double       a = mu_r * rg.g * rg.r * rg.la / (rg.inertia / rg.mass + rg.la * rg.la);
-  const double       T = v0 / a;
+  const double       a      = mu_r * rg.g * rg.r * rg.la / (rg.inertia / rg.mass + rg.la * rg.la);
+  const double       T      = v0 / a;
   double             t_stop = -1, t_half = -1, v_max_after = 0;
   while (s.time() < 1.5 * T) {
     s.step(0.0);
@@ -120,8 +120,9 @@ TEST_CASE("a grain rolling on the end cap stops in the time the CDT rolling torq
     if (s.time() > 1.2 * T) v_max_after = std::max(v_max_after, std::abs(v));
   }
   const auto &t = s.table();
-  std::printf("rolling resistance: v = v0/2 at %.5e s (analytic %.5e), v = v0/100 at %.5e s (analytic %.5e); after 1.2 T max |v| = %.3e m/s, w = (%.3e %.3e %.3e)\n",
-              t_half, 0.5 * T, t_stop, 0.99 * T, v_max_after, t.w[0], t.w[1], t.w[2]);
+  std::printf(
+      "rolling resistance: v = v0/2 at %.5e s (analytic %.5e), v = v0/100 at %.5e s (analytic %.5e); after 1.2 T max |v| = %.3e m/s, w = (%.3e %.3e %.3e)\n",
+      t_half, 0.5 * T, t_stop, 0.99 * T, v_max_after, t.w[0], t.w[1], t.w[2]);
   REQUIRE(t_stop > 0);
   REQUIRE(t_half > 0);
   // Stop time within 5 % (the brief's): the step is 1e-5 s against T ~ 57 ms, and the

@@ -40,7 +40,7 @@ std::string try_options(const Opts &opts, bool with_setup, PetscErrorCode *rc)
 
 void expect_rejected(const Opts &opts, bool with_setup, std::vector<std::string> must_contain)
 {
-  PetscErrorCode rc = 0;
+  PetscErrorCode    rc  = 0;
   const std::string msg = try_options(opts, with_setup, &rc);
   INFO("options " << opts.at(0).first << " " << opts.at(0).second << ": message '" << msg << "'");
   CHECK(rc == PETSC_ERR_USER_INPUT);
@@ -55,7 +55,7 @@ void expect_rejected(const Opts &opts, bool with_setup, std::vector<std::string>
 TEST_CASE("the default DEM options are accepted", "[unit][dem]")
 {
   // The baseline the rejections below differ from in one option each.
-  PetscErrorCode rc = 1;
+  PetscErrorCode    rc  = 1;
   const std::string msg = try_options({{"-dem_skin", "0.4e-3"}}, true, &rc);
   CHECK(rc == 0);
   CHECK(msg.empty());
@@ -68,10 +68,10 @@ TEST_CASE("a DEM step too large for the Hertz collision time is rejected with th
   // stiffest pair is POM-POM (smallest m*^2/R*); its collision time over the default 3.5
   // steps is the largest allowed -dem_dt, and the message must say so with that number.
   tumbler::dem::Material m;
-  const double v  = std::sqrt(4 * 9.81 * 0.075);
-  const double mp = sphere_mass(1382.0, 1e-3);
-  const double tc = tumbler::dem::hertz_collision_time(mp / 2, 0.5e-3, m.e_star(), v);
-  char         bound[32];
+  const double           v  = std::sqrt(4 * 9.81 * 0.075);
+  const double           mp = sphere_mass(1382.0, 1e-3);
+  const double           tc = tumbler::dem::hertz_collision_time(mp / 2, 0.5e-3, m.e_star(), v);
+  char                   bound[32];
   std::snprintf(bound, sizeof bound, "(0, %.4g] s", tc / 3.5);
   std::printf("largest allowed -dem_dt: %.4g s (t_c = %.4g s at %.4g m/s)\n", tc / 3.5, tc, v);
   expect_rejected({{"-dem_dt", "1e-2"}}, true, {"-dem_dt", "too large", bound, "species 1 - species 1"});
@@ -138,8 +138,8 @@ TEST_CASE("materials per species, per pair and for the wall: wrong counts and va
 
 TEST_CASE("material lists are read into the base material or the per-pair overrides", "[unit][dem]")
 {
-  const Opts opts{{"-contact_restitution", "0.5,0.45,0.4"}, {"-contact_friction", "0.25"}, {"-species_young", "1e9,5e8"}, {"-species_poisson", "0.2,0.2"},
-                  {"-wall_young", "2.1e11"}, {"-wall_friction", "0.2"}};
+  const Opts opts{{"-contact_restitution", "0.5,0.45,0.4"}, {"-contact_friction", "0.25"}, {"-species_young", "1e9,5e8"},
+                  {"-species_poisson", "0.2,0.2"},          {"-wall_young", "2.1e11"},     {"-wall_friction", "0.2"}};
   for (const auto &o : opts) REQUIRE(PetscOptionsSetValue(nullptr, o.first, o.second) == 0);
   DemParams p;
   REQUIRE(tumbler::dem::dem_params_from_options(&p) == 0);

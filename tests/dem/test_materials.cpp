@@ -29,17 +29,17 @@ constexpr double steps_per_collision = 100.0;
 DemParams two_materials(double dt)
 {
   Material base;
-  base.young   = 5e6;
-  base.poisson = 0.3;
-  base.rolling = 0.0;
-  DemParams p  = make_params({{2500.0, 2e-3, 0}, {7800.0, 3e-3, 0}}, base, dt);
-  auto     &o  = p.overrides;
-  o.young       = {5e6, 50e6};
-  o.poisson     = {0.3, 0.2};
-  o.restitution = {0.9, 0.5, 0.3};
-  o.friction    = {0.1, 0.2, 0.4};
-  o.wall_young  = 200e9;
-  o.wall_poisson = 0.3;
+  base.young         = 5e6;
+  base.poisson       = 0.3;
+  base.rolling       = 0.0;
+  DemParams p        = make_params({{2500.0, 2e-3, 0}, {7800.0, 3e-3, 0}}, base, dt);
+  auto     &o        = p.overrides;
+  o.young            = {5e6, 50e6};
+  o.poisson          = {0.3, 0.2};
+  o.restitution      = {0.9, 0.5, 0.3};
+  o.friction         = {0.1, 0.2, 0.4};
+  o.wall_young       = 200e9;
+  o.wall_poisson     = 0.3;
   o.wall_restitution = {0.7, 0.4};
   o.wall_friction    = {0.15, 0.35};
   return p;
@@ -57,16 +57,16 @@ struct Impact {
 // Grains of species a and b meet along x at relative speed vn (and vt along y), centre of mass at rest.
 Impact pair_impact(int a, int b, double vn, double vt, double elastic_scale)
 {
-  DemParams      p0 = two_materials(1.0);
-  const double   ra = p0.species[a].diameter / 2, rb = p0.species[b].diameter / 2;
-  const double   ma = sphere_mass(p0.species[a].density, ra), mb = sphere_mass(p0.species[b].density, rb);
-  const double   es = effective_young(young_of(a), poisson_of(a), young_of(b), poisson_of(b));
-  const double   tc = tumbler::dem::hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), es, vn);
-  DemParams      p  = two_materials(tc / steps_per_collision);
+  DemParams    p0 = two_materials(1.0);
+  const double ra = p0.species[a].diameter / 2, rb = p0.species[b].diameter / 2;
+  const double ma = sphere_mass(p0.species[a].density, ra), mb = sphere_mass(p0.species[b].density, rb);
+  const double es = effective_young(young_of(a), poisson_of(a), young_of(b), poisson_of(b));
+  const double tc = tumbler::dem::hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), es, vn);
+  DemParams    p  = two_materials(tc / steps_per_collision);
   if (elastic_scale > 0) p.overrides.restitution = {1.0, 1.0, 1.0};
-  const auto     drum = make_drum(0.03, 0.03, 0.0);
-  const double   gap  = 1e-3 * std::min(ra, rb), zc = drum.length / 2; // touching: the grains meet head-on although they slide
-  Grain          ga, gb;
+  const auto   drum = make_drum(0.03, 0.03, 0.0);
+  const double gap = 1e-3 * std::min(ra, rb), zc = drum.length / 2; // touching: the grains meet head-on although they slide
+  Grain        ga, gb;
   ga.id = 0, ga.species = a;
   gb.id = 1, gb.species = b;
   // sliding: b passes a along -y; it starts vt t_c / 2 up, so that the centres line up halfway
@@ -79,9 +79,9 @@ Impact pair_impact(int a, int b, double vn, double vt, double elastic_scale)
   long  in = 0;
   for (long n = 0; n < 200000; ++n) {
     s.step(0.0);
-    const auto  &t = s.table();
+    const auto  &t  = s.table();
     const int    ia = s.row(0), ib = s.row(1);
-    const double d  = std::hypot(t.x[3 * ib] - t.x[3 * ia], t.x[3 * ib + 1] - t.x[3 * ia + 1]);
+    const double d = std::hypot(t.x[3 * ib] - t.x[3 * ia], t.x[3 * ib + 1] - t.x[3 * ia + 1]);
     if (d < ra + rb) ++in;
     else if (in) {
       const double vx = t.v[3 * ib] - t.v[3 * ia], vy = t.v[3 * ib + 1] - t.v[3 * ia + 1];
@@ -96,11 +96,11 @@ Impact pair_impact(int a, int b, double vn, double vt, double elastic_scale)
 // A grain of species a onto the end cap z = 0 at normal speed vn (and vt along x).
 Impact wall_impact(int a, double vn, double vt, bool elastic)
 {
-  DemParams      p0 = two_materials(1.0);
-  const double   r = p0.species[a].diameter / 2, m = sphere_mass(p0.species[a].density, r);
-  const double   es = effective_young(young_of(a), poisson_of(a), 200e9, 0.3);
-  const double   tc = tumbler::dem::hertz_collision_time(m, r, es, vn);
-  DemParams      p  = two_materials(tc / steps_per_collision);
+  DemParams    p0 = two_materials(1.0);
+  const double r = p0.species[a].diameter / 2, m = sphere_mass(p0.species[a].density, r);
+  const double es = effective_young(young_of(a), poisson_of(a), 200e9, 0.3);
+  const double tc = tumbler::dem::hertz_collision_time(m, r, es, vn);
+  DemParams    p  = two_materials(tc / steps_per_collision);
   if (elastic) p.overrides.wall_restitution = {1.0, 1.0};
   const auto drum = make_drum(0.03, 0.03, 0.0);
   Grain      g;
@@ -142,7 +142,9 @@ TEST_CASE("effective moduli of two materials follow Hertz-Mindlin and reduce to 
   CHECK(t.wall[1].e == 0.4);
   CHECK(t.wall[0].e_star == Approx(effective_young(5e6, 0.3, 200e9, 0.3)).epsilon(1e-14));
   const auto u    = tumbler::dem::contact_table(make_params({{2500.0, 2e-3, 0}, {7800.0, 3e-3, 0}}, one, 1e-6));
-  auto       same = [](const tumbler::dem::ContactLaw &x, const tumbler::dem::ContactLaw &y) { return x.e_star == y.e_star && x.g_star == y.g_star && x.e == y.e && x.mu_s == y.mu_s && x.mu_r == y.mu_r && x.alpha == y.alpha; };
+  auto       same = [](const tumbler::dem::ContactLaw &x, const tumbler::dem::ContactLaw &y) {
+    return x.e_star == y.e_star && x.g_star == y.g_star && x.e == y.e && x.mu_s == y.mu_s && x.mu_r == y.mu_r && x.alpha == y.alpha;
+  };
   CHECK((same(u.of(0, 0), u.of(0, 1)) && same(u.of(0, 1), u.of(1, 1)) && same(u.of(1, 1), u.wall[0]) && same(u.wall[0], u.wall[1])));
   CHECK(!same(t.of(0, 0), t.of(1, 1)));
 }
@@ -164,8 +166,8 @@ TEST_CASE("each pair of species collides with its own E* and returns its own e",
 TEST_CASE("a grain against a wall of its own material collides with the grain-wall E* and the species' wall e", "[verification][dem]")
 {
   for (int a = 0; a < 2; ++a) {
-    const Impact el = wall_impact(a, 0.5, 0.0, true);
-    const Impact dm = wall_impact(a, 0.5, 0.0, false);
+    const Impact el   = wall_impact(a, 0.5, 0.0, true);
+    const Impact dm   = wall_impact(a, 0.5, 0.0, false);
     const double want = a == 0 ? 0.7 : 0.4;
     std::printf("species %d on a 200 GPa wall: elastic duration / t_c(E*) = %.4f, e = %.4f (want %.2f)\n", a, el.duration, dm.e, want);
     INFO("species " << a);

@@ -52,7 +52,7 @@ IdPairs brute_force(const Grains &s, int n_local, double skin)
     for (int j = i + 1; j < s.n(); ++j) {
       if (i >= n_local && j >= n_local) continue;
       const double dx = s.x[3 * i] - s.x[3 * j], dy = s.x[3 * i + 1] - s.x[3 * j + 1], dz = s.x[3 * i + 2] - s.x[3 * j + 2];
-      const double c  = s.r[i] + s.r[j] + skin;
+      const double c = s.r[i] + s.r[j] + skin;
       if (dx * dx + dy * dy + dz * dz < c * c) want.insert({std::min(s.id[i], s.id[j]), std::max(s.id[i], s.id[j])});
     }
   return want;

@@ -37,8 +37,8 @@ struct Snapshot {
 DemParams ranks_params(DecompositionType how = DecompositionType::rcb)
 {
   DemParams p;
-  p.decomposition = how;
-  p.species = {{7803.0, 2e-3, 300}, {1382.0, 2e-3, 300}}; // steel and POM, 2 mm
+  p.decomposition        = how;
+  p.species              = {{7803.0, 2e-3, 300}, {1382.0, 2e-3, 300}}; // steel and POM, 2 mm
   p.material.young       = 5e6;
   p.material.poisson     = 0.3;
   p.material.restitution = 0.5;
@@ -106,7 +106,8 @@ struct RunInfo {
 
 // Runs the scene on @p comm from @p t (given on its rank 0) and returns the grains (on its
 // rank 0) at each checkpoint.
-std::map<long, Snapshot> run(MPI_Comm comm, const ParticleTable &t0, const std::vector<long> &checkpoints, RunInfo *info, DecompositionType how = DecompositionType::rcb)
+std::map<long, Snapshot> run(MPI_Comm comm, const ParticleTable &t0, const std::vector<long> &checkpoints, RunInfo *info,
+                             DecompositionType how = DecompositionType::rcb)
 {
   const DemParams p    = ranks_params(how);
   const auto      drum = make_drum(0.02, 0.01, 5.0);
@@ -189,12 +190,13 @@ TEST_CASE("a small drum settles the same on 1 and on P ranks, boxes by bisection
     // rank 0 compares; the verdicts go to every rank so that all assert the same
     double verdict[4] = {0, 0, 1, 1};
     if (rank == 0) {
-      std::printf("1 vs %d ranks (%s: cuts %s): rebuilds %ld / %ld, ghosts %ld, at most %ld neighbours, fewest grains on a rank %ld\n", size, name, info.cuts.c_str(),
-                  info1.rebuilds, info.rebuilds, info.ghosts, info.max_neighbours, info.min_owned);
+      std::printf("1 vs %d ranks (%s: cuts %s): rebuilds %ld / %ld, ghosts %ld, at most %ld neighbours, fewest grains on a rank %ld\n", size, name,
+                  info.cuts.c_str(), info1.rebuilds, info.rebuilds, info.ghosts, info.max_neighbours, info.min_owned);
       for (long c : checkpoints) {
         const Diff d = compare(one.at(c), many.at(c)), e = compare(one.at(c), ctrl.at(c));
-        std::printf("  after %5ld steps: 1 vs %d ranks max |dx| = %.3e m, |dv| = %.3e m/s; 1 rank vs 1 ulp moved: |dx| = %.3e m, |dv| = %.3e m/s (max |v| %.3e m/s)\n", c,
-                    size, d.dx, d.dv, e.dx, e.dv, d.vmax);
+        std::printf(
+            "  after %5ld steps: 1 vs %d ranks max |dx| = %.3e m, |dv| = %.3e m/s; 1 rank vs 1 ulp moved: |dx| = %.3e m, |dv| = %.3e m/s (max |v| %.3e m/s)\n",
+            c, size, d.dx, d.dv, e.dx, e.dv, d.vmax);
         if (!d.same_ids) verdict[2] = 0;
         if (c == 200) verdict[0] = d.dx, verdict[1] = d.dv;
         // beyond 200 steps: the 1-vs-P-rank difference must look like round-off grown by

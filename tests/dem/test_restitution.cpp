@@ -43,10 +43,10 @@ double pp_restitution(double e, double v, const Species &sa, const Species &sb)
   const Material m  = material_with(e);
   const double   ra = sa.diameter / 2, rb = sb.diameter / 2;
   const double   ma = sphere_mass(sa.density, ra), mb = sphere_mass(sb.density, rb);
-  const double   tc = tumbler::dem::hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), m.e_star(), v);
-  DemParams      p  = make_params({sa, sb}, m, tc / steps_per_collision);
+  const double   tc   = tumbler::dem::hertz_collision_time(ma * mb / (ma + mb), ra * rb / (ra + rb), m.e_star(), v);
+  DemParams      p    = make_params({sa, sb}, m, tc / steps_per_collision);
   const auto     drum = make_drum(0.03, 0.03, 0.0);
-  const double   gap  = 0.05 * std::min(ra, rb), zc = drum.length / 2;
+  const double   gap = 0.05 * std::min(ra, rb), zc = drum.length / 2;
   Grain          a, b;
   a.id = 0, a.species = 0;
   b.id = 1, b.species = 1;
@@ -59,9 +59,9 @@ double pp_restitution(double e, double v, const Species &sa, const Species &sb)
   long  n       = 0;
   for (; n < 200000; ++n) {
     s.step(0.0);
-    const auto  &t = s.table();
+    const auto  &t  = s.table();
     const int    ia = s.row(0), ib = s.row(1);
-    const double d  = t.x[3 * ib] - t.x[3 * ia];
+    const double d = t.x[3 * ib] - t.x[3 * ia];
     if (d < ra + rb) touched = true;
     else if (touched) return (t.v[3 * ib] - t.v[3 * ia]) / v;
   }
@@ -73,7 +73,7 @@ double pp_restitution(double e, double v, const Species &sa, const Species &sb)
 // (moving +x towards x = R).
 double wall_restitution(double e, double v, bool cap)
 {
-  const Material m    = material_with(e);
+  const Material m = material_with(e);
   const Species  sp{2500.0, 2e-3, 0};
   const double   r = sp.diameter / 2, mass = sphere_mass(sp.density, r);
   const auto     drum   = make_drum(0.03, 0.03, 0.0);
@@ -94,8 +94,8 @@ double wall_restitution(double e, double v, bool cap)
   bool  touched = false;
   for (long n = 0; n < 200000; ++n) {
     s.step(0.0);
-    const auto &t = s.table();
-    const int   i = s.row(0);
+    const auto &t  = s.table();
+    const int   i  = s.row(0);
     const bool  in = cap ? t.x[3 * i + 2] < r : t.x[3 * i] > drum.radius - r;
     if (in) touched = true;
     else if (touched) return cap ? t.v[3 * i + 2] / v : -t.v[3 * i] / v;

@@ -57,11 +57,12 @@ TEST_CASE("a grain carried by the curved wall stays in solid-body rotation", "[v
   Scene      s(PETSC_COMM_WORLD, p, drum, {g});
   const long nsteps = 10000; // 0.5 s: a quarter turn
   for (long n = 0; n < nsteps; ++n) s.step(omega);
-  const auto  &t     = s.table();
-  const double x     = t.x[0], y = t.x[1];
+  const auto  &t = s.table();
+  const double x = t.x[0], y = t.x[1];
   const double angle = std::atan2(y, x), speed = std::hypot(t.v[0], t.v[1]);
-  const double want  = omega * s.time();
-  std::printf("curved wall: after %.3f s angle %.8f rad (omega t = %.8f), radius %.9e m (start %.9e), speed/(omega rho) - 1 = %+.2e, w_z/omega - 1 = %+.2e, |w_xy| = %.2e\n",
+  const double want = omega * s.time();
+  std::printf("curved wall: after %.3f s angle %.8f rad (omega t = %.8f), radius %.9e m (start %.9e), speed/(omega rho) - 1 = %+.2e, w_z/omega - 1 = %+.2e, "
+              "|w_xy| = %.2e\n",
               s.time(), angle, want, std::hypot(x, y), rho, speed / (omega * rho) - 1, t.w[2] / omega - 1, std::hypot(t.w[0], t.w[1]));
   // Tolerances 1e-4 (relative): the exact solution leaves only the omega delta/2 slip
   // (~1e-7 relative) and the step error of following a circle, ~(omega dt)^2 ~ 2e-8.
@@ -83,17 +84,17 @@ TEST_CASE("a grain released at rest on a turning end cap orbits the axis at 2/7 
   // so the velocity turns at the constant rate (2/7) omega with constant magnitude, and for
   // a start from rest the centre circles the axis at radius ~rho0. If the cap were at rest,
   // the grain would not move at all; if it turned the other way, the rate would change sign.
-  const Species      sp{2500.0, 2e-3, 0};
-  const Material     m    = wall_material(0.0);
-  const auto         drum = make_drum(0.05, 0.02, 30.0);
-  const double       omega = drum.omega(), r = sp.diameter / 2, mass = sphere_mass(sp.density, r), gz = 9.81;
-  const double       delta = static_overlap(m, r, mass * gz), la = r - delta / 2;
-  const double       beta  = 0.4 * r * r / (la * la), rate = omega * beta / (1 + beta);
-  DemParams          p     = make_params({sp}, m, 2e-5, RollingModel::none);
-  p.gravity[2]             = -gz;
+  const Species  sp{2500.0, 2e-3, 0};
+  const Material m     = wall_material(0.0);
+  const auto     drum  = make_drum(0.05, 0.02, 30.0);
+  const double   omega = drum.omega(), r = sp.diameter / 2, mass = sphere_mass(sp.density, r), gz = 9.81;
+  const double   delta = static_overlap(m, r, mass * gz), la = r - delta / 2;
+  const double   beta = 0.4 * r * r / (la * la), rate = omega * beta / (1 + beta);
+  DemParams      p = make_params({sp}, m, 2e-5, RollingModel::none);
+  p.gravity[2]     = -gz;
   Grain g;
   g.x[0] = 0.02, g.x[2] = r - delta;
-  Scene  s(PETSC_COMM_WORLD, p, drum, {g});
+  Scene        s(PETSC_COMM_WORLD, p, drum, {g});
   const double t1 = 0.05, t2 = 0.55;
   double       a_prev = 0, a_acc = 0, speed1 = 0, speed2 = 0, rmin = 1, rmax = 0;
   bool         started = false;
@@ -116,8 +117,8 @@ TEST_CASE("a grain released at rest on a turning end cap orbits the axis at 2/7 
     rmax   = std::max(rmax, std::hypot(t.x[0], t.x[1]));
   }
   const double measured = a_acc / (t2 - t1);
-  std::printf("turning cap: velocity turns at %.6f rad/s (analytic (2/7) omega = %.6f), speed %.6e -> %.6e m/s, orbit radius in [%.5e, %.5e] m\n", measured, rate,
-              speed1, speed2, rmin, rmax);
+  std::printf("turning cap: velocity turns at %.6f rad/s (analytic (2/7) omega = %.6f), speed %.6e -> %.6e m/s, orbit radius in [%.5e, %.5e] m\n", measured,
+              rate, speed1, speed2, rmin, rmax);
   // 1 %: after the slip phase the only departures from the rolling solution are the
   // tangential spring's elasticity (stretch ~ m v rate / k_t ~ 1e-9 m) and the step
   // (rate dt ~ 2e-5 rad per step).
@@ -141,8 +142,8 @@ TEST_CASE("with rolling resistance a grain on a turning end cap is carried in so
   // relative rolling |w_roll| = la omega^2 rho dt / (0.4 r^2) ~ 1e-2 rad/s (vanishing with
   // dt), a contact slip la |w_roll| ~ 1e-5 m/s against omega rho = 6e-2 m/s.
   const Species  sp{2500.0, 2e-3, 0};
-  const Material m    = wall_material(0.1);
-  const auto     drum = make_drum(0.05, 0.02, 30.0);
+  const Material m     = wall_material(0.1);
+  const auto     drum  = make_drum(0.05, 0.02, 30.0);
   const double   omega = drum.omega(), r = sp.diameter / 2, mass = sphere_mass(sp.density, r), gz = 9.81;
   const double   delta = static_overlap(m, r, mass * gz);
   DemParams      p     = make_params({sp}, m, 2e-5, RollingModel::cdt);
@@ -151,16 +152,16 @@ TEST_CASE("with rolling resistance a grain on a turning end cap is carried in so
   g.x[0] = 0.02, g.x[2] = r - delta;
   Scene s(PETSC_COMM_WORLD, p, drum, {g});
   while (s.time() < 0.5) s.step(omega);
-  const auto  &t   = s.table();
+  const auto  &t = s.table();
   const double x = t.x[0], y = t.x[1], rho = std::hypot(x, y);
   const double ux = -omega * y, uy = omega * x;
   const double dev = std::hypot(t.v[0] - ux, t.v[1] - uy) / (omega * rho);
-  std::printf("turning cap with CDT: after %.3f s at radius %.5e m, |v - omega x r|/(omega rho) = %.2e, w = (%.2e, %.2e, %.6f) rad/s (omega %.6f)\n", s.time(), rho, dev,
-              t.w[0], t.w[1], t.w[2], omega);
+  std::printf("turning cap with CDT: after %.3f s at radius %.5e m, |v - omega x r|/(omega rho) = %.2e, w = (%.2e, %.2e, %.6f) rad/s (omega %.6f)\n", s.time(),
+              rho, dev, t.w[0], t.w[1], t.w[2], omega);
   const double w_roll = std::hypot(t.w[0], t.w[1]), la = r - delta / 2;
-  const double w_cap  = la * omega * omega * rho * p.dt / (0.4 * r * r);
+  const double w_cap = la * omega * omega * rho * p.dt / (0.4 * r * r);
   std::printf("turning cap with CDT: |w_roll| = %.4e rad/s, la omega^2 rho dt/(0.4 r^2) = %.4e rad/s\n", w_roll, w_cap);
   CHECK(dev < 0.01);
   CHECK(la * w_roll < 1e-3 * omega * rho); // not rolling on the cap
-  CHECK(t.w[2] == 0.0);                     // no twisting torque
+  CHECK(t.w[2] == 0.0);                    // no twisting torque
 }

@@ -6,7 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-  const std::string             text(reinterpret_cast<const char *>(data), size);
+  const std::string               text(reinterpret_cast<const char *>(data), size);
   tumbler::analysis::NumericTable t;
   (void)tumbler::analysis::parse_numeric_csv("fuzz.csv", text, &t);
   tumbler::analysis::VectorField2D f;

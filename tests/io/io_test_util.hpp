@@ -34,8 +34,7 @@ inline bool python_check(const std::string &dir, const std::string &code, const 
   write_text(script, code);
   const char *py  = std::getenv("TUMBLER_PYTHON");
   std::string cmd = std::string(py && *py ? py : "python3") + " '" + script + "'";
-  for (const auto &a : args)
-    cmd += " '" + a + "'";
+  for (const auto &a : args) cmd += " '" + a + "'";
   cmd += " > '" + dir + "/check.log' 2>&1";
   return std::system(cmd.c_str()) == 0;
 }

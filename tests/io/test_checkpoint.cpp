@@ -40,8 +40,7 @@ std::vector<double> positions(std::int64_t first, std::int64_t n)
 {
   std::vector<double> v;
   for (std::int64_t r = first; r < first + n; ++r)
-    for (int d = 0; d < 3; ++d)
-      v.push_back(awkward(3 * r + d));
+    for (int d = 0; d < 3; ++d) v.push_back(awkward(3 * r + d));
   return v;
 }
 std::vector<std::int64_t> ids(std::int64_t first, std::int64_t n)
@@ -54,8 +53,7 @@ std::vector<std::int64_t> ids(std::int64_t first, std::int64_t n)
 std::vector<std::int32_t> species(std::int64_t first, std::int64_t n)
 {
   std::vector<std::int32_t> v;
-  for (std::int64_t r = first; r < first + n; ++r)
-    v.push_back(static_cast<std::int32_t>(r % 2 ? -r : r));
+  for (std::int64_t r = first; r < first + n; ++r) v.push_back(static_cast<std::int32_t>(r % 2 ? -r : r));
   return v;
 }
 
@@ -65,15 +63,11 @@ template <class T> bool same_bits(const std::vector<T> &a, const std::vector<T> 
 }
 
 // Rank r of a size-rank run holds 3 + 2 r rows (rank 0 of "halo" holds none).
-std::int64_t rows_of(int r)
-{
-  return 3 + 2 * r;
-}
+std::int64_t rows_of(int r) { return 3 + 2 * r; }
 std::int64_t first_of(int r)
 {
   std::int64_t f = 0;
-  for (int q = 0; q < r; ++q)
-    f += rows_of(q);
+  for (int q = 0; q < r; ++q) f += rows_of(q);
   return f;
 }
 
@@ -261,10 +255,9 @@ namespace {
 // if @p from does not occur exactly once.
 bool replace_once(const std::string &path, const std::string &from, const std::string &to)
 {
-  std::string       s = tumbler::io::testing::read_text(path);
+  std::string       s  = tumbler::io::testing::read_text(path);
   const std::size_t at = s.find(from);
-  if (at == std::string::npos || s.find(from, at + 1) != std::string::npos || from.size() != to.size())
-    return false;
+  if (at == std::string::npos || s.find(from, at + 1) != std::string::npos || from.size() != to.size()) return false;
   s.replace(at, from.size(), to);
   tumbler::io::testing::write_text(path, s);
   return true;
@@ -281,7 +274,7 @@ bool nudge_scalar(const std::string &path, int rank)
   int ok = 1;
   if (rank == 0) {
     const double t = 1.0 / 3.0, u = std::nextafter(t, 1.0);
-    ok             = replace_once(path, bytes_of(&t, 1), bytes_of(&u, 1));
+    ok = replace_once(path, bytes_of(&t, 1), bytes_of(&u, 1));
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
   return ok != 0;
@@ -378,8 +371,7 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
     CheckpointReader r;
     err.clear();
     CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
-    if (rank == 0)
-      CHECK(err.message().find("its bytes fail the whole-file hash") != std::string::npos);
+    if (rank == 0) CHECK(err.message().find("its bytes fail the whole-file hash") != std::string::npos);
     // cut short
     if (rank == 0) {
       const std::string s = testing::read_text(p);
@@ -388,8 +380,7 @@ TEST_CASE("a damaged checkpoint is refused, naming what fails its checksum", "[u
     MPI_Barrier(PETSC_COMM_WORLD);
     err.clear();
     CHECK(r.open(PETSC_COMM_WORLD, p) == PETSC_ERR_FILE_UNEXPECTED);
-    if (rank == 0)
-      CHECK(err.message().find("cut short or grown") != std::string::npos);
+    if (rank == 0) CHECK(err.message().find("cut short or grown") != std::string::npos);
   }
   SECTION("a changed scalar")
   {

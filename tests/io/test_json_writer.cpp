@@ -80,8 +80,7 @@ TEST_CASE("JSON output parses and holds the values written", "[unit][io]")
       .end_array()
       .key("vortices")
       .begin_array();
-  for (int i = 0; i < 2; ++i)
-    j.begin_object().field("x", 0.01 * i).field("area", 1e-6).end_object();
+  for (int i = 0; i < 2; ++i) j.begin_object().field("x", 0.01 * i).field("area", 1e-6).end_object();
   j.end_array().key("none").null().end_object();
   const std::string path = dir.file("summary.json");
   REQUIRE(j.write(path) == 0);

@@ -51,8 +51,7 @@ bool refused_well(PetscErrorCode rc, const std::string &msg, const std::string &
   if (msg.size() > at + path.size() + 1 && msg[at + path.size()] == ':' && std::isdigit(static_cast<unsigned char>(msg[at + path.size() + 1]))) {
     const long line  = std::strtol(msg.c_str() + at + path.size() + 1, nullptr, 10);
     long       lines = 1;
-    for (char c : text)
-      lines += c == '\n';
+    for (char c : text) lines += c == '\n';
     if (line < 1 || line > lines) {
       *why = "the message names line " + std::to_string(line) + " of a file of " + std::to_string(lines) + " lines";
       return false;
@@ -70,8 +69,7 @@ bool finite_table(const ParticleTable &t, std::string *why)
   std::set<std::int64_t> ids;
   for (std::size_t i = 0; i < t.size(); ++i) {
     bool ok = std::isfinite(t.radius[i]) && t.radius[i] > 0 && t.species[i] >= 0 && ids.insert(t.id[i]).second;
-    for (int d = 0; d < 3; ++d)
-      ok = ok && std::isfinite(t.x[3 * i + d]) && std::isfinite(t.v[3 * i + d]) && (!t.has_omega || std::isfinite(t.w[3 * i + d]));
+    for (int d = 0; d < 3; ++d) ok = ok && std::isfinite(t.x[3 * i + d]) && std::isfinite(t.v[3 * i + d]) && (!t.has_omega || std::isfinite(t.w[3 * i + d]));
     if (!ok) {
       *why = "grain " + std::to_string(i) + " (id " + std::to_string(t.id[i]) + ") has a non-finite value, radius <= 0, species < 0 or a repeated id";
       return false;
@@ -100,10 +98,8 @@ std::string valid_dump()
     s += f == 1 ? "ITEM: ATOMS type id xs ys zs vx vy vz diameter omegax omegay omegaz\n" : "ITEM: ATOMS id type x y z vx vy vz radius\n";
     for (int i = 0; i < 5; ++i) {
       char row[256];
-      if (f == 1)
-        std::snprintf(row, sizeof row, "%d %d %.9g %.9g %.9g %.4g 0 0 0.002 0 0 %.4g\n", 1 + i % 2, i + 1, 0.1 * i, 0.5, 0.2, 0.01 * i, 3.0 * i);
-      else
-        std::snprintf(row, sizeof row, "%d %d %.9g %.9g %.9g %.4g 0 -0.5 0.001\n", i + 1, 1 + i % 2, 0.01 * i, -0.02, 0.003, 0.1 * i);
+      if (f == 1) std::snprintf(row, sizeof row, "%d %d %.9g %.9g %.9g %.4g 0 0 0.002 0 0 %.4g\n", 1 + i % 2, i + 1, 0.1 * i, 0.5, 0.2, 0.01 * i, 3.0 * i);
+      else std::snprintf(row, sizeof row, "%d %d %.9g %.9g %.9g %.4g 0 -0.5 0.001\n", i + 1, 1 + i % 2, 0.01 * i, -0.02, 0.003, 0.1 * i);
       s += row;
     }
   }
@@ -129,15 +125,13 @@ TEST_CASE("damaged particle CSVs are refused naming the file, or read as they st
     MutationOutcome o;
     err.clear();
     o.rc = read_particle_csv(p, &grains);
-    if (o.rc)
-      o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
+    if (o.rc) o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
     else {
       o.ok = finite_table(grains, &o.why);
       if (o.ok && grains.size() != data_rows(text))
         o.ok = false, o.why = "read " + std::to_string(grains.size()) + " grains from " + std::to_string(data_rows(text)) + " rows";
     }
-    if (!o.ok)
-      o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
+    if (!o.ok) o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
     return o;
   });
   INFO(failures_of(t));
@@ -165,21 +159,17 @@ TEST_CASE("damaged LAMMPS dumps are refused naming the file, or read as they sta
     MutationOutcome        o;
     err.clear();
     o.rc = count_lammps_dump_frames(p, &counted);
-    if (!o.rc)
-      o.rc = read_lammps_dump(p, {}, &frames);
-    if (o.rc)
-      o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
+    if (!o.rc) o.rc = read_lammps_dump(p, {}, &frames);
+    if (o.rc) o.ok = refused_well(o.rc, err.message(), p, text, &o.why);
     else {
       if (static_cast<PetscInt>(frames.size()) != counted)
         o.ok = false, o.why = "read " + std::to_string(frames.size()) + " frames, counted " + std::to_string(counted);
       for (const auto &f : frames) {
         o.ok = o.ok && finite_table(f.particles, &o.why);
-        for (int d = 0; d < 3; ++d)
-          o.ok = o.ok && std::isfinite(f.box.lo[d]) && std::isfinite(f.box.hi[d]) && std::isfinite(f.box.tilt[d]);
+        for (int d = 0; d < 3; ++d) o.ok = o.ok && std::isfinite(f.box.lo[d]) && std::isfinite(f.box.hi[d]) && std::isfinite(f.box.tilt[d]);
       }
     }
-    if (!o.ok)
-      o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
+    if (!o.ok) o.why += "\nmessage: " + err.message() + "\nfile:\n" + text;
     return o;
   });
   INFO(failures_of(t));
@@ -196,8 +186,7 @@ TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly
   std::vector<std::int64_t> id;
   for (int i = 0; i < 64; ++i) {
     id.push_back(7 * i);
-    for (int d = 0; d < 3; ++d)
-      x.push_back(1.0 / (3 + 3 * i + d));
+    for (int d = 0; d < 3; ++d) x.push_back(1.0 / (3 + 3 * i + d));
   }
   {
     CheckpointWriter w;
@@ -209,7 +198,7 @@ TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly
   }
   const std::string good = testing::read_text(p);
   ErrorCapture      err;
-  const int         n = mutation_cases(3000) / 6; // each case opens an HDF5 file
+  const int         n     = mutation_cases(3000) / 6; // each case opens an HDF5 file
   const auto        tally = run_mutations(mutation_seed() + 2, good, n, [&](const std::string &bytes) {
     testing::write_text(p, bytes);
     err.clear();
@@ -220,25 +209,18 @@ TEST_CASE("damaged checkpoints are refused naming the file, or read back exactly
     std::int64_t              step = 0;
     MutationOutcome           o;
     o.rc = r.open(PETSC_COMM_SELF, p);
-    if (!o.rc)
-      o.rc = r.read_array("position", &gx);
-    if (!o.rc)
-      o.rc = r.read_array("id", &gid);
-    if (!o.rc)
-      o.rc = r.read_attribute("time", &t);
-    if (!o.rc)
-      o.rc = r.read_attribute("step", &step);
+    if (!o.rc) o.rc = r.read_array("position", &gx);
+    if (!o.rc) o.rc = r.read_array("id", &gid);
+    if (!o.rc) o.rc = r.read_attribute("time", &t);
+    if (!o.rc) o.rc = r.read_attribute("step", &step);
     r.close();
-    if (o.rc)
-      o.ok = refused_well(o.rc, err.message(), p, "", &o.why);
+    if (o.rc) o.ok = refused_well(o.rc, err.message(), p, "", &o.why);
     else if (!(gx.size() == x.size() && std::memcmp(gx.data(), x.data(), x.size() * sizeof(double)) == 0 && gid == id && t == 0.25 && step == 5000))
       o.ok = false, o.why = "read back other values than were written";
     // a refused file is closed like any other: no HDF5 object stays open
     const ssize_t open_ids = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
-    if (open_ids != 0)
-      o.ok = false, o.why += (o.why.empty() ? "" : "; ") + std::to_string(open_ids) + " HDF5 objects left open";
-    if (!o.ok)
-      o.why += "\nmessage: " + err.message();
+    if (open_ids != 0) o.ok = false, o.why += (o.why.empty() ? "" : "; ") + std::to_string(open_ids) + " HDF5 objects left open";
+    if (!o.ok) o.why += "\nmessage: " + err.message();
     return o;
   });
   INFO(failures_of(tally));

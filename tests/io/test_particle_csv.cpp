@@ -42,16 +42,13 @@ TEST_CASE("particle CSV round trip is bit-exact and sorted by id", "[unit][mpi][
   for (bool omega : {true, false}) {
     ParticleTable global, local;
     global.resize(n);
-    for (std::int64_t k = 0; k < n; ++k)
-      fill_grain(&global, k, k);
+    for (std::int64_t k = 0; k < n; ++k) fill_grain(&global, k, k);
     // rank r holds every size-th grain; rank 1 of 2 also holds none of the first few
     std::size_t m = 0;
-    for (std::int64_t k = rank; k < n; k += size)
-      ++m;
+    for (std::int64_t k = rank; k < n; k += size) ++m;
     local.resize(m);
     m = 0;
-    for (std::int64_t k = rank; k < n; k += size)
-      fill_grain(&local, m++, k);
+    for (std::int64_t k = rank; k < n; k += size) fill_grain(&local, m++, k);
     local.has_omega        = omega;
     const std::string path = dir.file(omega ? "with_omega.csv" : "no_omega.csv");
     REQUIRE(write_particle_csv(PETSC_COMM_WORLD, path, local) == 0);
@@ -61,15 +58,12 @@ TEST_CASE("particle CSV round trip is bit-exact and sorted by id", "[unit][mpi][
     CHECK(back.has_omega == omega);
     // expected: the global table sorted by id
     std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < order.size(); ++i)
-      order[i] = i;
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return global.id[a] < global.id[b]; });
     ParticleTable want;
     want.resize(n);
-    for (std::int64_t k = 0; k < n; ++k)
-      fill_grain(&want, k, static_cast<std::int64_t>(order[k]));
-    if (!omega)
-      std::fill(want.w.begin(), want.w.end(), 0.0);
+    for (std::int64_t k = 0; k < n; ++k) fill_grain(&want, k, static_cast<std::int64_t>(order[k]));
+    if (!omega) std::fill(want.w.begin(), want.w.end(), 0.0);
     CHECK(back.id == want.id);
     CHECK(back.species == want.species);
     CHECK(same_bits(back.radius, want.radius));
@@ -96,8 +90,7 @@ TEST_CASE("ranks without angular velocities contribute zeros", "[unit][mpi][io]"
   REQUIRE(read_particle_csv(dir.file("mixed.csv"), &back) == 0);
   CHECK(back.has_omega);
   for (std::size_t i = 0; i < back.size(); ++i)
-    for (int d = 0; d < 3; ++d)
-      CHECK(back.w[3 * i + d] == (back.id[i] == 0 ? 7.0 + d : 0.0));
+    for (int d = 0; d < 3; ++d) CHECK(back.w[3 * i + d] == (back.id[i] == 0 ? 7.0 + d : 0.0));
 }
 
 TEST_CASE("particle CSV columns come in any order, extra columns and comments are skipped", "[unit][io]")

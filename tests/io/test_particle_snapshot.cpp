@@ -35,11 +35,9 @@ ParticleTable block(std::int64_t first, std::int64_t n, int s, bool omega)
 {
   ParticleTable t;
   t.resize(n);
-  for (std::int64_t i = 0; i < n; ++i)
-    grain(&t, i, first + i, s);
+  for (std::int64_t i = 0; i < n; ++i) grain(&t, i, first + i, s);
   t.has_omega = omega;
-  if (!omega)
-    std::fill(t.w.begin(), t.w.end(), 0.0);
+  if (!omega) std::fill(t.w.begin(), t.w.end(), 0.0);
   return t;
 }
 
@@ -52,15 +50,13 @@ bool rank0_python_check(const TempDir &dir, const std::string &code, const std::
 {
   int rank, ok = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0)
-    ok = testing::python_check(dir.path(), code, args);
+  if (rank == 0) ok = testing::python_check(dir.path(), code, args);
   // The other ranks wait without spinning, so that they leave python the cores.
   MPI_Request req;
   MPI_Ibcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD, &req);
   for (int done = 0; !done;) {
     MPI_Test(&req, &done, MPI_STATUS_IGNORE);
-    if (!done)
-      usleep(2000);
+    if (!done) usleep(2000);
   }
   return ok;
 }
@@ -114,12 +110,10 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
   std::string want;
   for (int s = 0; s < 3; ++s) {
     std::vector<std::int64_t> counts(size);
-    for (int r = 0; r < size; ++r)
-      counts[r] = (s == 1 && r == size - 1 && size > 1) ? 0 : 4 + 3 * r + s;
+    for (int r = 0; r < size; ++r) counts[r] = (s == 1 && r == size - 1 && size > 1) ? 0 : 4 + 3 * r + s;
     std::int64_t first = 0, total = 0;
     for (int r = 0; r < size; ++r) {
-      if (r < rank)
-        first += counts[r];
+      if (r < rank) first += counts[r];
       total += counts[r];
     }
     const double time = 0.25 * s + 1.0 / 3.0;
@@ -149,8 +143,7 @@ TEST_CASE("particle snapshots read back exactly, on any rank count, with an XDMF
   CHECK(list[2].time == 0.5 + 1.0 / 3.0);
   CHECK(list[2].step == 200);
   CHECK(list[0].grains == 4 * size + 3 * size * (size - 1) / 2);
-  for (const auto &e : std::filesystem::directory_iterator(out))
-    CHECK(e.path().filename().string()[0] != '.'); // no temporaries left
+  for (const auto &e : std::filesystem::directory_iterator(out)) CHECK(e.path().filename().string()[0] != '.'); // no temporaries left
   CHECK(rank0_python_check(dir, xdmf_check, {w.xdmf_path(), want}));
 
   SECTION("a restart keeps the snapshots up to its time and continues the numbering")
@@ -184,12 +177,10 @@ TEST_CASE("30k-grain snapshots take milliseconds", "[unit][mpi][io]")
   REQUIRE(w.write(0.0, 0, t) == 0); // warm-up (first MPI-IO use)
   const auto start = std::chrono::steady_clock::now();
   const int  reps  = 3;
-  for (int k = 0; k < reps; ++k)
-    REQUIRE(w.write(0.1 * k, k, t) == 0);
+  for (int k = 0; k < reps; ++k) REQUIRE(w.write(0.1 * k, k, t) == 0);
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / reps;
   MPI_Allreduce(MPI_IN_PLACE, &ms, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  if (rank == 0)
-    WARN("snapshot of " << n * size << " grains on " << size << " rank(s): " << ms << " ms per write");
+  if (rank == 0) WARN("snapshot of " << n * size << " grains on " << size << " rank(s): " << ms << " ms per write");
   CHECK(ms < 1000); // catches a pathological writer only: busy shared machines stretch a ~6 ms write 50-fold
   ParticleTable back;
   REQUIRE(read_particle_snapshot(w.snapshot_path(reps), &back, nullptr) == 0);

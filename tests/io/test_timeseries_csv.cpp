@@ -32,8 +32,7 @@ TEST_CASE("resuming keeps rows up to the restart time and drops a torn row", "[u
   const std::string p = dir.file("monitor.csv");
   int               rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0)
-    testing::write_text(p, "t,M\n0,1\n0.5,0.9\n1,0.8\n1.5,0.7\n2,0.");
+  if (rank == 0) testing::write_text(p, "t,M\n0,1\n0.5,0.9\n1,0.8\n1.5,0.7\n2,0.");
   MPI_Barrier(PETSC_COMM_WORLD);
   {
     TimeSeriesCsv ts;
@@ -84,7 +83,6 @@ TEST_CASE("time series reject bad columns and a header that changed on resume", 
   CHECK(ts.open(PETSC_COMM_WORLD, p, {"t", "M", "ke"}, true, 1.0) != 0);
   int rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  if (rank == 0)
-    CHECK(err.message().find("header 't,M' differs from this run's columns 't,M,ke'") != std::string::npos);
+  if (rank == 0) CHECK(err.message().find("header 't,M' differs from this run's columns 't,M,ke'") != std::string::npos);
   CHECK(ts.open(PETSC_COMM_WORLD, dir.file("no/such/dir/m.csv"), {"t"}) != 0);
 }

@@ -26,8 +26,7 @@ public:
     std::string s     = text;
     const int   count = 1 + static_cast<int>(below(3));
     what->clear();
-    for (int k = 0; k < count; ++k)
-      s = one(s, what);
+    for (int k = 0; k < count; ++k) s = one(s, what);
     return s;
   }
 
@@ -38,8 +37,7 @@ private:
   {
     std::vector<std::size_t> at{0};
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (s[i] == '\n' && i + 1 < s.size())
-        at.push_back(i + 1);
+      if (s[i] == '\n' && i + 1 < s.size()) at.push_back(i + 1);
     return at;
   }
   static std::string line_at(const std::string &s, std::size_t start)
@@ -57,11 +55,9 @@ private:
       if (digit && (i == 0 || !(std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '.' || s[i - 1] == '-' || s[i - 1] == '+')))
         starts.push_back(i);
     }
-    if (starts.empty())
-      return false;
+    if (starts.empty()) return false;
     std::size_t b = starts[below(starts.size())], e = b;
-    if (b > 0 && (s[b - 1] == '-' || s[b - 1] == '+'))
-      --b;
+    if (b > 0 && (s[b - 1] == '-' || s[b - 1] == '+')) --b;
     while (e < s.size() && (std::isdigit(static_cast<unsigned char>(s[e])) || s[e] == '.' || s[e] == 'e' || s[e] == 'E' ||
                             ((s[e] == '-' || s[e] == '+') && (s[e - 1] == 'e' || s[e - 1] == 'E'))))
       ++e;
@@ -72,11 +68,11 @@ private:
 
   std::string one(std::string s, std::string *what)
   {
-    static const char *numbers[] = {"nan", "inf",   "-inf", "NaN",    "1e999", "-1e999", "1e308", "-1e308", "0",    "-0",  "",     "0x1p3",
-                                    "1e-320", "99999999999999999999999999", "1,2", "1 2",    "--1",   "1e",     "4e+", ".", "+-0", "1.5e3x"};
-    if (s.empty())
-      s = " ";
-    const std::size_t        n  = s.size();
+    static const char *numbers[] = {
+        "nan", "inf", "-inf", "NaN", "1e999", "-1e999", "1e308", "-1e308", "0", "-0", "", "0x1p3", "1e-320", "99999999999999999999999999",
+        "1,2", "1 2", "--1",  "1e",  "4e+",   ".",      "+-0",   "1.5e3x"};
+    if (s.empty()) s = " ";
+    const std::size_t              n  = s.size();
     const std::vector<std::size_t> ls = line_starts(s);
     switch (below(10)) {
     case 0: { // a byte replaced by any byte
@@ -99,8 +95,7 @@ private:
     }
     case 3: { // binary junk inserted
       std::string junk(1 + below(16), '\0');
-      for (char &c : junk)
-        c = static_cast<char>(below(256));
+      for (char &c : junk) c = static_cast<char>(below(256));
       const std::size_t at = below(n + 1);
       s.insert(at, junk);
       *what += "junk@" + std::to_string(at) + " ";
@@ -122,14 +117,11 @@ private:
       const std::size_t a = below(ls.size()), b = below(ls.size());
       if (a != b) {
         std::vector<std::string> lines;
-        for (std::size_t k = 0; k < ls.size(); ++k)
-          lines.push_back(line_at(s, ls[k]));
-        if (lines.back().empty() || lines.back().back() != '\n')
-          lines.back() += '\n';
+        for (std::size_t k = 0; k < ls.size(); ++k) lines.push_back(line_at(s, ls[k]));
+        if (lines.back().empty() || lines.back().back() != '\n') lines.back() += '\n';
         std::swap(lines[a], lines[b]);
         s.clear();
-        for (const auto &l : lines)
-          s += l;
+        for (const auto &l : lines) s += l;
       }
       *what += "swap-lines" + std::to_string(a) + "," + std::to_string(b) + " ";
       break;
@@ -183,8 +175,7 @@ inline std::size_t data_rows(const std::string &text)
   std::size_t        n = 0;
   while (std::getline(in, line)) {
     const std::size_t b = line.find_first_not_of(" \t\r");
-    if (b != std::string::npos && line[b] != '#')
-      ++n;
+    if (b != std::string::npos && line[b] != '#') ++n;
   }
   return n ? n - 1 : 0;
 }
@@ -212,8 +203,7 @@ template <class Check> MutationTally run_mutations(std::uint64_t seed, const std
     std::string           what;
     const std::string     text = m.mutate(good, &what);
     const MutationOutcome o    = check(text);
-    if (!o.ok)
-      t.failures.push_back("seed " + std::to_string(seed) + ", case " + std::to_string(k) + " (" + what + "): " + o.why);
+    if (!o.ok) t.failures.push_back("seed " + std::to_string(seed) + ", case " + std::to_string(k) + " (" + what + "): " + o.why);
     (o.rc ? t.refused : t.read)++;
   }
   return t;
@@ -223,8 +213,7 @@ template <class Check> MutationTally run_mutations(std::uint64_t seed, const std
 inline std::string failures_of(const MutationTally &t, std::size_t max = 20)
 {
   std::string s = std::to_string(t.failures.size()) + " wrong outcomes";
-  for (std::size_t i = 0; i < t.failures.size() && i < max; ++i)
-    s += "\n\n" + t.failures[i];
+  for (std::size_t i = 0; i < t.failures.size() && i < max; ++i) s += "\n\n" + t.failures[i];
   return s;
 }
 

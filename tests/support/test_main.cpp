@@ -11,8 +11,11 @@ int main(int argc, char **argv)
   // PETSc options are passed after "--" so that Catch2 never sees them.
   int split = argc;
   for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--") { split = i; break; }
-  int petsc_argc = 1 + (split < argc ? argc - split - 1 : 0);
+    if (std::string(argv[i]) == "--") {
+      split = i;
+      break;
+    }
+  int                 petsc_argc = 1 + (split < argc ? argc - split - 1 : 0);
   std::vector<char *> petsc_argv{argv[0]};
   for (int i = split + 1; i < argc; ++i) petsc_argv.push_back(argv[i]);
   petsc_argv.push_back(nullptr);
@@ -21,7 +24,7 @@ int main(int argc, char **argv)
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   Catch::Session session;
-  int rc = session.applyCommandLine(split, argv);
+  int            rc = session.applyCommandLine(split, argv);
   if (rc == 0) {
     if (rank != 0) session.configData().reporterName = "compact";
     rc = session.run();

@@ -29,8 +29,7 @@ public:
       std::string       tmpl = (base / (prefix + "-XXXXXX")).string();
       std::vector<char> t(tmpl.begin(), tmpl.end());
       t.push_back('\0');
-      if (mkdtemp(t.data()))
-        std::snprintf(buf, sizeof buf, "%s", t.data());
+      if (mkdtemp(t.data())) std::snprintf(buf, sizeof buf, "%s", t.data());
     }
     MPI_Bcast(buf, sizeof buf, MPI_CHAR, 0, comm_);
     path_ = buf;
@@ -41,8 +40,7 @@ public:
     MPI_Barrier(comm_);
     MPI_Comm_rank(comm_, &rank);
     std::error_code ec;
-    if (rank == 0 && !path_.empty() && !std::getenv("TUMBLER_KEEP_TEST_FILES"))
-      std::filesystem::remove_all(path_, ec);
+    if (rank == 0 && !path_.empty() && !std::getenv("TUMBLER_KEEP_TEST_FILES")) std::filesystem::remove_all(path_, ec);
   }
   const std::string &path() const { return path_; }
   std::string        file(const std::string &name) const { return path_ + "/" + name; }
@@ -66,8 +64,7 @@ private:
   static PetscErrorCode handler(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
   {
     auto *self = static_cast<ErrorCapture *>(ctx);
-    if (p == PETSC_ERROR_INITIAL && self->message_.empty())
-      self->message_ = mess ? mess : "";
+    if (p == PETSC_ERROR_INITIAL && self->message_.empty()) self->message_ = mess ? mess : "";
     return n;
   }
   std::string message_;

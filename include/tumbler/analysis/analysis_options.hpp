@@ -40,20 +40,20 @@ struct FitParams {
 };
 
 struct AnalysisParams {
-  DrumGeometry     drum;
-  LaceyParams      lacey;
-  VortexParams     vortex;
-  FitParams        fit;
-  PetscInt         heavy_species  = 0;      ///< -analysis_heavy_species, or the densest of -species_density
-  double           contact_factor = 1.05;   ///< -contact_count_factor (the solver's name, so one options file serves both)
-  double           grain_diameter = 0.0;    ///< -analysis_grain_diameter [m]; 0: from the data
-  double           average_from   = -1e300; ///< -analysis_average_from [s]
-  std::vector<int> type_to_species;         ///< -analyze_type_map
-  std::string      output;                  ///< -o FILE ("" = stdout)
-  std::string      png_dir;                 ///< -analyze_png_dir DIR
-  std::string      velocity_field;          ///< -velocity_field FILE.csv
-  std::vector<Zone> zones;                  ///< -analysis_zones (zones.hpp)
-  std::string      zones_csv;               ///< -analysis_zones_csv FILE: the counts per snapshot as a table
+  DrumGeometry      drum;
+  LaceyParams       lacey;
+  VortexParams      vortex;
+  FitParams         fit;
+  PetscInt          heavy_species  = 0;      ///< -analysis_heavy_species, or the densest of -species_density
+  double            contact_factor = 1.05;   ///< -contact_count_factor (the solver's name, so one options file serves both)
+  double            grain_diameter = 0.0;    ///< -analysis_grain_diameter [m]; 0: from the data
+  double            average_from   = -1e300; ///< -analysis_average_from [s]
+  std::vector<int>  type_to_species;         ///< -analyze_type_map
+  std::string       output;                  ///< -o FILE ("" = stdout)
+  std::string       png_dir;                 ///< -analyze_png_dir DIR
+  std::string       velocity_field;          ///< -velocity_field FILE.csv
+  std::vector<Zone> zones;                   ///< -analysis_zones (zones.hpp)
+  std::string       zones_csv;               ///< -analysis_zones_csv FILE: the counts per snapshot as a table
 };
 
 /// Reads -lacey_cell, -lacey_min_count, -lacey_layer (one reader for the solver's monitor

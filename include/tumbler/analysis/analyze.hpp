@@ -9,10 +9,10 @@
 #include "tumbler/analysis/analysis_options.hpp"
 #include "tumbler/analysis/contact_ratio.hpp"
 #include "tumbler/analysis/gamma_vortex.hpp"
-#include "tumbler/analysis/vortex_naming.hpp"
 #include "tumbler/analysis/lacey.hpp"
 #include "tumbler/analysis/mixing_fit.hpp"
 #include "tumbler/analysis/particle_input.hpp"
+#include "tumbler/analysis/vortex_naming.hpp"
 
 #include <petscsys.h>
 #include <string>
@@ -32,9 +32,9 @@ struct SnapshotMeasures {
   /// of the paper's pictures), the others to the rest. What "nearly complete segregation" reads
   /// as with these cells on this bed: M above it is mixing, not the cells straddling the core's
   /// edge. It rises as the core narrows in cells (a smaller drum over the same 2 d cells).
-  double segregated_3d = 0, segregated_visible = 0;
-  bool   averaged = false; ///< time >= -analysis_average_from (or no time)
-  std::vector<double> zone_counts; ///< [zone * nspecies + species]: grains in each -analysis_zones zone
+  double              segregated_3d = 0, segregated_visible = 0;
+  bool                averaged = false; ///< time >= -analysis_average_from (or no time)
+  std::vector<double> zone_counts;      ///< [zone * nspecies + species]: grains in each -analysis_zones zone
 };
 
 /// Replaces the 0 ("from the data") defaults: cell 2 d, layers 1 d, grid 1 d, min area 4 h^2.
@@ -69,7 +69,7 @@ struct AnalysisReport {
   std::vector<SnapshotMeasures> series;
   int                           averaged = 0;
   double                        lacey_3d = 0, lacey_visible = 0, z_hh = 0, z_ll = 0, z_hl = 0; ///< means over averaged snapshots
-  double                        segregated_3d = 0, segregated_visible = 0; ///< means of SnapshotMeasures::segregated_*
+  double                        segregated_3d = 0, segregated_visible = 0;                     ///< means of SnapshotMeasures::segregated_*
   std::vector<FieldResult>      fields; ///< species 0..n-1, then all grains (-1), then a given field (-2)
   std::vector<RunPoint>         runs;
   bool                          has_fit = false;

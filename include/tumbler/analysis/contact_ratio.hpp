@@ -33,12 +33,9 @@ inline bool is_contact(double dist2, double ri, double rj, double factor)
 inline void count_contact(int si, int sj, int heavy_species, ContactCounts &c)
 {
   const bool hi = si == heavy_species, hj = sj == heavy_species;
-  if (hi && hj)
-    ++c.hh;
-  else if (!hi && !hj)
-    ++c.ll;
-  else
-    ++c.hl;
+  if (hi && hj) ++c.hh;
+  else if (!hi && !hj) ++c.ll;
+  else ++c.hl;
 }
 
 /// Ratios from counts (NaN when the total is zero).

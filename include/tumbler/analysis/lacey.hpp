@@ -67,10 +67,8 @@ public:
   {
     const long long c = index(x);
     ++total_[c];
-    if (tracer)
-      ++tracer_[c];
-    if (ns_ > 0)
-      ++by_species_[(c * ns_ + species) * 2 + (tracer ? 1 : 0)];
+    if (tracer) ++tracer_[c];
+    if (ns_ > 0) ++by_species_[(c * ns_ + species) * 2 + (tracer ? 1 : 0)];
   }
   bool by_volume() const { return ns_ > 0; }
   /// Sums the counts over the ranks of @p comm (MPI_Allreduce on the dense arrays; collective).
@@ -91,8 +89,7 @@ public:
       int i = 0;
       if (d < dims_) {
         const double s = (x[d] - lo_[d]) * inv_cell_;
-        if (s > 0.0)
-          i = s >= n_[d] ? n_[d] - 1 : (int)s; // NaN and s <= 0 land in cell 0
+        if (s > 0.0) i = s >= n_[d] ? n_[d] - 1 : (int)s; // NaN and s <= 0 land in cell 0
       }
       c = c * n_[d] + i;
     }

@@ -23,8 +23,8 @@ namespace tumbler::analysis {
 
 struct ExpFit {
   double b = 0, c = 0, se_b = 0, se_c = 0;
-  double rms = 0;                       ///< sqrt(SSR / n)
-  double ssr = 0;                       ///< sum of squared residuals
+  double rms        = 0;                 ///< sqrt(SSR / n)
+  double ssr        = 0;                 ///< sum of squared residuals
   double unit_var_b = 0, unit_var_c = 0; ///< diag (J^T J)^-1: variance of b, c per unit variance of M
   int    n = 0, iterations = 0;
   bool   valid = false; ///< n >= 3 and the normal matrix was regular

@@ -18,8 +18,8 @@
 namespace tumbler::analysis {
 
 struct Zone {
-  std::string name;        ///< as given ("q1", "box:...")
-  std::string label;       ///< for column names: "q1".."q4", or "box1", "box2", .. in the order given
+  std::string name;         ///< as given ("q1", "box:...")
+  std::string label;        ///< for column names: "q1".."q4", or "box1", "box2", .. in the order given
   int         quadrant = 0; ///< 1-4, or 0 for a box
   double      lo[3] = {-1e300, -1e300, -1e300}, hi[3] = {1e300, 1e300, 1e300};
   bool        contains(const DrumGeometry &d, const double x[3]) const;
@@ -36,11 +36,9 @@ void count_in_zones(const double *x, const Species *species, std::size_t n, cons
 {
   for (std::size_t i = 0; i < n && !zones.empty(); ++i) {
     const int s = (int)species[i];
-    if (s < 0 || s >= nspecies)
-      continue;
+    if (s < 0 || s >= nspecies) continue;
     for (std::size_t z = 0; z < zones.size(); ++z)
-      if (zones[z].contains(d, x + 3 * i))
-        counts[z * nspecies + s] += 1;
+      if (zones[z].contains(d, x + 3 * i)) counts[z * nspecies + s] += 1;
   }
 }
 

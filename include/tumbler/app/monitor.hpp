@@ -11,11 +11,11 @@
 namespace tumbler::app {
 
 struct MonitorRow {
-  double lacey_3d = 0, lacey_visible = 0;
+  double                  lacey_3d = 0, lacey_visible = 0;
   analysis::ContactRatios z{};
-  double kinetic_energy = 0, max_overlap_ratio = 0;
-  std::int64_t max_overlap_grain = -1;
-  std::vector<long long> zone_counts; ///< [zone * species + s] for -monitor_zones
+  double                  kinetic_energy = 0, max_overlap_ratio = 0;
+  std::int64_t            max_overlap_grain = -1;
+  std::vector<long long>  zone_counts; ///< [zone * species + s] for -monitor_zones
 };
 
 class Monitor {
@@ -28,10 +28,10 @@ public:
   double         lacey_layer() const { return layer_; }
 
 private:
-  RunParams                         r_;
-  int                               heavy_ = 0, nspecies_ = 0;
-  double                            cell_ = 0, layer_ = 0;
-  std::vector<analysis::LaceyBins>  bins_; ///< 3-D, low cap layer, high cap layer
+  RunParams                        r_;
+  int                              heavy_ = 0, nspecies_ = 0;
+  double                           cell_ = 0, layer_ = 0;
+  std::vector<analysis::LaceyBins> bins_; ///< 3-D, low cap layer, high cap layer
 };
 
 } // namespace tumbler::app

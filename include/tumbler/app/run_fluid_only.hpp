@@ -16,6 +16,7 @@ namespace tumbler::app {
 /// kinetic energy [J], pressure iterations, momentum iterations, max |div(eps u)| [1/s], wall
 /// seconds), about 200 rows, and @p n_snapshots HDF5/XDMF snapshots (plus the final state).
 /// The folder is created if missing; an empty @p output_dir writes nothing.
-PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const fluid::FluidParams &params, const double gravity[3], double t_end, double spinup_time, const std::string &output_dir, int n_snapshots = 10);
+PetscErrorCode run_fluid_only(MPI_Comm comm, const DrumGeometry &drum, const fluid::FluidParams &params, const double gravity[3], double t_end,
+                              double spinup_time, const std::string &output_dir, int n_snapshots = 10);
 
 } // namespace tumbler::app

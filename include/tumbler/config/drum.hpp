@@ -10,9 +10,9 @@
 namespace tumbler {
 
 struct DrumGeometry {
-  double radius = 0.075;  ///< inner radius R [m]
-  double length = 0.030;  ///< axial length W [m]
-  double rpm    = 5.0;    ///< rotation rate [rev/min]
+  double radius = 0.075;     ///< inner radius R [m]
+  double length = 0.030;     ///< axial length W [m]
+  double rpm    = 5.0;       ///< rotation rate [rev/min]
   double cx = 0.0, cy = 0.0; ///< centre of the circular section [m]
 
   /// Angular speed [rad/s].

@@ -14,14 +14,14 @@ namespace tumbler::options {
 
 /// Allowed interval for a real option; open ends exclude the bound.
 struct Range {
-  double lo = -1e300, hi = 1e300;
-  bool   lo_open = false, hi_open = false;
+  double       lo = -1e300, hi = 1e300;
+  bool         lo_open = false, hi_open = false;
   static Range positive() { return {0.0, 1e300, true, false}; }
   static Range non_negative() { return {0.0, 1e300, false, false}; }
   static Range closed(double a, double b) { return {a, b, false, false}; }
   static Range open_closed(double a, double b) { return {a, b, true, false}; }
-  bool        contains(double v) const;
-  std::string str() const;
+  bool         contains(double v) const;
+  std::string  str() const;
 };
 
 /// Errors (PETSC_ERR_USER_INPUT) unless @p value lies in @p range.

@@ -18,10 +18,7 @@ public:
   explicit Registry(std::string family) : family_(std::move(family)) {}
 
   /// Registers @p entry under @p name with a one-line @p description (shown by -help).
-  void add(const std::string &name, const std::string &description, Entry entry)
-  {
-    items_.push_back({name, description, std::move(entry)});
-  }
+  void add(const std::string &name, const std::string &description, Entry entry) { items_.push_back({name, description, std::move(entry)}); }
 
   /// Looks @p name up; on failure the error names @p option, the value and the valid names.
   PetscErrorCode find(const char *option, const std::string &name, const Entry **out) const

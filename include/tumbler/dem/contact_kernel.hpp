@@ -48,10 +48,10 @@ inline PairConst pair_const(const ContactLaw &law, double r_star, double m_star,
 {
   PairConst c;
   c.r_star = r_star, c.m_star = m_star, c.i_star = i_star;
-  c.kn     = HertzNormal::stiffness(law.e_star, r_star);
-  c.cn     = law.alpha * std::sqrt(m_star * c.kn);
-  c.kt1    = 8.0 * law.g_star * std::sqrt(r_star);
-  c.ct     = law.alpha * std::sqrt(m_star * c.kt1);
+  c.kn   = HertzNormal::stiffness(law.e_star, r_star);
+  c.cn   = law.alpha * std::sqrt(m_star * c.kn);
+  c.kt1  = 8.0 * law.g_star * std::sqrt(r_star);
+  c.ct   = law.alpha * std::sqrt(m_star * c.kt1);
   c.mu_s = law.mu_s, c.mu_r = law.mu_r, c.dt = law.dt;
   return c;
 }
@@ -91,8 +91,8 @@ template <class Rolling>
 template <class Rolling> inline ContactResult contact(const PairConst &c, double delta, Vec3 n, Vec3 v_rel, Vec3 w_rel, double *stretch)
 {
   ContactResult out;
-  contact<Rolling>(c, delta, n.x, n.y, n.z, v_rel.x, v_rel.y, v_rel.z, w_rel.x, w_rel.y, w_rel.z, stretch[0], stretch[1], stretch[2], out.fn,
-                   out.ft.x, out.ft.y, out.ft.z, out.rolling.x, out.rolling.y, out.rolling.z);
+  contact<Rolling>(c, delta, n.x, n.y, n.z, v_rel.x, v_rel.y, v_rel.z, w_rel.x, w_rel.y, w_rel.z, stretch[0], stretch[1], stretch[2], out.fn, out.ft.x,
+                   out.ft.y, out.ft.z, out.rolling.x, out.rolling.y, out.rolling.z);
   out.force = out.fn * n + out.ft;
   return out;
 }

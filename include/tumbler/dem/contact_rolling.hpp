@@ -17,7 +17,7 @@
 namespace tumbler::dem {
 
 // X(name, struct, description): name is the option's value and the enum's.
-#define TUMBLER_ROLLING_MODELS(X)                                                                            \
+#define TUMBLER_ROLLING_MODELS(X)                                                                          \
   X(cdt, RollingCdt, "constant directional torque mu_r R* F_n, capped per step (contact_rolling_cdt.hpp)") \
   X(none, RollingNone, "no rolling resistance (contact_rolling_none.hpp)")
 
@@ -41,7 +41,7 @@ constexpr int rolling_model_count()
 template <class R> constexpr int rolling_index()
 {
   int i = 0, at = -1;
-#define TUMBLER_X(name, type, text) \
+#define TUMBLER_X(name, type, text)    \
   if (std::is_same_v<R, type>) at = i; \
   ++i;
   TUMBLER_ROLLING_MODELS(TUMBLER_X)

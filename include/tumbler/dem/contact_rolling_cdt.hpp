@@ -22,8 +22,8 @@ struct RollingCdt {
   }
   /// The law in scalars (the one place it is written; see MindlinTangential::force): the torque
   /// m on grain i for the relative spin u = w_i - w_j.
-  [[gnu::always_inline]] static inline void torque(double mu_r, double r_star, double fn, double nx, double ny, double nz, double ux, double uy,
-                                                   double uz, double i_star, double dt, double &mx, double &my, double &mz)
+  [[gnu::always_inline]] static inline void torque(double mu_r, double r_star, double fn, double nx, double ny, double nz, double ux, double uy, double uz,
+                                                   double i_star, double dt, double &mx, double &my, double &mz)
   {
     const double un = ux * nx + uy * ny + uz * nz;
     const double qx = ux - un * nx, qy = uy - un * ny, qz = uz - un * nz; // the rolling part of u

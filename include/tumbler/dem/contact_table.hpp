@@ -14,9 +14,9 @@
 namespace tumbler::dem {
 
 struct ContactTable {
-  int                     n = 0;   ///< species
-  std::vector<ContactLaw> grain;   ///< n x n, symmetric: grain[a n + b]
-  std::vector<ContactLaw> wall;    ///< per species, against the drum (curved wall and caps)
+  int                     n = 0; ///< species
+  std::vector<ContactLaw> grain; ///< n x n, symmetric: grain[a n + b]
+  std::vector<ContactLaw> wall;  ///< per species, against the drum (curved wall and caps)
 
   const ContactLaw &of(int a, int b) const { return grain[a * n + b]; }
 };

@@ -19,8 +19,7 @@ namespace tumbler::dem {
 
 struct MindlinTangential {
   /// Returns the tangential force on grain i; updates the history xi (3 doubles, in/out).
-  static Vec3 force(double g_star, double r_star, double m_star, double alpha, double mu_s, double delta, double fn, Vec3 n, Vec3 vt, double dt,
-                    double *xi)
+  static Vec3 force(double g_star, double r_star, double m_star, double alpha, double mu_s, double delta, double fn, Vec3 n, Vec3 vt, double dt, double *xi)
   {
     const double kt = 8.0 * g_star * std::sqrt(r_star * delta);
     return force_k(kt, alpha * std::sqrt(m_star * kt), mu_s, fn, n, vt, dt, xi);
@@ -37,20 +36,19 @@ struct MindlinTangential {
   /// vector loop, which GCC does not vectorise through Vec3 aggregates, and force_k() wraps it.
   /// Every branch is a select with its untaken side computed on a safe operand, so that one
   /// form serves both. h: the stretch (in and out); ft: the force on grain i (out).
-  [[gnu::always_inline]] static inline void force(double kt, double etat, double mu_s, double fn, double nx, double ny, double nz, double vtx,
-                                                  double vty, double vtz, double dt, double &hx, double &hy, double &hz, double &ftx,
-                                                  double &fty, double &ftz)
+  [[gnu::always_inline]] static inline void force(double kt, double etat, double mu_s, double fn, double nx, double ny, double nz, double vtx, double vty,
+                                                  double vtz, double dt, double &hx, double &hy, double &hz, double &ftx, double &fty, double &ftz)
   {
     // the stored stretch rotated into the current tangent plane, its length kept
-    const double h2   = hx * hx + hy * hy + hz * hz;
-    const double hn   = hx * nx + hy * ny + hz * nz;
+    const double h2 = hx * hx + hy * hy + hz * hz;
+    const double hn = hx * nx + hy * ny + hz * nz;
     const double px = hx - hn * nx, py = hy - hn * ny, pz = hz - hn * nz;
     const double p2   = px * px + py * py + pz * pz;
     const double rot  = std::sqrt(h2 / (p2 > 0.0 ? p2 : 1.0));
     const bool   turn = h2 > 0.0;
-    double       sx = turn ? (p2 > 0.0 ? rot * px : 0.0) : hx;
-    double       sy = turn ? (p2 > 0.0 ? rot * py : 0.0) : hy;
-    double       sz = turn ? (p2 > 0.0 ? rot * pz : 0.0) : hz;
+    double       sx   = turn ? (p2 > 0.0 ? rot * px : 0.0) : hx;
+    double       sy   = turn ? (p2 > 0.0 ? rot * py : 0.0) : hy;
+    double       sz   = turn ? (p2 > 0.0 ? rot * pz : 0.0) : hz;
     sx = sx + dt * vtx, sy = sy + dt * vty, sz = sz + dt * vtz;
     double       fx = -1.0 * (kt * sx + etat * vtx), fy = -1.0 * (kt * sy + etat * vty), fz = -1.0 * (kt * sz + etat * vtz);
     const double f2    = fx * fx + fy * fy + fz * fz;

@@ -61,14 +61,14 @@ private:
   struct Node {
     int    r0 = 0, n = 1, depth = 0;
     int    child[2] = {-1, -1};
-    int    axis = 0;
-    double cut  = 0;
+    int    axis     = 0;
+    double cut      = 0;
   };
   void boxes_from_cuts();
 
-  int                 size_ = 1;
+  int                 size_  = 1;
   bool                built_ = false;
-  std::vector<Node>   nodes_;  ///< breadth first; internal nodes have n > 1
+  std::vector<Node>   nodes_;   ///< breadth first; internal nodes have n > 1
   std::vector<double> lo_, hi_; ///< 3 per rank, from the cuts
 };
 

@@ -22,29 +22,29 @@ namespace tumbler::dem {
 
 /// One entry of the contact table with what the step check derived for it.
 struct PairDerived {
-  int        a = 0, b = 0;        ///< species; b = -1: species a against the wall
+  int        a = 0, b = 0;           ///< species; b = -1: species a against the wall
   double     m_star = 0, r_star = 0; ///< reduced mass [kg], Hertz radius [m] (the curved wall's for b = -1)
-  ContactLaw law{};               ///< the law the contact loop uses (alpha after calibration)
-  double     collision_time = 0;  ///< Hertz collision time at the impact speed of the check [s]
+  ContactLaw law{};                  ///< the law the contact loop uses (alpha after calibration)
+  double     collision_time = 0;     ///< Hertz collision time at the impact speed of the check [s]
   /// e that velocity Verlet returns at this dt, at the impact speed of the check and at the wall speed
-  double     restitution_at_impact_speed = 0, restitution_at_wall_speed = 0;
+  double restitution_at_impact_speed = 0, restitution_at_wall_speed = 0;
 };
 
 /// Numbers derived from the parameters at set-up (reported in summary.json).
 struct DemDerived {
-  double impact_speed;        ///< largest expected impact speed used in the step check [m/s]
+  double      impact_speed;           ///< largest expected impact speed used in the step check [m/s]
   const char *impact_speed_from = ""; ///< what set it: free fall across the drum, the terminal speed in the liquid plus the wall speed, or twice the wall speed
-  double collision_time;      ///< Hertz collision time of the stiffest pair at that speed [s]
-  double rayleigh_time;       ///< smallest Rayleigh time over the species [s]
-  double steps_per_collision; ///< collision_time / dt
-  double alpha;               ///< damping ratio alpha(e) of the stiffest pair
-  double restitution;         ///< e of the stiffest pair
+  double      collision_time;         ///< Hertz collision time of the stiffest pair at that speed [s]
+  double      rayleigh_time;          ///< smallest Rayleigh time over the species [s]
+  double      steps_per_collision;    ///< collision_time / dt
+  double      alpha;                  ///< damping ratio alpha(e) of the stiffest pair
+  double      restitution;            ///< e of the stiffest pair
   /// e that velocity Verlet returns at this dt for the stiffest pair, at the impact speed
   /// of the step check and at the wall speed omega R (a typical speed in the turning bed)
-  double restitution_at_impact_speed, restitution_at_wall_speed;
-  std::vector<double> grain_mass; ///< per species [kg]
-  std::vector<PairDerived> pairs; ///< every pair of species (a <= b), then every species against the wall
-  size_t stiffest = 0;            ///< index in pairs of the shortest collision
+  double                   restitution_at_impact_speed, restitution_at_wall_speed;
+  std::vector<double>      grain_mass;   ///< per species [kg]
+  std::vector<PairDerived> pairs;        ///< every pair of species (a <= b), then every species against the wall
+  size_t                   stiffest = 0; ///< index in pairs of the shortest collision
   /// index in pairs of species a with species b, or with the wall for b = -1
   size_t pair_index(int a, int b) const
   {

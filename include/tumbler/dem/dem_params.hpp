@@ -21,29 +21,29 @@ struct Species {
 
 struct DemParams {
   std::vector<Species> species;
-  Material             material;  ///< -contact_*: every species, pair and the wall unless overridden
-  MaterialOverrides    overrides; ///< -species_young, per-pair -contact_* lists, -wall_*
+  Material             material;                         ///< -contact_*: every species, pair and the wall unless overridden
+  MaterialOverrides    overrides;                        ///< -species_young, per-pair -contact_* lists, -wall_*
   RollingModel         rolling      = RollingModel::cdt; ///< -contact_rolling_type (the law itself is Hertz-Mindlin: contact_kernel.hpp)
   std::string          rolling_name = "cdt";
   /// continuous: alpha(e) of the resolved impact (dt-independent); discrete: alpha that makes
   /// this run's integrator return e for the stiffest pair at calibration_speed
-  bool                 damping_discrete  = false;
-  double               calibration_speed = 0.0; ///< [m/s]; 0 = the wall speed omega R
-  double               dt   = 5e-5;   ///< DEM step [s]
-  double               skin = 0.4e-3; ///< Verlet skin [m]
-  double               gravity[3] = {0.0, -9.81, 0.0}; ///< [m/s2]
+  bool   damping_discrete  = false;
+  double calibration_speed = 0.0;               ///< [m/s]; 0 = the wall speed omega R
+  double dt                = 5e-5;              ///< DEM step [s]
+  double skin              = 0.4e-3;            ///< Verlet skin [m]
+  double gravity[3]        = {0.0, -9.81, 0.0}; ///< [m/s2]
   /// A liquid fills the drum (set by the app for a submerged run, not an option): a grain then moves
   /// relative to the wall at most at terminal_speed, the largest lone-grain settling speed of the
   /// species in that liquid [m/s], which the step check takes when it is below free fall.
-  bool                 liquid         = false;
-  double               terminal_speed = 0.0;
+  bool   liquid         = false;
+  double terminal_speed = 0.0;
   /// Fewest DEM steps per Hertz collision (stiffest pair, largest expected impact speed).
-  double               min_steps_per_collision = 3.5;
-  PetscInt             sort_every = 10; ///< sort grains by cell every this many neighbour rebuilds (memory locality)
-  DecompositionType    decomposition      = DecompositionType::rcb; ///< -dem_decomposition
-  std::string          decomposition_name = "rcb";
-  std::string          simd = "auto"; ///< -dem_simd: instruction set of the contact kernel (contact_block_isas())
-  double               rebalance_tolerance = 1.05; ///< cut anew when max/mean work per rank exceeds this
+  double            min_steps_per_collision = 3.5;
+  PetscInt          sort_every              = 10;                     ///< sort grains by cell every this many neighbour rebuilds (memory locality)
+  DecompositionType decomposition           = DecompositionType::rcb; ///< -dem_decomposition
+  std::string       decomposition_name      = "rcb";
+  std::string       simd                    = "auto"; ///< -dem_simd: instruction set of the contact kernel (contact_block_isas())
+  double            rebalance_tolerance     = 1.05;   ///< cut anew when max/mean work per rank exceeds this
   /// Extra real per-grain fields (name, components) kept for another module (the fluid
   /// coupling's frozen fluid data): they migrate, sort and checkpoint with their grain.
   std::vector<std::pair<std::string, PetscInt>> extra_fields;

@@ -12,8 +12,8 @@
 #pragma once
 #include "tumbler/config/drum.hpp"
 #include "tumbler/config/log_phase.hpp"
-#include "tumbler/dem/contact_history.hpp"
 #include "tumbler/dem/contact_block.hpp"
+#include "tumbler/dem/contact_history.hpp"
 #include "tumbler/dem/contact_kernel.hpp"
 #include "tumbler/dem/contact_table.hpp"
 #include "tumbler/dem/decomposition.hpp"
@@ -84,17 +84,17 @@ public:
   /// (the rebuild's check that binning is safe); on failure names the grain, its position and the step.
   PetscErrorCode check_state(PetscInt64 step, double reach = 1.0) const;
 
-  DM        swarm() const { return sw_; }
-  PetscInt  local_count() const { return n_local_; }
-  PetscInt64 global_count() const;
-  const PairList &pairs() const { return pairs_; }
+  DM                swarm() const { return sw_; }
+  PetscInt          local_count() const { return n_local_; }
+  PetscInt64        global_count() const;
+  const PairList   &pairs() const { return pairs_; }
   const DemDerived &derived() const { return derived_; }
-  const DemParams &params() const { return p_; }
-  PetscInt64 rebuilds() const { return rebuilds_; }
+  const DemParams  &params() const { return p_; }
+  PetscInt64        rebuilds() const { return rebuilds_; }
   /// The ranks' boxes (restored from a checkpoint to continue exactly).
   const Decomposition &decomposition() const { return decomp_; }
   /// Ghosts held by this rank since the last rebuild, and the ranks they came from.
-  PetscInt ghost_count() const { return ghosts_.ghost_count(); }
+  PetscInt                ghost_count() const { return ghosts_.ghost_count(); }
   const std::vector<int> &ghost_neighbours() const { return ghosts_.neighbours(); }
   /// Adds the whole state (every swarm field of the local grains, history packed, the
   /// decomposition) to a checkpoint and marks the list stale, so that the run that continues and
@@ -103,13 +103,13 @@ public:
   /// Restores what write_state wrote (on the same rank count: exactly). Call instead of
   /// add() + initialize(): forces and history come from the file.
   PetscErrorCode read_state(const io::CheckpointReader &r);
-  DemLog log{};
+  DemLog         log{};
 
 private:
   /// Mono: the contact constants per species pair from the table (see check_mono_sized).
   template <class Rolling, bool Mono> void forces(SwarmView &s, double omega);
   /// The per-species-pair contact constants (PairConst) of grain pairs and of each wall.
-  void           make_pair_consts();
+  void make_pair_consts();
   /// Collective: every grain (local and ghost, every rank) has its species' radius and mass.
   PetscErrorCode check_mono_sized();
   void           compute_forces(SwarmView &s, double omega);
@@ -119,33 +119,34 @@ private:
   PetscErrorCode rebalance();
   PetscErrorCode sort_local();
   /// The checkpoint's contact history of this rank's grains (count: entries per grain, read already).
-  PetscErrorCode read_history(const io::CheckpointReader &r, std::vector<std::int32_t> &count, std::vector<std::int64_t> *partner, std::vector<double> *stretch) const;
+  PetscErrorCode read_history(const io::CheckpointReader &r, std::vector<std::int32_t> &count, std::vector<std::int64_t> *partner,
+                              std::vector<double> *stretch) const;
   std::string    scene_text() const; ///< drum and species, stored in checkpoints and compared on restart
 
-  MPI_Comm              comm_ = MPI_COMM_NULL;
-  int                   rank_ = 0, size_ = 1;
-  DemParams             p_;
-  DrumGeometry          drum_;
-  DemDerived            derived_;
-  ContactTable          table_;
+  MPI_Comm               comm_ = MPI_COMM_NULL;
+  int                    rank_ = 0, size_ = 1;
+  DemParams              p_;
+  DrumGeometry           drum_;
+  DemDerived             derived_;
+  ContactTable           table_;
   std::vector<PairConst> pair_consts_;        ///< species a, b: [a n + b]
   std::vector<PairConst> wall_consts_;        ///< wall k, species a: [k n + a]
-  ContactBlock           block_;                ///< the grain contacts being evaluated together (forces())
+  ContactBlock           block_;              ///< the grain contacts being evaluated together (forces())
   bool                   mono_sized_ = false; ///< the last rebuild found every grain of its species' size
-  DM                    sw_ = nullptr, da_ = nullptr;
-  Decomposition         decomp_;
-  double                cut_ = 0;
-  PetscInt              n_local_ = 0;
-  PairList              pairs_;
-  CellGrid              grid_;
-  GhostExchange         ghosts_;
-  bool                  force_rebuild_ = true;
-  ContactHistory        history_;                ///< the contact history across rebuilds
-  bool                  history_packed_ = false; ///< history_ is the record (packed, or read from a checkpoint), not pairs_
-  PetscInt64            rebuilds_ = 0;
-  PetscInt64            steps_    = 0; ///< steps taken by this solver (since set-up), for messages
-  double                omega_now_ = 0;
-  GrainForce           *grain_force_ = nullptr;
+  DM                     sw_ = nullptr, da_ = nullptr;
+  Decomposition          decomp_;
+  double                 cut_     = 0;
+  PetscInt               n_local_ = 0;
+  PairList               pairs_;
+  CellGrid               grid_;
+  GhostExchange          ghosts_;
+  bool                   force_rebuild_ = true;
+  ContactHistory         history_;                ///< the contact history across rebuilds
+  bool                   history_packed_ = false; ///< history_ is the record (packed, or read from a checkpoint), not pairs_
+  PetscInt64             rebuilds_       = 0;
+  PetscInt64             steps_          = 0; ///< steps taken by this solver (since set-up), for messages
+  double                 omega_now_      = 0;
+  GrainForce            *grain_force_    = nullptr;
 };
 
 } // namespace tumbler::dem

@@ -46,9 +46,9 @@ inline double effective_shear(double ea, double nua, double eb, double nub)
 
 /// Values that differ by species, pair or wall (empty / unset: the base Material).
 struct MaterialOverrides {
-  std::vector<double>   young, poisson;                           ///< one per species
-  std::vector<double>   restitution, friction, rolling;           ///< one per pair of species, order 00, 01, .., 11, ..
-  std::optional<double> wall_young, wall_poisson;                 ///< the drum's material (unset: the grain's own)
+  std::vector<double>   young, poisson;                                ///< one per species
+  std::vector<double>   restitution, friction, rolling;                ///< one per pair of species, order 00, 01, .., 11, ..
+  std::optional<double> wall_young, wall_poisson;                      ///< the drum's material (unset: the grain's own)
   std::vector<double>   wall_restitution, wall_friction, wall_rolling; ///< one per species (empty: that species' pair with itself)
 };
 

@@ -18,7 +18,7 @@ struct PairList {
   /// clears the stretch of a pair that came apart without reading the others' (a byte per
   /// pair stays in cache where the stretches, 24 B, would be streamed from memory each step)
   std::vector<unsigned char> held;
-  std::size_t         size() const { return a.size(); }
+  std::size_t                size() const { return a.size(); }
   /// No pair carries a stretch (the pairs were listed anew).
   void clear_history()
   {
@@ -31,11 +31,11 @@ struct PairList {
 class CellGrid {
 public:
   /// Bins points x[0..n) into cubic cells of side >= h covering their bounding box.
-  void bin(const double *x, int n, double h);
-  int  ncell[3] = {0, 0, 0};
-  double lo[3]{}, inv_h = 0;
-  std::vector<int> start, items; ///< items of cell c: items[start[c] .. start[c+1])
-  int cell_of(const double *p) const;
+  void                bin(const double *x, int n, double h);
+  int                 ncell[3] = {0, 0, 0};
+  double              lo[3]{}, inv_h = 0;
+  std::vector<int>    start, items; ///< items of cell c: items[start[c] .. start[c+1])
+  int                 cell_of(const double *p) const;
   std::vector<double> ordered; ///< x, y, z, radius of items[p] at 4 p (build_pairs' scratch)
 
 private:

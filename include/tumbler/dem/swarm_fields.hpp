@@ -12,17 +12,17 @@
 namespace tumbler::dem {
 
 namespace field {
-inline constexpr const char *id              = "id";              ///< int64, 1
-inline constexpr const char *species         = "species";         ///< int, 1
-inline constexpr const char *radius          = "radius";          ///< real, 1 [m]
-inline constexpr const char *mass            = "mass";            ///< real, 1 [kg]
-inline constexpr const char *velocity        = "velocity";        ///< real, 3 [m/s]
-inline constexpr const char *omega           = "omega";           ///< real, 3 [rad/s]
-inline constexpr const char *force           = "force";           ///< real, 3 [N]
-inline constexpr const char *torque          = "torque";          ///< real, 3 [N m]
-inline constexpr const char *x_ref           = "x_ref";           ///< real, 3: position at the last rebuild [m]
-inline constexpr const char *wall_history    = "wall_history";    ///< real, 9: tangential stretch against cylinder, cap z=0, cap z=W [m]
-inline constexpr const char *history_ticket  = "history_ticket";  ///< int64, 1: finds the grain's contact history after a migration (contact_history.hpp)
+inline constexpr const char *id             = "id";             ///< int64, 1
+inline constexpr const char *species        = "species";        ///< int, 1
+inline constexpr const char *radius         = "radius";         ///< real, 1 [m]
+inline constexpr const char *mass           = "mass";           ///< real, 1 [kg]
+inline constexpr const char *velocity       = "velocity";       ///< real, 3 [m/s]
+inline constexpr const char *omega          = "omega";          ///< real, 3 [rad/s]
+inline constexpr const char *force          = "force";          ///< real, 3 [N]
+inline constexpr const char *torque         = "torque";         ///< real, 3 [N m]
+inline constexpr const char *x_ref          = "x_ref";          ///< real, 3: position at the last rebuild [m]
+inline constexpr const char *wall_history   = "wall_history";   ///< real, 9: tangential stretch against cylinder, cap z=0, cap z=W [m]
+inline constexpr const char *history_ticket = "history_ticket"; ///< int64, 1: finds the grain's contact history after a migration (contact_history.hpp)
 } // namespace field
 
 /// Raw pointers to every field, fetched once per step (DMSwarm fields are contiguous arrays).

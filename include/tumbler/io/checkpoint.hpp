@@ -140,8 +140,8 @@ public:
   PetscErrorCode read_attribute(const std::string &name, std::string *v) const;
 
 private:
-  PetscErrorCode                    open_unguarded(MPI_Comm comm, const std::string &path);
-  PetscErrorCode                    array_shape_unguarded(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
+  PetscErrorCode open_unguarded(MPI_Comm comm, const std::string &path);
+  PetscErrorCode array_shape_unguarded(const std::string &name, PetscInt *global_rows, PetscInt *components) const;
   /// rows < 0: the rows this rank wrote (same layout) or its even share; else that many, after those of the ranks before
   template <class T> PetscErrorCode read_typed(const std::string &name, std::vector<T> *local, PetscInt *components, std::int64_t rows = -1) const;
 

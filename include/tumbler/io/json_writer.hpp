@@ -67,8 +67,7 @@ private:
   void        newline(std::size_t depth);
   void        fail(const std::string &why)
   {
-    if (error_.empty())
-      error_ = why;
+    if (error_.empty()) error_ = why;
   }
 
   int                indent_;
