@@ -283,6 +283,13 @@ try:
                 if k == 3:
                     c[i_n] = str(int(float(c[i_n])) + 1)
                 f.write(",".join(c) + "\n")
+        # two packings of the paper's pairs: steel-glass 0.27 and 0.28 (segregated by 0.015, beyond their 0.01),
+        # POM-glass 0.33 and 0.36 (mixed by 0.025, within their 0.03)
+        for t, (mg, ms) in (("pairs_a", (0.33, 0.27)), ("pairs_b", (0.36, 0.28))):
+            with open(os.path.join(rep, t + ".csv"), "w") as f:
+                f.write("index,label,status,rho_h,rho_l,rho_f,mu_f,rpm,D,Re_g,M_visible,M_visible_std,M_3d,N,grains\n")
+                f.write(f"0,water_pom_glass,steady,2363,1382,1000,0.001,5,3.568,78.54,{mg},0.01,0.3,0,28548\n")
+                f.write(f"1,water_steel_glass,steady,7803,2363,1000,0.001,5,4.991,78.54,{ms},0.01,0.25,0,28548\n")
         # without the paper's claims beside the tables the report refuses, naming the file
         r = subprocess.run([py, driver, "report", rep, "--exe", exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         check(r.returncode != 0 and "paper_claims.json is missing" in r.stdout and not os.path.isfile(os.path.join(rep, "REPORT.md")),
@@ -297,6 +304,11 @@ try:
               "the reproducibility table compares fixture_omega with its replicate (M 0.01 apart, one N other) and no other table")
         check("| 5 | 78.5 | 8 | -0.295 +- 0.0" in text and "| 30 | 471.2 | 8 | -0.501 +- 0.0" in text,
               "the report's section 4 lists b and c per rotation rate with their standard errors")
+        check("- water_steel_glass (D = 4.99, 28548 grains, 5 rpm) from 2 packings (pairs_a, pairs_b): M = 0.270, 0.280; mean 0.275, "
+              "segregated (the paper: segregated, agrees); 0.015 inside its band against 0.010 between the packings: the verdict holds" in text
+              and "- water_pom_glass (D = 3.57, 28548 grains, 5 rpm) from 2 packings (pairs_a, pairs_b): M = 0.330, 0.360; mean 0.345, mixed "
+              "(the paper: mixed, agrees); 0.025 inside its band against 0.030 between the packings: the spread is as large as the margin" in text,
+              "the report reads a pair from two packings against its margin: firm for steel-glass, not for POM-glass")
         sec = text.split("## Beyond the paper: fixture_viscosity")[-1] if "## Beyond the paper: fixture_viscosity" in text else ""
         want = ["| point | D | M_visible | N | St | gammadot [1/s] |", "| water_pom_steel_fluid_viscosity=0.001 | 17.81 | 0.200 | 2 | 110 | 6 |",
                 "| water_pom_glass_fluid_viscosity=0.1 | 3.57 | 0.800 | 0 | n/a | n/a |",

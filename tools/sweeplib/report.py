@@ -126,6 +126,37 @@ def _replicate_lines(name, rows, folder):
     return out
 
 
+def _verdict(m, mixed, segregated):
+    return "mixed" if m >= mixed else ("segregated" if m <= segregated else "central core")
+
+
+def _packing_lines(data, verdicts, mixed, segregated):
+    """A water pair run from more than one packing (the same label, grain count, rpm and D in several
+    tables): the verdict on the packings' mean M, with its margin inside the verdict's band (the
+    distance to the band's nearer edge) against the spread between the packings."""
+    out = []
+    for label, want in verdicts.items():
+        groups = {}
+        for name, rows in data.items():
+            r = _find(rows, label)
+            if r is None or not math.isfinite(r["M_visible"]):
+                continue
+            key = (int(float(r.get("grains") or 0)), round(r["rpm"], 6), round(r["D"], 3))
+            groups.setdefault(key, []).append((name, r["M_visible"]))
+        for (grains, rpm, D), runs in sorted(groups.items()):
+            if len(runs) < 2:
+                continue
+            ms = [m for _, m in runs]
+            mean, spread = sum(ms) / len(ms), max(ms) - min(ms)
+            got = _verdict(mean, mixed, segregated)
+            margin = mean - mixed if got == "mixed" else (segregated - mean if got == "segregated" else min(mean - segregated, mixed - mean))
+            out.append(f"- {label} (D = {D:.2f}, {grains} grains, {rpm:g} rpm) from {len(runs)} packings ({', '.join(n for n, _ in runs)}): M = "
+                       + ", ".join(_fmt(m) for m in ms) + f"; mean {_fmt(mean)}, {got} (the paper: {want}, "
+                       + ("agrees" if got == want else "differs") + f"); {_fmt(margin)} inside its band against {_fmt(spread)} between the packings: "
+                       + ("the verdict holds beyond the packings' spread" if margin > spread else "the spread is as large as the margin, the verdict is not firm"))
+    return out
+
+
 def build(out_dir, analyze=None, shown=None):
     # a table is DIR/NAME.csv, or DIR/NAME/NAME.csv (a sweep's folder, with its figures and sections)
     tables = sorted(glob.glob(os.path.join(out_dir, "*.csv")) + [t for t in glob.glob(os.path.join(out_dir, "*", "*.csv"))
@@ -187,7 +218,7 @@ def build(out_dir, analyze=None, shown=None):
               "lacey_visible_segregated, over the window): the floor of M at this scale; M* = (M - M_seg) / (1 - M_seg).", "",
               "| point | D | M_visible | M_seg | M* | M_3d | verdict on M |", "|---|---|---|---|---|---|---|"]
         for r in sorted(rows, key=lambda r: r["D"]):
-            v = "mixed" if r["M_visible"] >= MIXED else ("segregated" if r["M_visible"] <= SEGREGATED else "central core")
+            v = _verdict(r["M_visible"], MIXED, SEGREGATED)
             f = r.get("M_visible_segregated", float("nan"))
             star = (r["M_visible"] - f) / (1 - f) if f == f and f < 1 else float("nan")
             L.append(f"| {r['label']} | {r['D']:.2f} | {_fmt(r['M_visible'])} +- {_fmt(r['M_visible_std'], '%.3f')} | {_fmt(f)} | {_fmt(star)} | "
@@ -201,9 +232,10 @@ def build(out_dir, analyze=None, shown=None):
             if r is None:
                 L.append(f"- {name}: {label} not run yet")
                 continue
-            got = "mixed" if r["M_visible"] >= MIXED else ("segregated" if r["M_visible"] <= SEGREGATED else "central core")
+            got = _verdict(r["M_visible"], MIXED, SEGREGATED)
             L.append(f"- {name}: {label} (D = {r['D']:.2f}): M = {_fmt(r['M_visible'])}, {got}; the paper: {want} -> "
                      f"{'agrees' if got == want else 'differs'}")
+    L += _packing_lines(data, paper["pair_verdicts"], MIXED, SEGREGATED)
     L.append(f"- The dry steel-POM central core ({SEGREGATED:g} < M < {MIXED:g}): the dry reference sweep (paper_dry_5rpm), when its table is here.")
 
     L += ["", "## 3. Vortices: N = 1 at low D and omega, 2 and 3 at high (Fig. 4a)", ""]
