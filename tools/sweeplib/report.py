@@ -131,14 +131,16 @@ def _verdict(m, mixed, segregated):
 
 
 def _packing_lines(data, verdicts, mixed, segregated):
-    """A water pair run from more than one packing (the same label, grain count, rpm and D in several
-    tables): the verdict on the packings' mean M, with its margin inside the verdict's band (the
-    distance to the band's nearer edge) against the spread between the packings."""
+    """A water pair run from more than one packing (a point of exactly the pair's label, with the same
+    grain count, rpm and D, in several tables: the campaign's sweeps that differ by -seed; a sweep
+    that varies another parameter labels its points label_parameter=value and is not counted): the
+    verdict on the packings' mean M, with its margin inside the verdict's band (the distance to the
+    band's nearer edge) against the spread between the packings."""
     out = []
     for label, want in verdicts.items():
         groups = {}
         for name, rows in data.items():
-            r = _find(rows, label)
+            r = next((x for x in rows if x["label"] == label), None)
             if r is None or not math.isfinite(r["M_visible"]):
                 continue
             key = (int(float(r.get("grains") or 0)), round(r["rpm"], 6), round(r["D"], 3))
