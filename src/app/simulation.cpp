@@ -162,6 +162,10 @@ PetscErrorCode Simulation::cfd_step()
 {
   PetscFunctionBeginUser;
   const double t0 = now(), t = time_of(step_);
+  // the continuity residual is read by the time series only: computed on the CFD steps whose
+  // sub-steps end on a monitor row (a row at step m reads the CFD step that began at or before m - 1)
+  const PetscInt64 last = std::min<PetscInt64>(step_ + n_sub_, n_total_);
+  fluid_.set_residual_wanted(last / monitor_every_ > step_ / monitor_every_ || last == n_total_);
   PetscCall(coupling_.deposit());
   PetscCall(fluid_.step(t, omega_at(t + fp_.dt)));
   PetscCall(coupling_.interpolate());

@@ -223,21 +223,22 @@ PetscErrorCode FluidSolver::project(double t, double omega)
   }
   PetscCall(VecAXPY(Pdyn_, 1.0, phi_));
   PetscCall(update_pressure_total());
-  // divergence after projection, with the d(eps)/dt term: zero up to the KSP tolerance
-  PetscCall(divergence(U_, div_, t + dt, omega));
-  if (p_.deps_dt) {
-    PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
-    PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
+  if (residual_wanted_) { // divergence after projection, with the d(eps)/dt term: zero up to the KSP tolerance
+    PetscCall(divergence(U_, div_, t + dt, omega));
+    if (p_.deps_dt) {
+      PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
+      PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
+    }
+    if (Dtransfer_) { // the residual of the equation solved: each liquid cell with the band's defect handed to it
+      PetscCall(MatMult(Dtransfer_, div_, defect_));
+      PetscCall(VecCopy(defect_, div_));
+    }
+    PetscReal nmax, n2;
+    PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));
+    PetscCall(VecNorm(div_, NORM_2, &n2));
+    stats_.div_max = nmax;
+    stats_.div_l2  = n2 * std::sqrt(V / (2.0 * drum_.radius * 2.0 * drum_.radius * drum_.length));
   }
-  if (Dtransfer_) { // the residual of the equation solved: each liquid cell with the band's defect handed to it
-    PetscCall(MatMult(Dtransfer_, div_, defect_));
-    PetscCall(VecCopy(defect_, div_));
-  }
-  PetscReal nmax, n2;
-  PetscCall(VecNorm(div_, NORM_INFINITY, &nmax));
-  PetscCall(VecNorm(div_, NORM_2, &n2));
-  stats_.div_max = nmax;
-  stats_.div_l2  = n2 * std::sqrt(V / (2.0 * drum_.radius * 2.0 * drum_.radius * drum_.length));
   PetscCall(VecCopy(eps_, eps_old_));
   stepped_ = true;
   PetscCall(PetscLogEventEnd(event_project, 0, 0, 0, 0));

@@ -69,7 +69,7 @@ using VelocityFn = std::function<void(double t, double omega, const double x[3],
 /// Diagnostics of the last step.
 struct StepStats {
   PetscInt pressure_its = 0, momentum_its = 0;
-  double   div_max = 0;   ///< max over cells of |div(eps u) + d(eps)/dt| after projection [1/s]
+  double   div_max = 0;   ///< max over cells of |div(eps u) + d(eps)/dt| after projection [1/s] (on the steps that compute it: set_residual_wanted)
   double   div_l2  = 0;   ///< volume-weighted L2 norm of the same [1/s]
   double   div_star_max = 0; ///< the same for the predicted velocity u*, before projection [1/s]
   double   cfl     = 0;   ///< max |u_c| dt / h_c after the step
@@ -102,6 +102,11 @@ public:
   PetscErrorCode set_velocity(VelocityFn fn, double t, double omega);
   /// One CFD step from t to t + dt; omega [rad/s] is the wall angular speed at t + dt.
   PetscErrorCode step(double t, double omega);
+  /// Whether the steps compute the continuity residual after the projection (stats' div_max and
+  /// div_l2): a statistic that nothing in the step uses, so a caller that reads it only now and then
+  /// (the time series' rows) asks for it on those steps; the other steps leave the last values. On
+  /// by default.
+  void set_residual_wanted(bool on) { residual_wanted_ = on; }
 
   DM  dm() const { return da_s_; }         ///< cell-centred scalar DMDA (eps, beta, p)
   DM  dm_vector() const { return da_v_; }  ///< same cells, 3 components (f, cell velocity, grad p)
@@ -266,7 +271,7 @@ private:
   Vec          defect_ = nullptr;    ///< work vector of the same layout as coupled_
   KSP         kspm_ = nullptr, kspp_ = nullptr;
   PetscInt    pressure_solves_ = 0; ///< since the solvers were built (the preconditioner lag counts from here)
-  bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false;
+  bool        stepped_ = false, momentum_dirty_ = true, pressure_dirty_ = true, eps_changed_ = false, residual_wanted_ = true;
   std::vector<unsigned char> type_;
   std::vector<unsigned char> holds_; ///< per section cell i + nx j: holds_grains()
   std::vector<unsigned char> penalised_; ///< per component and section cell (c nx ny + i + nx j): penalised_at(), once (it is read per face in every assembly and gradient)
