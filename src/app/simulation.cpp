@@ -291,6 +291,8 @@ PetscErrorCode Simulation::write_summary()
   PetscInt64 ghosts_total = (PetscInt64)dem_.ghost_count();
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, split_max, 4, MPIU_INT64, MPI_MAX, comm_));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ghosts_total, 1, MPIU_INT64, MPI_SUM, comm_));
+  double rtol[2] = {0, 0}; // the solves' tolerances change the answer (a little): kept with the inputs
+  if (coupled_) PetscCall(fluid_.solver_tolerances(&rtol[0], &rtol[1]));
   if (rank_ == 0) {
     io::JsonWriter j;
     const auto    &d = dem_.derived();
@@ -339,6 +341,7 @@ PetscErrorCode Simulation::write_summary()
           .field("coupling_added_mass_coefficient", cp_.added_mass_coefficient)
           .field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");
       j.field("fluid_pressure_pc_lag", (std::int64_t)fp_.pressure_pc_lag);
+      j.field("momentum_ksp_rtol", rtol[0]).field("pressure_ksp_rtol", rtol[1]);
     }
     j.end_object();
     j.key("derived").begin_object();

@@ -210,6 +210,16 @@ PetscErrorCode FluidSolver::new_solvers(KSP *m, KSP *p) const
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode FluidSolver::solver_tolerances(double *momentum_rtol, double *pressure_rtol) const
+{
+  PetscFunctionBeginUser;
+  PetscReal rm = 0, rp = 0;
+  PetscCall(KSPGetTolerances(kspm_, &rm, nullptr, nullptr, nullptr));
+  PetscCall(KSPGetTolerances(kspp_, &rp, nullptr, nullptr, nullptr));
+  *momentum_rtol = rm, *pressure_rtol = rp;
+  PetscFunctionReturn(0);
+}
+
 // The two KSPs; the operators are (re)assembled and handed to them.
 PetscErrorCode FluidSolver::create_solvers()
 {

@@ -148,6 +148,9 @@ public:
   PetscErrorCode viscous_stress_divergence(Vec *out);
 
   const StepStats &stats() const { return stats_; }
+  /// The relative tolerances the momentum and pressure solves run with (after their options: the
+  /// run's record, summary.json, keeps them with the other inputs that change the answer).
+  PetscErrorCode solver_tolerances(double *momentum_rtol, double *pressure_rtol) const;
 
   /// What a restart needs to continue exactly: the staggered velocity, the dynamic pressure
   /// p - rho g.(x - x_c) the projection increments, the fluid fraction of the last step (the
