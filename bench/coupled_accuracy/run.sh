@@ -5,8 +5,9 @@
 # Froude number), 1 s of settling then 4 revolutions, one setting changed at a time from the case's
 # defaults (cell 4 mm = 2 d, CFD step 1 ms, no smoothing, trilinear void fraction and interpolation):
 #   cells 2.5, 3, 4 d; CFD steps 0.5 and 2 ms; smoothing lengths 1 and 2 d; the divided void-fraction
-#   kernel; cell interpolation; and the defaults again from another packing (-seed 2: the run-to-run
-#   spread every difference is read against).
+#   kernel; cell interpolation; the pressure solve's relative tolerance 1e-8 and 1e-6 (the default
+#   1e-10); and the defaults again from another packing (-seed 2: the run-to-run spread every
+#   difference is read against).
 # Measured over the last 2 revolutions (the steady window of the study's driver): M_visible and M_3d
 # (time series), z_hh, z_ll, z_hl (time series), the bed's dynamic angle of repose (the inclination of
 # the major axis of the grains' section, from the particle snapshots) and the heavy core's centre (the
@@ -44,4 +45,6 @@ one smooth_1d -voidfrac_smooth_length 0.002
 one smooth_2d -voidfrac_smooth_length 0.004
 one voidfrac_divided -voidfrac_type divided
 one interp_cell -coupling_interpolation cell
+one ptol_1e-8 -pressure_ksp_rtol 1e-8
+one ptol_1e-6 -pressure_ksp_rtol 1e-6
 "$py" "$here/analyse.py" "$runs" "$here"
