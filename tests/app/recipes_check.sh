@@ -4,7 +4,7 @@
 # (block Jacobi reads -pressure_sub_* only when it is set up) or whose solve fails is a broken promise.
 # The demo submerged drum (cases/demo_submerged_drum.opts) settles 0.02 s and turns 0.02 s with each
 # recipe; checked: the run ends, the pressure solve iterated at every row after the first, and the
-# continuity residual is within 1e-6 of omega R / h (the recipes solve to -pressure_ksp_rtol 1e-10).
+# continuity residual is within 1e-6 of omega R / h (the demo case solves to the built-in -pressure_ksp_rtol 1e-10; a recipe sets the solver and preconditioner, not the tolerance).
 # Args: tumbler-executable source-dir python3 [mpiexec flags...]
 set -euo pipefail
 source "$(dirname "$0")/../support/checks.sh"

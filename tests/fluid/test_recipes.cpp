@@ -63,7 +63,7 @@ TEST_CASE("each pressure recipe in options/ projects to its tolerance", "[verifi
     PetscPrintf(PETSC_COMM_WORLD, "%s: divergence after/before projection %.2e\n", f.substr(dir.size() + 1).c_str(), ratio);
     INFO(f);
     CHECK(err == 0);
-    CHECK(ratio < 1e-7); // all recipes use rtol 1e-10
+    CHECK(ratio < 1e-7); // the built-in rtol 1e-10 (a recipe sets solver and preconditioner, not the tolerance)
   }
 }
 
