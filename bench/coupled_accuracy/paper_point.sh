@@ -44,16 +44,9 @@ PY
   bed=$runs/bed.csv
 fi
 t_end=$("$py" -c "print($revs * 60 / 5.0)")
-one() { # name options...
-  local n=$1
-  shift
-  [ -f "$runs/$n/summary.json" ] && return 0
-  rm -rf "$runs/$n"
-  echo "$(date +%T) $n: $*"
-  mpiexec --allow-run-as-root -n 2 "$exe" -options_file "$root/cases/paper_water_pom_steel.opts" -species_density 7803,2363 -fluid_density 1000 \
-    -particles_init "$bed" -settle_time 0 -t_end "$t_end" -monitor_interval 0.1 -output_snapshot_interval 1.0 -checkpoint_interval 0 \
-    -progress_interval 1e9 -output_dir "$runs/$n" "$@" > "$runs/$n.log" 2>&1 || { echo "  $n failed: $(tail -1 "$runs/$n.log")"; return 0; }
-}
+launch=(mpiexec --allow-run-as-root -n 2 "$exe" -options_file "$root/cases/paper_water_pom_steel.opts" -species_density 7803,2363 -fluid_density 1000
+        -particles_init "$bed" -settle_time 0 -t_end "$t_end" -monitor_interval 0.1 -output_snapshot_interval 1.0 -checkpoint_interval 0 -progress_interval 1e9)
+source "$here/runs_lib.sh"
 one default
 one repeat -dem_decomposition slab
 one cell_2.5d -fluid_cell 0.005

@@ -25,15 +25,8 @@ mkdir -p "$runs"
 export LD_LIBRARY_PATH=$(dirname "$exe")${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 revs=4
 t_end=$("$py" -c "print($revs * 60 / 7.906)")
-one() { # name options...
-  local n=$1
-  shift
-  [ -f "$runs/$n/summary.json" ] && return 0
-  rm -rf "$runs/$n"
-  echo "$(date +%T) $n: $*"
-  "$exe" -options_file "$root/cases/reduced_study_base.opts" -t_end "$t_end" -output_snapshot_interval 0.5 -checkpoint_interval 0 \
-    -progress_interval 1e9 -output_dir "$runs/$n" "$@" > "$runs/$n.log" 2>&1 || { echo "  $n failed: $(tail -1 "$runs/$n.log")"; return 0; }
-}
+launch=("$exe" -options_file "$root/cases/reduced_study_base.opts" -t_end "$t_end" -output_snapshot_interval 0.5 -checkpoint_interval 0 -progress_interval 1e9)
+source "$here/runs_lib.sh"
 one default
 one seed2 -seed 2
 one cell_2.5d -fluid_cell 0.005
