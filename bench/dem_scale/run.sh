@@ -66,9 +66,12 @@ print(kn, kt, gn, 0.5 * gn)
 PY
 )
 declare -A STEPS=([1]=2000 [4]=800 [16]=300 [64]=150) WARM=([1]=200 [4]=200 [16]=100 [64]=50)
+steps_of() { # K -> timed steps and warm-up steps of that bed (both codes run the same)
+  "$py" -c "print(max(50, int(${STEPS[$1]:-150} * $scale)), max(20, int(${WARM[$1]:-50} * $scale)))"
+}
 tumbler_run() { # K ranks pairing csv -> rate:peak
   local k=$1 n=$2 pairing=$3 csv=$4 ns nw extra=()
-  ns=$("$py" -c "print(max(50, int(${STEPS[$k]:-150} * $scale)))") nw=$("$py" -c "print(max(20, int(${WARM[$k]:-50} * $scale)))")
+  read -r ns nw < <(steps_of "$k")
   [ "$pairing" = classic ] && extra=(-contact_rolling_type none)
   local d=$out/t_${k}_${n}_$pairing n_grains=$((n0 * k))
   rm -rf "$d"
@@ -80,7 +83,7 @@ tumbler_run() { # K ranks pairing csv -> rate:peak
 }
 lammps_run() { # K ranks pairing data -> rate:peak
   local k=$1 n=$2 pairing=$3 data=$4 ns nw
-  ns=$("$py" -c "print(max(50, int(${STEPS[$k]:-150} * $scale)))") nw=$("$py" -c "print(max(20, int(${WARM[$k]:-50} * $scale)))")
+  read -r ns nw < <(steps_of "$k")
   local log=$out/l_${k}_${n}_$pairing.log
   peak $MPI -n "$n" lmp -in "$here/drum.in" -var data "$data" -var Lz "$("$py" -c "print(0.03 * $k)")" -var style "$pairing" \
        -var kn "$kn" -var kt "$kt" -var gn "$gn" -var gt "$gt" -var nwarm "$nw" -var nbench "$ns" -log "$log" -screen none
