@@ -141,8 +141,10 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(DMCreateLocalVector(da_v_, &Uloc_));
   PetscCall(VecDuplicate(U_, &fface_));
   PetscCall(VecDuplicate(U_, &bface_));
+  PetscCall(VecDuplicate(U_, &bcorr_));
   PetscCall(VecDuplicate(U_, &beta3_));
   PetscCall(DMCreateLocalVector(da_v_, &bfaceloc_));
+  PetscCall(DMCreateLocalVector(da_v_, &bcorrloc_));
   PetscCall(DMCreateGlobalVector(da_s_, &P_));
   PetscCall(PetscObjectSetName((PetscObject)P_, "p"));
   for (Vec *v : {&Pdyn_, &phi_, &bp_, &div_, &eps_, &eps_old_, &beta_}) PetscCall(VecDuplicate(P_, v));
@@ -155,6 +157,7 @@ PetscErrorCode FluidSolver::setup(MPI_Comm comm, const DrumGeometry &drum, const
   PetscCall(VecSet(f_, 0.0));
   PetscCall(VecSet(fface_, 0.0));
   PetscCall(VecSet(bface_, 0.0));
+  PetscCall(VecSet(bcorr_, 0.0));
   PetscCall(VecSet(U_, 0.0));
   PetscCall(VecSet(Pdyn_, 0.0));
 
@@ -396,10 +399,18 @@ bool FluidSolver::fluid_row(int c, PetscInt i, PetscInt j, PetscInt k) const
 // rows live on the faces. Each cell's share goes to its own two faces of each component, half each,
 // but only to faces that are fluid rows: a wall row (solid, forcing) or a box wall carries no momentum
 // equation, and what landed there was dropped (up to a few per cent of the grains' drag next to the
-// wall). A cell with one fluid face of a component gives that face all of it; a cell with none gives
-// it to the nearest cell of its section plane that has one (breadth first). Every column of the map
-// sums to one, so the liquid receives the cell totals exactly (tests/coupling/test_momentum.cpp); the
-// same map carries beta, so that the implicit drag a face feels goes with the force it receives.
+// wall). A cell with one fluid face of a component gives that face all of it; a cell with none (the
+// wall band: its grains read the liquid next to it) gives it to the nearest cell of its section plane
+// that has one (breadth first). Every column of source_map_ sums to one, so the liquid receives the
+// cell totals exactly (tests/coupling/test_momentum.cpp); the same map carries beta into the momentum
+// rows, so that the implicit drag a face feels goes with the force it receives.
+// The pressure correction's drag weight (own_map_) counts only a face's own cells: the liquid the
+// correction moves across a face flows through the grains of the two cells it joins, not through the
+// band's. Weighted with the band's beta too, a face next to the wall resisted the correction with the
+// drag of up to three cells while the band's d(eps)/dt, handed to the same cell
+// (build_defect_transfer), had to leave through it: the pressure that pushed it out grew with both,
+// pushed the grains, whose motion changed eps, and that loop grew one cell in from the wall of the
+// paper-scale POM-steel drum (bench/coupled_stability/pom_steel_blowup).
 PetscErrorCode FluidSolver::build_source_map()
 {
   PetscFunctionBeginUser;
@@ -414,10 +425,8 @@ PetscErrorCode FluidSolver::build_source_map()
     });
   PetscInt nloc;
   PetscCall(VecGetLocalSize(U_, &nloc));
-  PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, &source_map_));
-  PetscCall(MatSetOption(source_map_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
-  std::vector<PetscInt>    rows, cols;
-  std::vector<PetscScalar> vals;
+  std::vector<PetscInt>    rows[2], cols[2]; // [0] every cell's share, [1] the shares on a cell's own faces
+  std::vector<PetscScalar> vals[2];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
       for (PetscInt i = xs_; i < xs_ + xm_; ++i)
@@ -429,16 +438,23 @@ PetscErrorCode FluidSolver::build_source_map()
           L[c] -= 1;
           const bool up = fluid_row(c, D[0], D[1], D[2]), down = fluid_row(c, L[0], L[1], L[2]);
           const double w = up && down ? 0.5 : 1.0;
-          if (up) rows.push_back(3 * dq + c), cols.push_back(3 * q + c), vals.push_back(w);
-          if (down) rows.push_back(3 * (PetscInt)cell_index(L[0], L[1], L[2]) + c), cols.push_back(3 * q + c), vals.push_back(w);
+          for (int m = 0; m < (dq == q ? 2 : 1); ++m) {
+            if (up) rows[m].push_back(3 * dq + c), cols[m].push_back(3 * q + c), vals[m].push_back(w);
+            if (down) rows[m].push_back(3 * (PetscInt)cell_index(L[0], L[1], L[2]) + c), cols[m].push_back(3 * q + c), vals[m].push_back(w);
+          }
         }
   AO ao;
   PetscCall(DMDAGetAO(da_v_, &ao));
-  PetscCall(AOApplicationToPetsc(ao, (PetscInt)rows.size(), rows.data()));
-  PetscCall(AOApplicationToPetsc(ao, (PetscInt)cols.size(), cols.data()));
-  for (size_t e = 0; e < rows.size(); ++e) PetscCall(MatSetValue(source_map_, rows[e], cols[e], vals[e], ADD_VALUES));
-  PetscCall(MatAssemblyBegin(source_map_, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(source_map_, MAT_FINAL_ASSEMBLY));
+  for (int m = 0; m < 2; ++m) {
+    Mat *A = m == 0 ? &source_map_ : &own_map_;
+    PetscCall(MatCreateAIJ(comm_, nloc, nloc, PETSC_DETERMINE, PETSC_DETERMINE, 4, nullptr, 4, nullptr, A));
+    PetscCall(MatSetOption(*A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+    PetscCall(AOApplicationToPetsc(ao, (PetscInt)rows[m].size(), rows[m].data()));
+    PetscCall(AOApplicationToPetsc(ao, (PetscInt)cols[m].size(), cols[m].data()));
+    for (size_t e = 0; e < rows[m].size(); ++e) PetscCall(MatSetValue(*A, rows[m][e], cols[m][e], vals[m][e], ADD_VALUES));
+    PetscCall(MatAssemblyBegin(*A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(*A, MAT_FINAL_ASSEMBLY));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -572,6 +588,7 @@ PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
   PetscCall(MatMult(source_map_, f_, fface_)); // onto the fluid rows (build_source_map)
   for (PetscInt c = 0; c < 3; ++c) PetscCall(VecStrideScatter(beta_, c, beta3_, INSERT_VALUES));
   PetscCall(MatMult(source_map_, beta3_, bface_));
+  PetscCall(MatMult(own_map_, beta3_, bcorr_)); // the pressure correction's weight: the face's own cells
   PetscCall(refresh_coefficients());
   momentum_dirty_ = pressure_dirty_ = true; // the drag also weights the pressure correction
   PetscFunctionReturn(0);
@@ -611,6 +628,7 @@ PetscErrorCode FluidSolver::refresh_coefficients()
   PetscFunctionBeginUser;
   PetscCall(scalar_to_local(da_s_, eps_, epsloc_));
   PetscCall(DMGlobalToLocal(da_v_, bface_, INSERT_VALUES, bfaceloc_));
+  PetscCall(DMGlobalToLocal(da_v_, bcorr_, INSERT_VALUES, bcorrloc_));
   PetscFunctionReturn(0);
 }
 
@@ -620,10 +638,11 @@ PetscErrorCode FluidSolver::refresh_coefficients()
 PetscErrorCode FluidSolver::destroy()
 {
   PetscFunctionBeginUser;
-  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &beta3_, &bface_, &bfaceloc_, &f_, &fface_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
+  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &beta3_, &bface_, &bfaceloc_, &bcorr_, &bcorrloc_, &f_, &fface_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
   PetscCall(MatDestroy(&Am_));
   PetscCall(MatDestroy(&Ap_));
   PetscCall(MatDestroy(&source_map_));
+  PetscCall(MatDestroy(&own_map_));
   PetscCall(MatNullSpaceDestroy(&nullsp_));
   PetscCall(VecDestroy(&coupled_));
   PetscCall(VecDestroy(&defect_));

@@ -15,7 +15,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
   PetscFunctionBeginUser;
   const PetscScalar ***eps, ****bface;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &bface));
+  PetscCall(DMDAVecGetArrayDOFRead(da_v_, bcorrloc_, &bface));
   PetscCall(pslots_.begin(Ap_)); // after the first assembly: in place (MatrixSlots)
   const double V = h_[0] * h_[1] * h_[2];
   for (PetscInt k = zs_; k < zs_ + zm_; ++k)
@@ -45,7 +45,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
         PetscCall(pslots_.set(Ap_, row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
-  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &bface));
+  PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bcorrloc_, &bface));
   PetscCall(pslots_.end(Ap_));
   PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
   pressure_dirty_ = false;
@@ -169,7 +169,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
     const PetscScalar ***ph, ****us, ***ep, ****be;
     PetscScalar ****u;
     PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &ep));
-    PetscCall(DMDAVecGetArrayDOFRead(da_v_, bfaceloc_, &be));
+    PetscCall(DMDAVecGetArrayDOFRead(da_v_, bcorrloc_, &be));
     PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecGetArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecGetArrayDOF(da_v_, U_, &u));
@@ -196,7 +196,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
             }
           }
     PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &ep));
-    PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bfaceloc_, &be));
+    PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bcorrloc_, &be));
     PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
     PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, Ustar_, &us));
     PetscCall(DMDAVecRestoreArrayDOF(da_v_, U_, &u));

@@ -43,6 +43,9 @@ set_tests_properties(app_coupled_spurious_flow PROPERTIES LABELS "regression" TI
 # submerged runs: a lone settling grain leaves the liquid quiet on the 25 x 25 section, and the projection keeps mass
 add_test(NAME app_coupled_lone_grain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_lone_grain_check.sh $<TARGET_FILE:tumbler> ${Python3_EXECUTABLE})
 set_tests_properties(app_coupled_lone_grain PROPERTIES LABELS "regression" TIMEOUT 300)
+# submerged runs: the paper-scale POM-steel drum stays stable one cell in from the wall (restarted where it went unstable)
+add_test(NAME app_coupled_wall_band COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_wall_band_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE} ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
+set_tests_properties(app_coupled_wall_band PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 600)
 # every pressure-solver recipe in options/ runs a short submerged drum on 1 and 2 ranks
 add_test(NAME app_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recipes_check.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE} ${TUMBLER_MPIEXEC} ${TUMBLER_MPIEXEC_FLAGS})
 set_tests_properties(app_recipes PROPERTIES LABELS "regression;mpi" PROCESSORS 2 TIMEOUT 600)

@@ -21,6 +21,8 @@
 ///   KSP prefix pressure_, constant null space attached; u = u* - a dt/rho grad phi, p += phi, with
 ///   a = 1/(1 + beta dt/(eps rho)) on each face: the implicit drag also resists the correction, so
 ///   that a stiff drag (dense bed) does not limit the step (a = 1 without drag: div(eps grad phi)).
+///   The beta in a is that of the face's own two cells: the wall band's, which its nearest fluid rows
+///   take into their momentum equation (build_source_map), does not resist the liquid that crosses them.
 ///   First order in time; the steady states the tests check carry no time error.
 /// - Advection: conservative flux form minus u div(u), upwind-biased face values with van Leer
 ///   limited slopes by default (-fluid_advection).
@@ -265,7 +267,9 @@ private:
   Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, f_ = nullptr;
   Vec         beta3_ = nullptr;                                        ///< beta_ in each of 3 components (the map's input)
   Vec         fface_ = nullptr, bface_ = nullptr, bfaceloc_ = nullptr; ///< f and beta on the fluid rows (build_source_map); bface ghosted
+  Vec         bcorr_ = nullptr, bcorrloc_ = nullptr;                   ///< beta weighting the pressure correction: a face's own cells only (bcorrloc ghosted)
   Mat         source_map_ = nullptr;                                   ///< cells -> fluid rows, each column summing to 1
+  Mat         own_map_    = nullptr;                                   ///< the part of source_map_ on each cell's own faces
   Vec         cellu_ = nullptr, gradp_ = nullptr, divtau_ = nullptr;
   Mat         Am_ = nullptr, Ap_ = nullptr;
   MatNullSpace nullsp_ = nullptr;
