@@ -6,11 +6,12 @@
 #   bash studies/paper_campaign.sh STUDY_DIR
 #   COLLECT_ONLY=1 bash studies/run.sh STUDY_DIR paper_density_5rpm paper_seed2_5rpm paper_dry_5rpm
 # (the second: tables, figures and REPORT.md from what is finished).
-# Order: paper_density_5rpm points 0, 1, 3 (POM-glass, steel-glass, D = 1), paper_seed2_5rpm 0-1
-# (the second packing of the first two), paper_dry_5rpm 0-1, and last the two POM-steel points
-# (paper_density_5rpm 2, paper_seed2_5rpm 2), which this build cannot run yet: the first stopped
-# unstable at t = 14.6 s (studies/NOTES.md, bench/coupled_stability/pom_steel_blowup/). A point that
-# fails is reported and the campaign goes on with the next.
+# Order: the two POM-steel points first (paper_density_5rpm 2, paper_seed2_5rpm 2: the builds before
+# the wall-band fix of issue 24, 6d13daf, could not run them, and no result of theirs stands), then
+# POM-glass, steel-glass and their second packings (paper_density_5rpm 0, 1, paper_seed2_5rpm 0, 1:
+# their earlier runs were made before that fix and are superseded), D = 1 (paper_density_5rpm 3) and
+# the dry reference (paper_dry_5rpm 0-1). A point that fails is reported and the campaign goes on
+# with the next.
 # The points run from STUDY_DIR/bin, a copy of build/ made when it does not exist yet (EXE_DIR=...
 # to copy another build) and kept afterwards, so that a resumed point keeps the build it began with.
 set -euo pipefail
@@ -27,8 +28,8 @@ if [ ! -x "$bin/tumbler" ]; then
 fi
 export LD_LIBRARY_PATH=$bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} # ahead of the executables' runpath
 failed=0
-for item in paper_density_5rpm:0 paper_density_5rpm:1 paper_density_5rpm:3 paper_seed2_5rpm:0 paper_seed2_5rpm:1 \
-            paper_dry_5rpm:0 paper_dry_5rpm:1 paper_density_5rpm:2 paper_seed2_5rpm:2; do
+for item in paper_density_5rpm:2 paper_seed2_5rpm:2 paper_density_5rpm:0 paper_density_5rpm:1 paper_seed2_5rpm:0 \
+            paper_seed2_5rpm:1 paper_density_5rpm:3 paper_dry_5rpm:0 paper_dry_5rpm:1; do
   s=${item%%:*} i=${item##*:}
   echo "== $s point $i ($(date -u +%H:%M:%S))"
   "$py" tools/sweep.py point "cases/sweeps/$s.sweep" "$i" --ranks 2 --study-dir "$study" --exe "$bin/tumbler" ||
