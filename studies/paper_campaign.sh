@@ -7,9 +7,9 @@
 #   COLLECT_ONLY=1 bash studies/run.sh STUDY_DIR paper_density_5rpm paper_seed2_5rpm paper_dry_5rpm
 # (the second: tables, figures and REPORT.md from what is finished).
 # Order: the two POM-steel points first (paper_density_5rpm 2, paper_seed2_5rpm 2: the builds before
-# the wall-band fix of issue 24, 6d13daf, could not run them, and no result of theirs stands), then
-# POM-glass, steel-glass and their second packings (paper_density_5rpm 0, 1, paper_seed2_5rpm 0, 1:
-# their earlier runs were made before that fix and are superseded), D = 1 (paper_density_5rpm 3) and
+# issue 24's wall-band fix and solids correction could not run them, and no result of theirs
+# stands), then POM-glass, steel-glass and their second packings (paper_density_5rpm 0, 1,
+# paper_seed2_5rpm 0, 1: their earlier runs were made before those fixes and are superseded), D = 1 (paper_density_5rpm 3) and
 # the dry reference (paper_dry_5rpm 0-1). A point that fails is reported and the campaign goes on
 # with the next.
 # The points run from STUDY_DIR/bin, a copy of build/ made when it does not exist yet (EXE_DIR=...

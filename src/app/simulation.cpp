@@ -337,6 +337,7 @@ PetscErrorCode Simulation::write_summary()
       j.field("fluid_deps_dt", fp_.deps_dt ? "true" : "false").field("drag_type", cp_.drag_name).field("voidfrac_type", cp_.voidfrac_name);
       j.field("voidfrac_smooth_length", cp_.smooth_length).field("voidfrac_min", cp_.eps_min).field("coupling_interpolation", cp_.interpolation_name);
       j.field("coupling_drag_implicit", cp_.drag_implicit ? "true" : "false").field("coupling_viscous_force", cp_.viscous_force ? "true" : "false");
+      j.field("coupling_solids_correction", cp_.solids_correction ? "true" : "false");
       j.field("coupling_added_mass", cp_.added_mass ? "on" : "off")
           .field("coupling_added_mass_coefficient", cp_.added_mass_coefficient)
           .field("fluid_ib_projection", fp_.ib_closed_projection ? "closed" : "whole");

@@ -150,6 +150,7 @@ PetscErrorCode Coupling::setup(MPI_Comm comm, const CouplingParams &p, fluid::Fl
   for (Vec *v : {&vs_, &eps_, &beta_}) PetscCall(DMCreateGlobalVector(fluid->dm(), v));
   PetscCall(DMCreateGlobalVector(fluid->dm_vector(), &f_));
   PetscCall(PetscObjectSetName((PetscObject)vs_, "solid_volume"));
+  if (p_.solids_correction && fluid->params().deps_dt) PetscCall(DMCreateGlobalVector(fluid->dm(), &mob_));
   if (p_.smooth_length > 0.0) PetscCall(build_smoother());
   PetscFunctionReturn(0);
 }
@@ -447,6 +448,7 @@ PetscErrorCode Coupling::deposit()
     wv_.assign((size_t)m, 0.0);
     wb_.assign((size_t)m, 0.0);
     wf_.assign((size_t)(3 * m), 0.0);
+    if (mob_) wm_.assign((size_t)m, 0.0);
     int     miss = !window_.built();
     Stencil sv, si;
     for (PetscInt i = 0; i < n && !miss; ++i) {
@@ -455,8 +457,12 @@ PetscErrorCode Coupling::deposit()
         miss = 1;
         break;
       }
-      const double V = sphere_volume(s.radius[i]);
-      for (int a = 0; a < sv.count; ++a) wv_[(size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2])] += sv.w[a] * V;
+      const double V = sphere_volume(s.radius[i]), Vm = V * V / s.mass[i];
+      for (int a = 0; a < sv.count; ++a) {
+        const size_t c = (size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2]);
+        wv_[c] += sv.w[a] * V;
+        if (mob_) wm_[c] += sv.w[a] * Vm;
+      }
       const double Kbar = e.A[i] / T;
       if (Kbar > 0.0) {
         double src[3];
@@ -492,6 +498,11 @@ PetscErrorCode Coupling::deposit()
   const double Vc = grid_.volume();
   for (Vec v : {vs_, beta_, f_}) PetscCall(VecSet(v, 0.0));
   PetscCall(window_.add_to(wv_, 1, vs_));
+  if (mob_) {
+    PetscCall(VecSet(mob_, 0.0));
+    PetscCall(window_.add_to(wm_, 1, mob_));
+    PetscCall(VecScale(mob_, 1.0 / Vc));
+  }
   PetscCall(window_.add_to(wb_, 1, beta_));
   PetscCall(window_.add_to(wf_, 3, f_));
   PetscCall(VecScale(beta_, 1.0 / Vc));
@@ -509,6 +520,7 @@ PetscErrorCode Coupling::deposit()
   stats_.solid_volume = kept;
   PetscCall(fluid_->set_fluid_fraction(eps_));
   PetscCall(fluid_->set_momentum_source(p_.drag_implicit ? beta_ : nullptr, f_));
+  if (mob_) PetscCall(fluid_->set_solid_mobility(mob_));
   PetscReal emin;
   PetscCall(VecMin(fluid_->fluid_fraction(), nullptr, &emin));
   stats_.eps_min = std::min(stats_.eps_min, (double)emin);
@@ -723,7 +735,7 @@ PetscErrorCode Coupling::destroy()
 {
   PetscFunctionBeginUser;
   PetscCall(window_.destroy());
-  for (Vec *v : {&vs_, &eps_, &beta_, &f_, &rhs_smooth_}) PetscCall(VecDestroy(v));
+  for (Vec *v : {&vs_, &eps_, &beta_, &f_, &mob_, &rhs_smooth_}) PetscCall(VecDestroy(v));
   PetscCall(MatDestroy(&Asmooth_));
   PetscCall(KSPDestroy(&ksp_smooth_));
   PetscFunctionReturn(0);

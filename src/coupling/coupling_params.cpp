@@ -40,7 +40,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   PetscCall(PetscStrncpy(ip, p->interpolation_name.c_str(), sizeof ip));
   PetscCall(PetscStrncpy(drag, p->drag_name.c_str(), sizeof drag));
   PetscBool implicit = p->drag_implicit ? PETSC_TRUE : PETSC_FALSE, visc = p->viscous_force ? PETSC_TRUE : PETSC_FALSE;
-  PetscBool am = p->added_mass ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool am = p->added_mass ? PETSC_TRUE : PETSC_FALSE, sc = p->solids_correction ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid-grain coupling (void fraction, interpolation, drag)", "coupling");
   PetscCall(PetscOptionsString("-voidfrac_type", ("Void-fraction kernel: " + voidfrac_kernels().names()).c_str(), "", vf, vf, sizeof vf, nullptr));
   PetscCall(PetscOptionsReal("-voidfrac_smooth_length", help("Smoothing of the solid fraction by implicit diffusion over this length (KSP prefix voidfrac_; 0 = off)", "m").c_str(), "",
@@ -51,6 +51,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   PetscCall(PetscOptionsString("-drag_type", ("Drag law: " + drag_laws().names()).c_str(), "", drag, drag, sizeof drag, nullptr));
   PetscCall(PetscOptionsBool("-coupling_drag_implicit", "Fluid side of the drag implicit in u (false: explicit, the exchange is then exact)", "", implicit, &implicit, nullptr));
   PetscCall(PetscOptionsBool("-coupling_viscous_force", "Grains feel V div(tau) besides the pressure gradient", "", visc, &visc, nullptr));
+  PetscCall(PetscOptionsBool("-coupling_solids_correction", "The pressure correction counts the solid volume the grains' answer to it moves (false: the liquid alone carries it)", "", sc, &sc, nullptr));
   PetscCall(PetscOptionsBool("-coupling_added_mass", "Grains feel the added-mass force C rho_f V (Du_f/Dt - dv/dt), implicit in dv/dt (coupling.hpp)", "", am, &am, nullptr));
   PetscCall(PetscOptionsReal("-coupling_added_mass_coefficient", help("Added-mass coefficient C (0.5: a sphere)", "-").c_str(), "", p->added_mass_coefficient,
                              &p->added_mass_coefficient, nullptr));
@@ -77,6 +78,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   p->drag_implicit = implicit;
   p->viscous_force = visc;
   p->added_mass    = am;
+  p->solids_correction = sc;
   PetscCall(options::check_range("-voidfrac_smooth_length", p->smooth_length, Range::non_negative(), "m"));
   PetscCall(options::check_range("-voidfrac_min", p->eps_min, Range{0.0, 1.0, true, true}, "-"));
   PetscCall(options::check_range("-coupling_added_mass_coefficient", p->added_mass_coefficient, Range::closed(0.0, 10.0), "-"));

@@ -594,6 +594,19 @@ PetscErrorCode FluidSolver::set_momentum_source(Vec beta, Vec f)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode FluidSolver::set_solid_mobility(Vec q)
+{
+  PetscFunctionBeginUser;
+  if (!mob_) {
+    PetscCall(VecDuplicate(eps_, &mob_));
+    PetscCall(DMCreateLocalVector(da_s_, &mobloc_));
+  }
+  PetscCall(VecCopy(q, mob_));
+  PetscCall(scalar_to_local(da_s_, mob_, mobloc_));
+  pressure_dirty_ = true;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode FluidSolver::set_boundary_velocity(VelocityFn fn)
 {
   PetscFunctionBeginUser;
@@ -638,7 +651,7 @@ PetscErrorCode FluidSolver::refresh_coefficients()
 PetscErrorCode FluidSolver::destroy()
 {
   PetscFunctionBeginUser;
-  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &beta3_, &bface_, &bfaceloc_, &bcorr_, &bcorrloc_, &f_, &fface_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
+  for (Vec *v : {&U_, &Ustar_, &Uloc_, &bm_, &P_, &Pdyn_, &phi_, &bp_, &div_, &Sloc_, &eps_, &eps_old_, &epsloc_, &beta_, &beta3_, &bface_, &bfaceloc_, &bcorr_, &bcorrloc_, &mob_, &mobloc_, &f_, &fface_, &cellu_, &gradp_, &divtau_}) PetscCall(VecDestroy(v));
   PetscCall(MatDestroy(&Am_));
   PetscCall(MatDestroy(&Ap_));
   PetscCall(MatDestroy(&source_map_));

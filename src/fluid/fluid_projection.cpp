@@ -13,8 +13,9 @@ using namespace detail;
 PetscErrorCode FluidSolver::assemble_pressure()
 {
   PetscFunctionBeginUser;
-  const PetscScalar ***eps, ****bface;
+  const PetscScalar ***eps, ****bface, ***mob = nullptr;
   PetscCall(DMDAVecGetArrayRead(da_s_, epsloc_, &eps));
+  if (mobloc_) PetscCall(DMDAVecGetArrayRead(da_s_, mobloc_, &mob));
   PetscCall(DMDAVecGetArrayDOFRead(da_v_, bcorrloc_, &bface));
   PetscCall(pslots_.begin(Ap_)); // after the first assembly: in place (MatrixSlots)
   const double V = h_[0] * h_[1] * h_[2];
@@ -34,7 +35,8 @@ PetscErrorCode FluidSolver::assemble_pressure()
             if (s < 0) F[d] -= 1;
             if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue; // wall rows: fixed, phi does not cross them
             const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = bface[F[2]][F[1]][F[0]][d];
-            const double c  = ef * drag_factor(ef, bf) * V / (h_[d] * h_[d]);
+            const double qf = mob ? 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) : 0.0; // the grains' share (set_solid_mobility)
+            const double c  = (ef * drag_factor(ef, bf) + p_.density * qf) * V / (h_[d] * h_[d]);
             diag += c;
             cols[nc] = {J[2], J[1], J[0], 0};
             vals[nc] = -c;
@@ -45,6 +47,7 @@ PetscErrorCode FluidSolver::assemble_pressure()
         PetscCall(pslots_.set(Ap_, row, nc, cols, vals, INSERT_VALUES));
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, epsloc_, &eps));
+  if (mobloc_) PetscCall(DMDAVecRestoreArrayRead(da_s_, mobloc_, &mob));
   PetscCall(DMDAVecRestoreArrayDOFRead(da_v_, bcorrloc_, &bface));
   PetscCall(pslots_.end(Ap_));
   PetscCall(KSPSetOperators(kspp_, Ap_, Ap_));
@@ -126,6 +129,40 @@ PetscErrorCode FluidSolver::update_pressure_total()
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, Pdyn_, &pd));
   PetscCall(DMDAVecRestoreArray(da_s_, P_, &pt));
+  PetscFunctionReturn(0);
+}
+
+// The solid volume flux the grains' answer to phi carries, dt div(q grad phi) with q = sum_i w V_i^2 / m_i / V
+// on each face the pressure operator couples (the same faces and face mean as assemble_pressure),
+// taken from *div: with the solids correction the projection makes div(eps u) + d(eps)/dt equal to it.
+// Sloc_ holds phi with its ghosts (project).
+PetscErrorCode FluidSolver::subtract_solids_flux(Vec div)
+{
+  PetscFunctionBeginUser;
+  const PetscScalar ***ph, ***mob;
+  PetscScalar ***dv;
+  PetscCall(DMDAVecGetArrayRead(da_s_, Sloc_, &ph));
+  PetscCall(DMDAVecGetArrayRead(da_s_, mobloc_, &mob));
+  PetscCall(DMDAVecGetArray(da_s_, div, &dv));
+  for (PetscInt k = zs_; k < zs_ + zm_; ++k)
+    for (PetscInt j = ys_; j < ys_ + ym_; ++j)
+      for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
+        double s = 0.0;
+        for (int d = 0; d < 3; ++d)
+          for (int sg = -1; sg <= 1; sg += 2) {
+            PetscInt J[3] = {i, j, k};
+            J[d] += sg;
+            if (J[d] < 0 || J[d] >= n_[d]) continue;
+            PetscInt F[3] = {i, j, k};
+            if (sg < 0) F[d] -= 1;
+            if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue;
+            s += 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) * (ph[J[2]][J[1]][J[0]] - ph[k][j][i]) / (h_[d] * h_[d]);
+          }
+        dv[k][j][i] -= p_.dt * s;
+      }
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));
+  PetscCall(DMDAVecRestoreArrayRead(da_s_, mobloc_, &mob));
+  PetscCall(DMDAVecRestoreArray(da_s_, div, &dv));
   PetscFunctionReturn(0);
 }
 
@@ -229,6 +266,7 @@ PetscErrorCode FluidSolver::project(double t, double omega)
       PetscCall(VecAXPY(div_, 1.0 / dt, eps_));
       PetscCall(VecAXPY(div_, -1.0 / dt, eps_old_));
     }
+    if (mobloc_) PetscCall(subtract_solids_flux(div_)); // the mixture's: the grains carry their share of phi's flux
     if (Dtransfer_) { // the residual of the equation solved: each liquid cell with the band's defect handed to it
       PetscCall(MatMult(Dtransfer_, div_, defect_));
       PetscCall(VecCopy(defect_, div_));

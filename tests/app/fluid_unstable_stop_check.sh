@@ -3,7 +3,9 @@
 # and the checkpoint it wrote before stays readable. The scene is a point of the coupled
 # stability map (bench/coupled_stability): the reduced study drum settled 1 s in water,
 # then POM and glass in a 0.03 Pa s liquid at 60 rpm with a CFD step of 8 ms (160 DEM sub-steps;
-# the start-up coupling checks lifted), whose liquid reaches CFL 1.3 at t = 0.096 s. Checked:
+# the start-up coupling checks lifted) and the solids correction off (-coupling_solids_correction
+# false: with it the pressure correction counts the grains' answer to it and this scene runs to
+# t = 0.3 s), whose liquid reaches CFL 1.3 at t = 0.096 s. Checked:
 #   - it stops with status 2 and one line naming the CFL, the velocity component, its value,
 #     the face's position and t, after its first checkpoint (t = 0.04 s), without PETSc's report;
 #   - the same on 2 ranks (one line, status 2) when an mpiexec is given;
@@ -22,7 +24,7 @@ scratch
 base=(-options_file "$src/cases/reduced_study_base.opts" -output_snapshot_interval 0 -progress_interval 1e9)
 "$exe" "${base[@]}" -settle_time 1.0 -t_end 0 -checkpoint_interval 0 -output_dir "$d/bed" -particles_final_csv "$d/bed.csv" > "$d/bed.log" 2>&1
 o=("${base[@]}" -particles_init "$d/bed.csv" -settle_time 0 -species_density 2363,1382 -fluid_viscosity 3e-2 -drum_rpm 60 -fluid_dt 8e-3 -t_end 0.3
-   -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -coupling_max_cfd_dt_over_relaxation 1e9 -monitor_interval 0.008 -checkpoint_interval 0.04)
+   -coupling_max_particle_cfl 1e9 -coupling_max_dt_over_relaxation 1e9 -coupling_max_cfd_dt_over_relaxation 1e9 -coupling_solids_correction false -monitor_interval 0.008 -checkpoint_interval 0.04)
 stop() { # log: sets $line to its one 'unstable run' line; fails the test otherwise (not in a subshell)
   local n
   n=$(grep -c "unstable run" "$1" || true)

@@ -167,6 +167,7 @@ private:
   std::vector<PetscInt> remap_ij_, remap_vf_ij_; ///< the two maps as (i, j) pairs, 2 entries per section cell
   GridWindow            window_;
   Vec                   vs_ = nullptr, eps_ = nullptr, beta_ = nullptr, f_ = nullptr;
+  Vec                   mob_ = nullptr; ///< sum_i w_ci V_i^2 / m_i / V_c: the solid volume a unit of -dt grad p moves (solids_correction)
   Mat                   Asmooth_ = nullptr;
   KSP                   ksp_smooth_ = nullptr;
   Vec                   rhs_smooth_ = nullptr;
@@ -175,7 +176,7 @@ private:
   CouplingStats         stats_;
   double                max_re_local_ = 0;
   double                max_re_at_[3] = {0, 0, 0};
-  std::vector<double>   wv_, wb_, wf_; ///< window buffers of the deposit (kept: no allocation per step)
+  std::vector<double>   wv_, wb_, wf_, wm_; ///< window buffers of the deposit (kept: no allocation per step)
 };
 
 } // namespace tumbler::coupling

@@ -19,6 +19,10 @@ struct CouplingParams {
   std::string    drag_name     = "gidaspow";
   bool           drag_implicit = true; ///< the fluid's -beta u part implicit (exact exchange at the frozen field)
   bool           viscous_force = true; ///< grains feel V div(tau) besides -V grad p
+  /// the pressure correction counts the grains' answer to it (their free acceleration by -grad phi
+  /// moves solid volume, so the liquid moves less): the loop pressure -> grains -> eps -> pressure
+  /// is then implicit in the grains' inertia (FluidSolver::set_solid_mobility)
+  bool           solids_correction = true;
   bool           added_mass    = false; ///< added-mass force C rho_f V (Du_f/Dt - dv/dt), implicit in dv/dt
   double         added_mass_coefficient = 0.5; ///< C (0.5: a sphere in inviscid flow) [-]
   /// start-up limits (CFDEM's checkCouplingInterval): DEM step over the particle relaxation time,

@@ -98,6 +98,14 @@ public:
   /// (copied; either may be nullptr for zero). The fluid feels f - beta u, -beta u implicit, on its
   /// momentum rows: each cell's share on its two faces, wholly on the fluid rows (momentum_sources()).
   PetscErrorCode set_momentum_source(Vec beta, Vec f);
+  /// The grains' answer to the pressure correction, per cell q = sum_i w_ci V_i^2 / m_i / V_c [m3/kg]
+  /// on dm() (copied; the coupling's deposit): a grain that -grad phi accelerates freely over the
+  /// step moves solid volume dt q grad phi, so the correction solves
+  /// div((eps a + rho q) grad phi) = rho/dt (div(eps u*) + d(eps)/dt) and the liquid carries only its
+  /// own share. Without it the liquid alone carries the volume the grains move, the grains answer
+  /// one CFD step late and a dense cell with few open faces can overshoot (docs/physics.md, section
+  /// 3). Never set: q = 0, the liquid alone.
+  PetscErrorCode set_solid_mobility(Vec q);
   /// Velocity on the box walls when the immersed boundary is off (tests); default omega x r.
   PetscErrorCode set_boundary_velocity(VelocityFn fn);
   /// Sets the (staggered) velocity from a function, e.g. an initial condition.
@@ -216,6 +224,7 @@ private:
   void solid_velocity(double omega, const double x[3], double u[3]) const;
   void boundary_value(double t, double omega, const double x[3], double u[3]) const;
   PetscErrorCode classify();
+  PetscErrorCode subtract_solids_flux(Vec div);
   void           classify_grain_cells(); ///< fills holds_ (after classify: needs the wall rows)
   PetscErrorCode new_solvers(KSP *momentum, KSP *pressure) const;
   PetscErrorCode create_solvers();
@@ -267,6 +276,7 @@ private:
   Vec         eps_ = nullptr, eps_old_ = nullptr, epsloc_ = nullptr, beta_ = nullptr, f_ = nullptr;
   Vec         beta3_ = nullptr;                                        ///< beta_ in each of 3 components (the map's input)
   Vec         fface_ = nullptr, bface_ = nullptr, bfaceloc_ = nullptr; ///< f and beta on the fluid rows (build_source_map); bface ghosted
+  Vec         mob_ = nullptr, mobloc_ = nullptr;                       ///< set_solid_mobility (mobloc ghosted); nullptr: never set
   Vec         bcorr_ = nullptr, bcorrloc_ = nullptr;                   ///< beta weighting the pressure correction: a face's own cells only (bcorrloc ghosted)
   Mat         source_map_ = nullptr;                                   ///< cells -> fluid rows, each column summing to 1
   Mat         own_map_    = nullptr;                                   ///< the part of source_map_ on each cell's own faces
