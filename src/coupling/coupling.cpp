@@ -457,7 +457,9 @@ PetscErrorCode Coupling::deposit()
         miss = 1;
         break;
       }
-      const double V = sphere_volume(s.radius[i]), Vm = V * V / s.mass[i];
+      const double V = sphere_volume(s.radius[i]);
+      // the solid volume a unit push moves: V / rho_p, the added mass (if on) with the grain's own
+      const double Vm = V * V / (s.mass[i] + (p_.added_mass ? p_.added_mass_coefficient * rho_f_ * V : 0.0));
       for (int a = 0; a < sv.count; ++a) {
         const size_t c = (size_t)window_.index(sv.ijk[a][0], sv.ijk[a][1], sv.ijk[a][2]);
         wv_[c] += sv.w[a] * V;

@@ -167,7 +167,7 @@ private:
   std::vector<PetscInt> remap_ij_, remap_vf_ij_; ///< the two maps as (i, j) pairs, 2 entries per section cell
   GridWindow            window_;
   Vec                   vs_ = nullptr, eps_ = nullptr, beta_ = nullptr, f_ = nullptr;
-  Vec                   mob_ = nullptr; ///< sum_i w_ci V_i^2 / m_i / V_c: the solid volume a unit of -dt grad p moves (solids_correction)
+  Vec                   mob_ = nullptr; ///< sum_i w_ci V_i^2 / m_i / V_c (m_i with the added mass if on): the solid volume a unit of -dt grad p moves (solids_correction)
   Mat                   Asmooth_ = nullptr;
   KSP                   ksp_smooth_ = nullptr;
   Vec                   rhs_smooth_ = nullptr;
