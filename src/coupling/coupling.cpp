@@ -214,8 +214,8 @@ PetscErrorCode Coupling::checks(const DrumGeometry &drum, const double gravity[3
                       dt_dem_, derived_.dt_over_relaxation, tau_dense_min, p_.drag_name.c_str(), p_.max_dt_over_relaxation, p_.max_dt_over_relaxation * tau_dense_min);
   TUMBLER_CHECK_INPUT(derived_.cfd_dt_over_relaxation <= p_.max_cfd_dt_over_relaxation,
                       "-fluid_dt = %g s is %.3g times the smallest particle relaxation time in a packed bed (%.3g s, m/K at eps = 0.4 with -drag_type %s), above "
-                      "-coupling_max_cfd_dt_over_relaxation = %g: grains and liquid exchange momentum once per CFD step, and the coupled drum goes unstable from 1.8 times "
-                      "(bench/coupled_stability); use -fluid_dt <= %.3g s",
+                      "-coupling_max_cfd_dt_over_relaxation = %g: grains and liquid exchange momentum once per CFD step, and the coupled drum was measured stable up to "
+                      "19.5 times with -coupling_solids_correction, unstable from 1.8 times without it (bench/coupled_stability); use -fluid_dt <= %.3g s",
                       dt_cfd, derived_.cfd_dt_over_relaxation, tau_dense_min, p_.drag_name.c_str(), p_.max_cfd_dt_over_relaxation, p_.max_cfd_dt_over_relaxation * tau_dense_min);
   PetscFunctionReturn(0);
 }

@@ -41,6 +41,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   PetscCall(PetscStrncpy(drag, p->drag_name.c_str(), sizeof drag));
   PetscBool implicit = p->drag_implicit ? PETSC_TRUE : PETSC_FALSE, visc = p->viscous_force ? PETSC_TRUE : PETSC_FALSE;
   PetscBool am = p->added_mass ? PETSC_TRUE : PETSC_FALSE, sc = p->solids_correction ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool cfd_limit_set = PETSC_FALSE;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "Fluid-grain coupling (void fraction, interpolation, drag)", "coupling");
   PetscCall(PetscOptionsString("-voidfrac_type", ("Void-fraction kernel: " + voidfrac_kernels().names()).c_str(), "", vf, vf, sizeof vf, nullptr));
   PetscCall(PetscOptionsReal("-voidfrac_smooth_length", help("Smoothing of the solid fraction by implicit diffusion over this length (KSP prefix voidfrac_; 0 = off)", "m").c_str(), "",
@@ -57,8 +58,9 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
                              &p->added_mass_coefficient, nullptr));
   PetscCall(PetscOptionsReal("-coupling_max_dt_over_relaxation", help("Start-up limit on the DEM step over the smallest particle relaxation time", "-").c_str(), "",
                              p->max_dt_over_relaxation, &p->max_dt_over_relaxation, nullptr));
-  PetscCall(PetscOptionsReal("-coupling_max_cfd_dt_over_relaxation", help("Start-up limit on the CFD step over the smallest particle relaxation time", "-").c_str(), "",
-                             p->max_cfd_dt_over_relaxation, &p->max_cfd_dt_over_relaxation, nullptr));
+  PetscCall(PetscOptionsReal("-coupling_max_cfd_dt_over_relaxation",
+                             help("Start-up limit on the CFD step over the smallest particle relaxation time (default 1.5 with -coupling_solids_correction false)", "-").c_str(), "",
+                             p->max_cfd_dt_over_relaxation, &p->max_cfd_dt_over_relaxation, &cfd_limit_set));
   PetscCall(PetscOptionsReal("-coupling_max_particle_cfl", help("Start-up limit on the particle CFL v_p dt_CFD / h (v_p: wall speed or settling speed)", "-").c_str(), "",
                              p->max_particle_cfl, &p->max_particle_cfl, nullptr));
   PetscCall(PetscOptionsReal("-coupling_min_cell_volume_ratio", help("Start-up limit on the cell volume over the largest grain volume", "-").c_str(), "",
@@ -79,6 +81,7 @@ PetscErrorCode coupling_params_from_options(CouplingParams *p)
   p->viscous_force = visc;
   p->added_mass    = am;
   p->solids_correction = sc;
+  if (!sc && !cfd_limit_set) p->max_cfd_dt_over_relaxation = p->max_cfd_dt_over_relaxation_without_correction;
   PetscCall(options::check_range("-voidfrac_smooth_length", p->smooth_length, Range::non_negative(), "m"));
   PetscCall(options::check_range("-voidfrac_min", p->eps_min, Range{0.0, 1.0, true, true}, "-"));
   PetscCall(options::check_range("-coupling_added_mass_coefficient", p->added_mass_coefficient, Range::closed(0.0, 10.0), "-"));

@@ -52,8 +52,9 @@ expect "-coupling_interpolation: unknown interpolation 'spline'; valid choices: 
 expect "-fluid_dt = 0.00101 s is not an integer multiple of -dem_dt = 5e-05 s (ratio 20.2)" "${fl[@]}" -fluid_dt 1.01e-3
 expect "use -fluid_dt = 20 x -dem_dt = 0.001 s" "${fl[@]}" -fluid_dt 1.01e-3
 expect "-fluid_dt = 2e-05 s is not an integer multiple of -dem_dt = 5e-05 s" "${fl[@]}" -fluid_dt 2e-5
-expect "-fluid_dt = 0.002 s is 2.44 times the smallest particle relaxation time in a packed bed" "${fl[@]}" -fluid_viscosity 0.03 -fluid_dt 2e-3
-expect "use -fluid_dt <= 0.00123 s" "${fl[@]}" -fluid_viscosity 0.03 -fluid_dt 2e-3
+expect "-fluid_dt = 0.002 s is 2.44 times the smallest particle relaxation time in a packed bed" "${fl[@]}" -fluid_viscosity 0.03 -fluid_dt 2e-3 -coupling_solids_correction false
+expect "use -fluid_dt <= 0.00123 s" "${fl[@]}" -fluid_viscosity 0.03 -fluid_dt 2e-3 -coupling_solids_correction false
+expect "-fluid_dt = 0.016 s is 19.5 times the smallest particle relaxation time in a packed bed" "${fl[@]}" -fluid_viscosity 0.03 -fluid_dt 1.6e-2 -coupling_max_particle_cfl 1e9
 expect "-fluid_cell: the CFD cell (0.00125 m along its shortest side) is smaller than the largest grain (d = 0.002 m)" "${fl[@]}" -fluid_cell 0.00125
 expect "-fluid_pressure_pc_lag = 0. CFD steps is out of range: allowed \[1, 10000\]" "${fl[@]}" -fluid_pressure_pc_lag 0
 expect "-voidfrac_smooth_length = -1. m is out of range: allowed \[0, inf\]" "${fl[@]}" -voidfrac_smooth_length -1

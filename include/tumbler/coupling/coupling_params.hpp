@@ -28,9 +28,12 @@ struct CouplingParams {
   /// start-up limits (CFDEM's checkCouplingInterval): DEM step over the particle relaxation time,
   /// particle CFL v_p dt_CFD / h and cell volume over grain volume
   double         max_dt_over_relaxation = 0.1;
-  /// the CFD step over the same relaxation time: the coupled drum is unstable from 1.8 on
-  /// (bench/coupled_stability: the grains and the liquid exchange momentum once per CFD step)
-  double         max_cfd_dt_over_relaxation = 1.5;
+  /// the CFD step over the same relaxation time (bench/coupled_stability): with the solids
+  /// correction every point of the map is stable up to 19.5, the largest tried; without it the
+  /// drum is unstable from 1.8 (the grains answered the pressure one CFD step late), and the
+  /// reader then takes max_cfd_dt_over_relaxation_without_correction unless the option is given
+  double         max_cfd_dt_over_relaxation = 15.0;
+  double         max_cfd_dt_over_relaxation_without_correction = 1.5;
   double         max_particle_cfl       = 0.5;
   double         min_cell_volume_ratio  = 1.0;
 };
