@@ -279,16 +279,9 @@ bool FluidSolver::penalised_at(int c, PetscInt i, PetscInt j, PetscInt k) const
 bool FluidSolver::decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const
 {
   if (!p_.ib_closed_projection) return false;
-  for (int d = 0; d < 3; ++d)
-    for (int s = -1; s <= 1; s += 2) {
-      PetscInt J[3] = {i, j, k};
-      J[d] += s;
-      if (J[d] < 0 || J[d] >= n_[d]) continue;
-      PetscInt F[3] = {i, j, k};
-      if (s < 0) F[d] -= 1;
-      if (!penalised(d, F[0], F[1], F[2])) return false;
-    }
-  return true;
+  int faces = 0;
+  for_each_coupled_face(i, j, k, [&](int, const PetscInt *, const PetscInt *) { ++faces; });
+  return faces == 0;
 }
 
 // The pressure problem is pure Neumann: its null space is the constant over the cells it couples

@@ -26,22 +26,15 @@ PetscErrorCode FluidSolver::assemble_pressure()
         PetscScalar vals[7];
         PetscInt    nc   = 1;
         double      diag = 0.0;
-        for (int d = 0; d < 3; ++d)
-          for (int s = -1; s <= 1; s += 2) {
-            PetscInt J[3] = {i, j, k};
-            J[d] += s;
-            if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
-            PetscInt F[3] = {i, j, k}; // the face between the two cells
-            if (s < 0) F[d] -= 1;
-            if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue; // wall rows: fixed, phi does not cross them
-            const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = bface[F[2]][F[1]][F[0]][d];
-            const double qf = mob ? 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) : 0.0; // the grains' share (set_solid_mobility)
-            const double c  = (ef * drag_factor(ef, bf) + p_.density * qf) * V / (h_[d] * h_[d]);
-            diag += c;
-            cols[nc] = {J[2], J[1], J[0], 0};
-            vals[nc] = -c;
-            ++nc;
-          }
+        for_each_coupled_face(i, j, k, [&](int d, const PetscInt *J, const PetscInt *F) {
+          const double ef = 0.5 * (eps[k][j][i] + eps[J[2]][J[1]][J[0]]), bf = bface[F[2]][F[1]][F[0]][d];
+          const double qf = mob ? 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) : 0.0; // the grains' share (set_solid_mobility)
+          const double c  = (ef * drag_factor(ef, bf) + p_.density * qf) * V / (h_[d] * h_[d]);
+          diag += c;
+          cols[nc] = {J[2], J[1], J[0], 0};
+          vals[nc] = -c;
+          ++nc;
+        });
         cols[0] = row;
         vals[0] = nc == 1 ? 1.0 : diag; // a cell the wall rows cut off: phi = 0 there
         PetscCall(pslots_.set(Ap_, row, nc, cols, vals, INSERT_VALUES));
@@ -148,16 +141,9 @@ PetscErrorCode FluidSolver::subtract_solids_flux(Vec div)
     for (PetscInt j = ys_; j < ys_ + ym_; ++j)
       for (PetscInt i = xs_; i < xs_ + xm_; ++i) {
         double s = 0.0;
-        for (int d = 0; d < 3; ++d)
-          for (int sg = -1; sg <= 1; sg += 2) {
-            PetscInt J[3] = {i, j, k};
-            J[d] += sg;
-            if (J[d] < 0 || J[d] >= n_[d]) continue;
-            PetscInt F[3] = {i, j, k};
-            if (sg < 0) F[d] -= 1;
-            if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue;
-            s += 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) * (ph[J[2]][J[1]][J[0]] - ph[k][j][i]) / (h_[d] * h_[d]);
-          }
+        for_each_coupled_face(i, j, k, [&](int d, const PetscInt *J, const PetscInt *) {
+          s += 0.5 * (mob[k][j][i] + mob[J[2]][J[1]][J[0]]) * (ph[J[2]][J[1]][J[0]] - ph[k][j][i]) / (h_[d] * h_[d]);
+        });
         dv[k][j][i] -= p_.dt * s;
       }
   PetscCall(DMDAVecRestoreArrayRead(da_s_, Sloc_, &ph));

@@ -245,6 +245,24 @@ private:
   }
   bool penalised_at(int c, PetscInt i, PetscInt j, PetscInt k) const; ///< penalised() from the geometry (it does not depend on k)
   size_t cell_index(PetscInt i, PetscInt j, PetscInt k) const { return ((size_t)k * n_[1] + (size_t)j) * n_[0] + (size_t)i; }
+  /// fn(d, J, F) for each face of cell (i, j, k) that the pressure problem couples: inside the box
+  /// and, in the closed projection, not a wall row (phi does not cross those); J the cell across it,
+  /// F the face's velocity point (component d). The one rule of the operator, its solids term and
+  /// decoupled_cell().
+  template <class Fn>
+  void for_each_coupled_face(PetscInt i, PetscInt j, PetscInt k, Fn &&fn) const
+  {
+    for (int d = 0; d < 3; ++d)
+      for (int s = -1; s <= 1; s += 2) {
+        PetscInt J[3] = {i, j, k};
+        J[d] += s;
+        if (J[d] < 0 || J[d] >= n_[d]) continue; // box walls: the face velocity is given
+        PetscInt F[3] = {i, j, k};               // the face between the two cells
+        if (s < 0) F[d] -= 1;
+        if (p_.ib_closed_projection && penalised(d, F[0], F[1], F[2])) continue;
+        fn(d, J, F);
+      }
+  }
   /// In the closed projection: the pressure unknowns the wall rows cut off (identity rows, phi = 0).
   bool decoupled_cell(PetscInt i, PetscInt j, PetscInt k) const;
   PetscErrorCode fill_ghosts(Vec Uloc, double t, double omega);
